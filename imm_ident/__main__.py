@@ -1,0 +1,3 @@
+from imm_ident.cli import main
+
+main()

@@ -1,0 +1,1 @@
+"""One module per CLI command. Module level imports stay light (typer, stdlib only)."""

@@ -1,0 +1,213 @@
+"""What every fitter returns and how it is found (fitters.md).
+
+A fitter is a class configured in `__init__` and run by `fit(logs, profile)`, which
+returns a frozen `FitResult`: data, not behaviour. The result knows how to print its
+report, give JSON, draw its plots and render its profile section; `imm_ident.commands.fit`
+does the I/O (reading logs, merging the section into the profile atomically).
+
+`profile` passed to a fitter is the plain nested mapping of profile.md as YAML gives it
+(`profile["constants"]["cylinder_area"]["value"]`), read and checked by `imm_ident.profile`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol, Sequence
+
+from imm_ident.errors import BadInput
+
+# subsystem name of cli.md -> "module:Class"; modules are imported only when used
+REGISTRY: dict[str, str] = {
+    "friction": "imm_ident.fitters.friction:FrictionFitter",
+    "pump": "imm_ident.fitters.pump:PumpFitter",
+    "bulk-modulus": "imm_ident.fitters.bulk_modulus:BulkModulusFitter",
+    "filling": "imm_ident.fitters.filling:FillingFitter",
+    "flow-index": "imm_ident.fitters.flow_index:FlowIndexFitter",
+    "flow-valve": "imm_ident.fitters.flow_valve:FlowValveFitter",
+    "relief-valve": "imm_ident.fitters.relief_valve:ReliefValveFitter",
+}
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A fitted scalar parameter. `stderr` None means no error bar; `note` says why."""
+
+    value: float
+    unit: str
+    stderr: float | None = None
+    note: str | None = None
+
+    def to_profile(self, subsystem: str) -> dict[str, Any]:
+        d: dict[str, Any] = {"value": float(self.value), "unit": self.unit}
+        d["stderr"] = None if self.stderr is None or not math.isfinite(self.stderr) else float(self.stderr)
+        if d["stderr"] is None or self.note:
+            d["note"] = self.note or "no error bar could be had"
+        d["source"] = f"fit/{subsystem}"
+        return d
+
+
+@dataclass(frozen=True)
+class CurveEstimate:
+    """A fitted curve with pointwise errors (profile.md curve)."""
+
+    x: tuple[float, ...]
+    y: tuple[float, ...]
+    x_unit: str
+    y_unit: str
+    y_stderr: tuple[float, ...] | None = None
+    interpolation: str = "linear"
+    note: str | None = None
+
+    def to_profile(self, subsystem: str) -> dict[str, Any]:
+        d: dict[str, Any] = {
+            "x": [float(v) for v in self.x],
+            "y": [float(v) for v in self.y],
+            "x_unit": self.x_unit,
+            "y_unit": self.y_unit,
+        }
+        if self.y_stderr is not None:
+            d["y_stderr"] = [float(v) for v in self.y_stderr]
+        d["interpolation"] = self.interpolation
+        if self.note:
+            d["note"] = self.note
+        d["source"] = f"fit/{subsystem}"
+        return d
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A stretch of a log that a fitter used (plateau, stroke, step, ...)."""
+
+    log: str
+    t_start: float
+    t_end: float
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """The outcome of one fitter run.
+
+    `section` is where it writes, as a key path into the profile: ("friction",),
+    ("polymers", "PP"), ("molds", "A"). `params` holds its scalar estimates and `curves`
+    its curves, keyed by the profile names; `extra` holds non-parameter entries of the
+    section (a mold's `polymer` id, say). Only the keys given here are written: others
+    already in that section are kept.
+    """
+
+    subsystem: str
+    section: tuple[str, ...]
+    params: dict[str, Estimate]
+    curves: dict[str, CurveEstimate] = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
+    method: str = ""
+    metrics: dict[str, float] = field(default_factory=dict)
+    correlations: dict[tuple[str, str], float] = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()
+    segments: tuple[Segment, ...] = ()
+    uses: tuple[str, ...] = ()  # profile values and channels it relied on
+    ok: bool = True
+    plot_data: Any = None  # whatever `plotter` needs; not serialised
+
+    def section_values(self) -> dict[str, Any]:
+        """The YAML-shaped entries this fit writes into its section."""
+        out: dict[str, Any] = dict(self.extra)
+        for name, est in self.params.items():
+            out[name] = est.to_profile(self.subsystem.replace("-", "_"))
+        for name, cur in self.curves.items():
+            out[name] = cur.to_profile(self.subsystem.replace("-", "_"))
+        return out
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "subsystem": self.subsystem,
+            "section": ".".join(self.section),
+            "ok": self.ok,
+            "method": self.method,
+            "params": {k: {"value": v.value, "unit": v.unit, "stderr": v.stderr, "note": v.note} for k, v in self.params.items()},
+            "curves": {k: c.to_profile(self.subsystem) for k, c in self.curves.items()},
+            "metrics": self.metrics,
+            "correlations": {f"{a}:{b}": c for (a, b), c in self.correlations.items()},
+            "warnings": list(self.warnings),
+            "segments": [s.__dict__ for s in self.segments],
+            "uses": list(self.uses),
+        }
+
+    def report(self) -> str:
+        """A text report in the manner of lmfit's fit_report."""
+        lines = [f"[[Fit: {self.subsystem} -> {'.'.join(self.section)}]]"]
+        if self.method:
+            lines.append(f"    method       = {self.method}")
+        for k, v in self.metrics.items():
+            lines.append(f"    {k:<12} = {v:.6g}" if isinstance(v, float) else f"    {k:<12} = {v}")
+        if self.segments:
+            logs = sorted({s.log for s in self.segments})
+            lines.append(f"    segments     = {len(self.segments)} in {len(logs)} log(s)")
+        lines.append("[[Parameters]]")
+        for name, e in self.params.items():
+            if e.stderr is not None and math.isfinite(e.stderr) and e.value != 0:
+                rel = abs(e.stderr / e.value) * 100
+                lines.append(f"    {name:<22} {e.value: .6g} +/- {e.stderr:.3g} ({rel:.2f}%) [{e.unit}]")
+            else:
+                lines.append(f"    {name:<22} {e.value: .6g} +/- {'n/a' if e.stderr is None else e.stderr} [{e.unit}]" + (f"  ({e.note})" if e.note else ""))
+        for name, c in self.curves.items():
+            lines.append(f"    {name:<22} curve, {len(c.x)} knots over {min(c.x):.4g}..{max(c.x):.4g} [{c.x_unit}] -> [{c.y_unit}]")
+        if self.correlations:
+            lines.append("[[Correlations]] (unreported correlations are < 0.5)")
+            for (a, b), r in sorted(self.correlations.items(), key=lambda kv: -abs(kv[1])):
+                if abs(r) >= 0.5:
+                    lines.append(f"    C({a}, {b}) = {r:+.4f}")
+        if self.uses:
+            lines.append("[[Uses]] " + ", ".join(self.uses))
+        if self.warnings:
+            lines.append("[[Warnings]]")
+            lines.extend(f"    - {w}" for w in self.warnings)
+        return "\n".join(lines)
+
+
+class Fitter(Protocol):
+    """The contract: configure in __init__, work in fit."""
+
+    subsystem: str
+    experiments: tuple[str, ...]  # the experiment kinds it takes
+
+    def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult: ...
+
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]: ...
+
+
+def get_fitter(subsystem: str, **options: Any) -> Fitter:
+    """The fitter registered for `subsystem` (cli.md names), configured with `options`."""
+    try:
+        target = REGISTRY[subsystem]
+    except KeyError:
+        raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(REGISTRY)})") from None
+    module, cls = target.split(":")
+    try:
+        mod = importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        if exc.name == module:
+            from imm_ident.errors import NotImplementedYet
+
+            raise NotImplementedYet(f"fitter '{subsystem}' is not implemented yet") from None
+        raise
+    return getattr(mod, cls)(**options)
+
+
+def dumps(obj: Any) -> str:
+    """JSON with NaN/inf turned into null."""
+
+    def clean(o: Any) -> Any:
+        if isinstance(o, float) and not math.isfinite(o):
+            return None
+        if isinstance(o, dict):
+            return {str(k): clean(v) for k, v in o.items()}
+        if isinstance(o, (list, tuple)):
+            return [clean(v) for v in o]
+        return o
+
+    return json.dumps(clean(obj), indent=2)

@@ -1,0 +1,50 @@
+"""The CLI shell: version, help, exit codes, and a light start-up."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+from imm_ident import __version__
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "imm_ident", *args], capture_output=True, text=True)
+
+
+def test_version():
+    r = run("--version")
+    assert r.returncode == 0
+    assert r.stdout.strip() == f"imm-ident {__version__}"
+
+
+def test_help_lists_every_command_of_the_contract():
+    r = run("--help")
+    assert r.returncode == 0
+    for cmd in ("inspect", "fit", "validate", "calibrate", "simulate", "schema"):
+        assert cmd in r.stdout
+
+
+def test_help_stays_light():
+    code = (
+        "import sys\n"
+        "from imm_ident.cli import main\n"
+        "try:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
+        "heavy = [m for m in ('matplotlib', 'scipy', 'lmfit', 'pandas', 'numba') if m in sys.modules]\n"
+        "print('heavy=' + ','.join(heavy))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "heavy="
+
+
+def test_unknown_option_is_exit_2():
+    r = run("--no-such-option")
+    assert r.returncode == 2
+
+
+def test_unknown_subsystem_is_one_line_exit_2(tmp_path):
+    r = run("fit", "no-such-thing", "x.mcap", "-p", str(tmp_path / "p.yaml"))
+    assert r.returncode == 2
+    assert "unknown subsystem 'no-such-thing'" in r.stderr
+    assert "Traceback" not in r.stderr
