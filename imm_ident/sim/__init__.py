@@ -1,0 +1,1 @@
+"""Simulators of both drives, built on `imm_ident.models`."""
