@@ -1,0 +1,327 @@
+"""Batch calibration of one machine from a recipe (`imm-ident calibrate`).
+
+Order of work: fits in dependency order into a working copy of the profile, checks of
+the recovered values against a truth profile (reference machines), validation by
+replaying logs the fits did not see, then the plots, the HTML report and JUnit. The
+output profile is replaced atomically, and only when every fit succeeded; a failing fit
+fails its machine (its dependents are skipped), not the batch.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from imm_ident import __version__
+from imm_ident.errors import BadInput, ImmIdentError
+from imm_ident.recipe import Recipe, Tolerance, load_recipe
+
+
+def _progress(machine: str, msg: str) -> None:
+    print(f"[{machine}] {msg}", file=sys.stderr, flush=True)
+
+
+@dataclass
+class FitOutcome:
+    subsystem: str
+    logs: list[Path]
+    ok: bool
+    seconds: float
+    result: Any = None
+    error: str | None = None
+    plots: list[Path] = field(default_factory=list)
+
+
+@dataclass
+class TruthCheck:
+    key: str
+    fitted: float | None
+    true: float | None
+    tolerance: str
+    passed: bool
+    error_text: str
+
+
+@dataclass
+class ValidationOutcome:
+    log: Path
+    channels: list[Any]
+    plots: list[Path] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def passed(self) -> bool:
+        return self.error is None and all(c.passed for c in self.channels)
+
+
+@dataclass
+class MachineOutcome:
+    machine: str
+    recipe: Path
+    profile_path: Path
+    report_path: Path | None = None
+    fits: list[FitOutcome] = field(default_factory=list)
+    truth_checks: list[TruthCheck] = field(default_factory=list)
+    validations: list[ValidationOutcome] = field(default_factory=list)
+    baseline: dict | None = None
+    seconds: float = 0.0
+    error: str | None = None
+    tool: str = __version__
+
+    @property
+    def passed(self) -> bool:
+        return (
+            self.error is None
+            and all(f.ok for f in self.fits)
+            and all(t.passed for t in self.truth_checks)
+            and all(v.passed for v in self.validations)
+        )
+
+    def summary(self) -> str:
+        nf = sum(f.ok for f in self.fits)
+        nt = sum(t.passed for t in self.truth_checks)
+        nv = sum(c.passed for v in self.validations for c in v.channels)
+        nvt = sum(len(v.channels) for v in self.validations)
+        s = f"{nf}/{len(self.fits)} fits"
+        if self.truth_checks:
+            s += f", {nt}/{len(self.truth_checks)} parameters within tolerance"
+        if nvt:
+            s += f", {nv}/{nvt} validated channels above threshold"
+        if self.error:
+            s += f"; {self.error}"
+        return s
+
+    def baseline_value(self, section: tuple[str, ...], name: str) -> float | None:
+        return _value(self.baseline, ".".join((*section, name))) if self.baseline else None
+
+
+def _value(profile: dict | None, key: str) -> Any:
+    node: Any = profile
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    if isinstance(node, dict) and "value" in node:
+        return node["value"]
+    return node
+
+
+def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance]) -> list[TruthCheck]:
+    """Compare recovered parameters with the truth; curves knot by knot."""
+    import numpy as np
+
+    from imm_ident.models.curves import evaluate_curve
+
+    checks = []
+    for tol in tolerances:
+        fitted, true = _value(profile, tol.key), _value(truth, tol.key)
+        if fitted is None or true is None:
+            checks.append(TruthCheck(tol.key, None, None, tol.describe(), False, "missing in " + ("fit" if fitted is None else "truth")))
+            continue
+        if isinstance(fitted, dict) and "x" in fitted:  # a curve: every fitted knot
+            x = np.asarray(fitted["x"], float)
+            y_fit = np.asarray(fitted["y"], float)
+            y_true = np.asarray(evaluate_curve(true, x), float)
+            err = np.abs(y_fit - y_true)
+            bound = tol.bound * np.abs(y_true) if tol.relative else np.full_like(err, tol.bound)
+            worst = int(np.argmax(err / np.where(bound > 0, bound, np.inf)))
+            ok = bool(np.all(err <= bound))
+            text = (f"{err[worst] / abs(y_true[worst]) * 100:.2f} % at x={x[worst]:.4g}" if tol.relative
+                    else f"{err[worst]:.3g} at x={x[worst]:.4g}")
+            checks.append(TruthCheck(tol.key, float(y_fit[worst]), float(y_true[worst]), tol.describe(), ok, text))
+            continue
+        fitted, true = float(fitted), float(true)
+        ok = tol.check(fitted, true)
+        text = f"{(fitted - true) / abs(true) * 100:+.2f} %" if tol.relative and true != 0 else f"{fitted - true:+.3g}"
+        checks.append(TruthCheck(tol.key, fitted, true, tol.describe(), ok, text))
+    return checks
+
+
+def _start_profile(recipe: Recipe) -> dict:
+    from imm_ident.profile import read_profile
+
+    if isinstance(recipe.constants, dict):
+        data = {"schema": "imm-ident/profile/1", "machine": dict(recipe.machine), "constants": recipe.constants}
+    else:
+        data = read_profile(recipe.constants)
+    mid = (data.get("machine") or {}).get("id")
+    if mid != recipe.machine.get("id"):
+        raise BadInput(f"machine '{recipe.machine.get('id')}' of the recipe, but constants are of '{mid}'", path=recipe.path)
+    drive = recipe.machine.get("drive")
+    if drive and drive != data["machine"].get("drive"):
+        raise BadInput(f"drive '{drive}' of the recipe, but constants say '{data['machine'].get('drive')}'", path=recipe.path)
+    data.setdefault("fits", [])
+    return data
+
+
+def calibrate_recipe(
+    recipe_path: str | Path,
+    *,
+    out_dir: Path | None = None,
+    baseline: Path | None = None,
+    plots: bool = True,
+) -> MachineOutcome:
+    """Run one recipe end to end. Bad recipe -> BadInput; fit failures are in the outcome."""
+    from imm_ident.fitters.base import get_fitter
+    from imm_ident.logs import read_log
+    from imm_ident.profile import fits_record, read_profile, update_profile, write_profile
+
+    t_start = time.perf_counter()
+    recipe = load_recipe(recipe_path)
+    name = recipe.name
+    # --out wins; else the recipe's `output`; else out/ beside the recipe
+    file_name = recipe.output.name if recipe.output else f"{name}.yaml"
+    if out_dir is None:
+        out_dir = recipe.output.parent if recipe.output else recipe.path.parent / "out"
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    profile_path = out_dir / file_name
+    plot_dir = out_dir / f"{name}-plots"
+    outcome = MachineOutcome(name, recipe.path, profile_path)
+    if baseline is not None:
+        outcome.baseline = read_profile(baseline)
+
+    work = out_dir / f".{name}.work.yaml"
+    write_profile(work, _start_profile(recipe))
+    cache: dict[Path, Any] = {}
+
+    def logs_for(paths: list[Path]) -> list[Any]:
+        for p in paths:
+            if p not in cache:
+                cache[p] = read_log(p, channel_map=recipe.channel_map)
+        return [cache[p] for p in paths]
+
+    failed: set[str] = set()
+    order = recipe.fit_order()
+    _progress(name, f"{len(order)} fits: {', '.join(order)}")
+    from imm_ident.recipe import DEPENDS
+
+    for sub in order:
+        paths = recipe.fits[sub]
+        t0 = time.perf_counter()
+        blocked = [d for d in DEPENDS.get(sub, ()) if d in failed]
+        if blocked:
+            outcome.fits.append(FitOutcome(sub, paths, False, 0.0, error=f"skipped: {', '.join(blocked)} failed"))
+            failed.add(sub)
+            _progress(name, f"fit {sub}: skipped ({', '.join(blocked)} failed)")
+            continue
+        _progress(name, f"fit {sub} ({len(paths)} log{'s' if len(paths) != 1 else ''}) ...")
+        try:
+            fitter = get_fitter(sub, **recipe.options.get(sub, {}))
+            result = fitter.fit(logs_for(paths), read_profile(work))
+            fo = FitOutcome(sub, paths, bool(result.ok), time.perf_counter() - t0, result=result)
+            if result.ok:
+                record = fits_record(subsystem=sub.replace("-", "_"), logs=paths, method=result.method,
+                                     metrics=result.metrics, warnings=list(result.warnings))
+                update_profile(work, result.section, result.section_values(), record)
+            else:
+                fo.error = "fit failed: " + "; ".join(result.warnings)
+            if plots:
+                try:
+                    fo.plots = list(fitter.plot(result, plot_dir / sub))
+                except Exception as exc:  # a plot must not fail the calibration
+                    result_warn = f"plot failed: {type(exc).__name__}: {exc}"
+                    fo.error = (fo.error + "; " if fo.error else "") + result_warn if not fo.ok else fo.error
+        except ImmIdentError as exc:
+            fo = FitOutcome(sub, paths, False, time.perf_counter() - t0, error=str(exc))
+        except Exception as exc:  # a bug in one fitter fails this machine only
+            fo = FitOutcome(sub, paths, False, time.perf_counter() - t0, error=f"internal error: {type(exc).__name__}: {exc}")
+        outcome.fits.append(fo)
+        if not fo.ok:
+            failed.add(sub)
+        _progress(name, f"fit {sub}: {'ok' if fo.ok else 'FAILED'} in {fo.seconds:.2f} s" + ("" if fo.ok else f" ({fo.error})"))
+
+    fitted = read_profile(work)
+    if recipe.truth is not None and recipe.tolerances:
+        outcome.truth_checks = check_truth(fitted, read_profile(recipe.truth), recipe.tolerances)
+        bad = [t for t in outcome.truth_checks if not t.passed]
+        _progress(name, f"truth: {len(outcome.truth_checks) - len(bad)}/{len(outcome.truth_checks)} within tolerance"
+                  + "".join(f"\n    {t.key}: {t.error_text} (tolerance {t.tolerance})" for t in bad))
+
+    if recipe.validate_logs and not failed:
+        from imm_ident.replay import validate_log
+
+        for p in recipe.validate_logs:
+            _progress(name, f"validate {p.name} ...")
+            try:
+                v = validate_log(fitted, logs_for([p])[0], min_fit=recipe.min_fit_percent,
+                                 plot_dir=plot_dir / "validation" if plots else None)
+                vo = ValidationOutcome(p, v.channels, v.plots)
+            except ImmIdentError as exc:
+                vo = ValidationOutcome(p, [], error=str(exc))
+            outcome.validations.append(vo)
+            figures = ", ".join(f"{c.channel} {c.overall.fit_percent:.1f} %" for c in vo.channels)
+            _progress(name, f"validate {p.name}: {'ok' if vo.passed else 'FAILED'} ({vo.error or figures})")
+    elif recipe.validate_logs:
+        outcome.error = "validation skipped: a fit failed"
+
+    outcome.seconds = time.perf_counter() - t_start
+    if all(f.ok for f in outcome.fits):
+        os.replace(work, profile_path)
+    else:
+        partial = out_dir / f"{name}.partial.yaml"
+        os.replace(work, partial)
+        _progress(name, f"a fit failed: {profile_path} left as it was; what did fit is in {partial}")
+    from imm_ident.report import write_report
+
+    outcome.report_path = write_report(out_dir / f"{name}-report.html", outcome)
+    return outcome
+
+
+def junit_cases(outcome: MachineOutcome) -> list:
+    from imm_ident.junit import Case
+
+    cases = []
+    for f in outcome.fits:
+        cases.append(Case(outcome.machine, f"fit {f.subsystem}", f.seconds, None if f.ok else (f.error or "fit failed")))
+    for t in outcome.truth_checks:
+        cases.append(Case(outcome.machine, f"truth {t.key}", 0.0,
+                          None if t.passed else f"{t.key}: error {t.error_text}, tolerance {t.tolerance}"))
+    for v in outcome.validations:
+        if v.error:
+            cases.append(Case(outcome.machine, f"validate {v.log.name}", 0.0, v.error))
+        for c in v.channels:
+            fp = c.overall.fit_percent
+            fail = None if c.passed else f"fit {fp:.2f} % below threshold {c.threshold:g} %"
+            cases.append(Case(outcome.machine, f"validate {v.log.name} {c.channel}", 0.0, fail))
+    if outcome.error:
+        cases.append(Case(outcome.machine, "calibration", 0.0, outcome.error))
+    return cases
+
+
+def _run_one(args: tuple) -> tuple[str, Any, str | None, int]:
+    """Worker for parallel batches: returns (recipe, outcome or None, error text, exit)."""
+    recipe, out_dir, baseline, plots = args
+    try:
+        o = calibrate_recipe(recipe, out_dir=out_dir, baseline=baseline, plots=plots)
+        return recipe, o, None, 0 if o.passed else 1
+    except ImmIdentError as exc:
+        return recipe, None, str(exc), exc.exit_code
+
+
+def calibrate_many(recipes: list[str], *, out_dir=None, baseline=None, plots=True, jobs: int = 1):
+    """Run several recipes, in parallel processes when jobs > 1, in the given order."""
+    args = [(r, out_dir, baseline, plots) for r in recipes]
+    if jobs <= 1 or len(recipes) == 1:
+        return [_run_one(a) for a in args]
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(_run_one, args))
+
+
+def fmt_outcome(o: MachineOutcome) -> str:
+    verdict = "PASS" if o.passed else "FAIL"
+    lines = [f"{o.machine}: {verdict} ({o.summary()}) in {o.seconds:.1f} s"]
+    lines.append(f"  profile: {o.profile_path if all(f.ok for f in o.fits) else '(not written: a fit failed)'}")
+    lines.append(f"  report:  {o.report_path}")
+    return "\n".join(lines)
+
+
+def finite(v: float | None) -> bool:
+    return v is not None and math.isfinite(v)

@@ -1,0 +1,111 @@
+"""The calibration report: one self-contained HTML file (images embedded, no network)."""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+from pathlib import Path
+from typing import Any
+
+
+def _img(path: Path) -> str:
+    data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
+    return f'<img alt="{html.escape(Path(path).stem)}" src="data:image/png;base64,{data}">'
+
+
+def _num(v: Any) -> str:
+    if v is None:
+        return "&ndash;"
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            return "&ndash;"
+        return f"{v:.5g}"
+    return html.escape(str(v))
+
+
+_CSS = """
+body{font-family:system-ui,sans-serif;margin:2em;max-width:1100px;color:#222}
+h1{margin-bottom:.2em} .verdict{font-size:1.4em;font-weight:bold;padding:.4em .8em;border-radius:.3em;display:inline-block}
+.pass{background:#d8f5d8;color:#135c13} .fail{background:#fbdada;color:#8a1111}
+table{border-collapse:collapse;margin:.6em 0} td,th{border:1px solid #ccc;padding:.25em .6em;text-align:right}
+th{background:#f3f3f3} td.l,th.l{text-align:left} img{max-width:100%;border:1px solid #eee;margin:.4em 0}
+.warn{color:#8a5a00} section{margin-top:1.6em}
+"""
+
+
+def write_report(path: Path, outcome: Any) -> Path:
+    """Write `outcome` (a `calibration.MachineOutcome`) as HTML to `path`."""
+    o = outcome
+    parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>imm-ident: {html.escape(o.machine)}</title>",
+             f"<style>{_CSS}</style></head><body>"]
+    parts.append(f"<h1>Calibration of {html.escape(o.machine)}</h1>")
+    verdict = "PASS" if o.passed else "FAIL"
+    parts.append(f"<p id='verdict' class='verdict {'pass' if o.passed else 'fail'}'>{verdict}: {html.escape(o.summary())}</p>")
+    parts.append(f"<p>recipe <code>{html.escape(str(o.recipe))}</code>; profile <code>{html.escape(str(o.profile_path))}</code>; "
+                 f"imm-ident {html.escape(o.tool)}; {o.seconds:.1f} s</p>")
+
+    for f in o.fits:
+        parts.append(f"<section><h2>fit {html.escape(f.subsystem)} <small>({'ok' if f.ok else 'FAILED'}, {f.seconds:.2f} s)</small></h2>")
+        if f.error:
+            parts.append(f"<p class='fail'>{html.escape(f.error)}</p>")
+        r = f.result
+        if r is not None:
+            parts.append(f"<p>section <code>{html.escape('.'.join(r.section))}</code>; method: {html.escape(r.method)}; "
+                         f"logs: {', '.join(html.escape(Path(p).name) for p in f.logs)}</p>")
+            parts.append("<table><tr><th class='l'>parameter</th><th>value</th><th>stderr</th><th class='l'>unit</th>"
+                         + ("<th>baseline</th><th>drift</th>" if o.baseline else "") + "<th class='l'>note</th></tr>")
+            for name, e in r.params.items():
+                row = f"<tr><td class='l'>{html.escape(name)}</td><td>{_num(e.value)}</td><td>{_num(e.stderr)}</td><td class='l'>{html.escape(e.unit)}</td>"
+                if o.baseline:
+                    b = o.baseline_value(r.section, name)
+                    drift = None if b in (None, 0) else (e.value - b) / abs(b) * 100
+                    row += f"<td>{_num(b)}</td><td>{'&ndash;' if drift is None else f'{drift:+.2f} %'}</td>"
+                row += f"<td class='l'>{html.escape(e.note or '')}</td></tr>"
+                parts.append(row)
+            for name, c in r.curves.items():
+                parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td colspan='3'>curve, {len(c.x)} knots, "
+                             f"{_num(min(c.x))}..{_num(max(c.x))} [{html.escape(c.x_unit)}]</td>"
+                             + ("<td></td><td></td>" if o.baseline else "") + f"<td class='l'>{html.escape(c.note or '')}</td></tr>")
+            parts.append("</table>")
+            if r.metrics:
+                parts.append("<p>" + ", ".join(f"{html.escape(k)} = {_num(v)}" for k, v in r.metrics.items()) + "</p>")
+            for w in r.warnings:
+                parts.append(f"<p class='warn'>warning: {html.escape(w)}</p>")
+        for p in f.plots:
+            parts.append(_img(p))
+        parts.append("</section>")
+
+    if o.truth_checks:
+        parts.append("<section><h2>recovered parameters against the truth</h2><table><tr><th class='l'>parameter</th>"
+                     "<th>fitted</th><th>true</th><th>error</th><th>tolerance</th><th>result</th></tr>")
+        for tc in o.truth_checks:
+            parts.append(f"<tr><td class='l'>{html.escape(tc.key)}</td><td>{_num(tc.fitted)}</td><td>{_num(tc.true)}</td>"
+                         f"<td>{html.escape(tc.error_text)}</td><td>{html.escape(tc.tolerance)}</td>"
+                         f"<td class='{'pass' if tc.passed else 'fail'}'>{'pass' if tc.passed else 'FAIL'}</td></tr>")
+        parts.append("</table></section>")
+
+    if o.validations:
+        parts.append("<section><h2>validation</h2>")
+        for v in o.validations:
+            parts.append(f"<h3>{html.escape(Path(v.log).name)}</h3>")
+            if v.error:
+                parts.append(f"<p class='fail'>{html.escape(v.error)}</p>")
+            parts.append("<table><tr><th class='l'>channel</th><th>fit %</th><th>threshold</th><th>rmse</th>"
+                         "<th>max error</th><th>at [s]</th><th>result</th></tr>")
+            for c in v.channels:
+                m = c.overall
+                parts.append(f"<tr><td class='l'>{html.escape(c.channel)} [{html.escape(c.unit)}]</td><td>{_num(m.fit_percent)}</td>"
+                             f"<td>{_num(c.threshold)}</td><td>{_num(m.rmse)}</td><td>{_num(m.max_error)}</td>"
+                             f"<td>{_num(m.max_error_time)}</td><td class='{'pass' if c.passed else 'fail'}'>{'pass' if c.passed else 'FAIL'}</td></tr>")
+            parts.append("</table>")
+            for p in v.plots:
+                parts.append(_img(p))
+        parts.append("</section>")
+    parts.append("</body></html>")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("\n".join(parts), encoding="utf-8")
+    tmp.replace(path)
+    return path
