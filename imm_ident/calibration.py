@@ -167,12 +167,13 @@ def calibrate_recipe(
     plots: bool = True,
 ) -> MachineOutcome:
     """Run one recipe end to end. Bad recipe -> BadInput; fit failures are in the outcome."""
+    t_start = time.perf_counter()
+    recipe = load_recipe(recipe_path)  # a bad recipe fails here, before any heavy import
+
     from imm_ident.fitters.base import get_fitter
     from imm_ident.logs import read_log
     from imm_ident.profile import fits_record, read_profile, update_profile, write_profile
 
-    t_start = time.perf_counter()
-    recipe = load_recipe(recipe_path)
     name = recipe.name
     # --out wins; else the recipe's `output`; else out/ beside the recipe
     file_name = recipe.output.name if recipe.output else f"{name}.yaml"

@@ -1,0 +1,98 @@
+"""Recipes: paths relative to the recipe, globs, dependency order, and bad recipes."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from imm_ident.errors import RecipeError
+from imm_ident.recipe import load_recipe
+
+
+@pytest.fixture
+def tree(tmp_path):
+    (tmp_path / "logs").mkdir()
+    for n in ("dry_run_1.mcap", "dry_run_2.mcap", "cushion.mcap", "inj_A_slow.mcap", "inj_A_fast.mcap"):
+        (tmp_path / "logs" / n).write_bytes(b"")
+    (tmp_path / "constants.yaml").write_text("schema: imm-ident/profile/1\n")
+    return tmp_path
+
+
+def write(tree, text):
+    p = tree / "r.yaml"
+    p.write_text(textwrap.dedent(text))
+    return p
+
+
+GOOD = """\
+    machine: {id: m1, drive: servo_pump}
+    constants: constants.yaml
+    fit:
+      filling: [logs/inj_A_slow.mcap]
+      flow-index: [logs/inj_A_*.mcap]
+      bulk-modulus: [logs/cushion.mcap]
+      friction: [logs/dry_run_*.mcap]
+      pump: [logs/dry_run_*.mcap, logs/cushion.mcap]
+    validate:
+      logs: [logs/inj_A_fast.mcap]
+      min_fit_percent: {cylinder_pressure: 90, screw_position: 95}
+    truth:
+      profile: constants.yaml
+      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}
+    output: out/m1.yaml
+"""
+
+
+def test_good_recipe_resolves_paths_and_globs(tree):
+    r = load_recipe(write(tree, GOOD))
+    assert r.name == "m1"
+    assert [p.name for p in r.fits["friction"]] == ["dry_run_1.mcap", "dry_run_2.mcap"]
+    assert [p.name for p in r.fits["flow-index"]] == ["inj_A_fast.mcap", "inj_A_slow.mcap"]
+    assert r.min_fit_percent == {"cylinder_pressure": 90.0, "screw_position": 95.0}
+    assert r.output == tree / "out" / "m1.yaml"
+    tol = {t.key: t for t in r.tolerances}
+    assert tol["friction.d_c"].relative and tol["friction.d_c"].bound == pytest.approx(0.03)
+    assert not tol["pump.dead_time"].relative and tol["pump.dead_time"].bound == pytest.approx(0.001)
+
+
+def test_fit_order_respects_dependencies(tree):
+    order = load_recipe(write(tree, GOOD)).fit_order()
+    pos = {s: i for i, s in enumerate(order)}
+    assert pos["friction"] < pos["bulk-modulus"] < pos["pump"] < pos["filling"]
+    assert pos["flow-index"] < pos["filling"]
+    assert set(order) == {"filling", "flow-index", "bulk-modulus", "friction", "pump"}
+
+
+@pytest.mark.parametrize(
+    "bad, message, line",
+    [
+        (GOOD.replace("friction: [logs/dry", "frictionn: [logs/dry"), "unknown fitter 'frictionn'", 7),
+        (GOOD.replace("logs/cushion.mcap]\n      friction", "logs/nothere.mcap]\n      friction"), "no such file 'logs/nothere.mcap'", 6),
+        (GOOD.replace("[logs/dry_run_*.mcap]\n      pump", "[logs/wet_run_*.mcap]\n      pump"), "glob 'logs/wet_run_*.mcap' matches no file", 7),
+        (GOOD + "    colour: blue\n", "unknown key 'colour'", 16),
+        (GOOD.replace("min_fit_percent", "min_fit"), "unknown key 'validate.min_fit'", 11),
+        (GOOD.replace("3%", "three percent"), "tolerance 'friction.d_c'", 14),
+    ],
+)
+def test_bad_recipes_name_the_line(tree, bad, message, line):
+    with pytest.raises(RecipeError) as exc:
+        load_recipe(write(tree, bad))
+    assert message in str(exc.value)
+    assert f"r.yaml:{line}:" in str(exc.value)
+
+
+def test_bad_recipe_through_the_cli_is_exit_2_one_line(tree):
+    p = write(tree, GOOD.replace("friction: [logs/dry", "frictionn: [logs/dry"))
+    r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(p)], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "unknown fitter 'frictionn'" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_missing_recipe_file_is_exit_2(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(tmp_path / "none.yaml")], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "no such recipe file" in r.stderr
