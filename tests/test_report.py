@@ -1,0 +1,89 @@
+"""The HTML report: self-contained, verdict at the top, every image rendered in a browser."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from imm_ident.calibration import FitOutcome, MachineOutcome, TruthCheck, ValidationOutcome, junit_cases
+from imm_ident.fitters.base import Estimate, FitResult
+from imm_ident.report import write_report
+from imm_ident.validation import compare_channel
+
+
+def _png(path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(3, 2))
+    ax.plot([0, 1, 2], [0, 1, 4])
+    fig.savefig(path, dpi=50)
+    plt.close(fig)
+    return path
+
+
+def outcome(tmp_path: Path, *, good: bool = True) -> MachineOutcome:
+    import numpy as np
+
+    res = FitResult("friction", ("friction",), {"d_c": Estimate(1500.0, "N", 12.0), "v_t0": Estimate(0.008, "m/s", None, "at a bound")},
+                    method="least squares", metrics={"rmse": 10.0}, warnings=("d_q and d_v correlated (0.97)",))
+    t = np.linspace(0, 1, 50)
+    ch = compare_channel("cylinder_pressure", t, np.sin(t), t, np.sin(t) * (1.0 if good else 0.2), unit="Pa", threshold=90.0)
+    o = MachineOutcome("demo-x", tmp_path / "r.yaml", tmp_path / "p.yaml")
+    o.fits = [FitOutcome("friction", [tmp_path / "a.mcap"], True, 0.1, res, plots=[_png(tmp_path / "fit.png")])]
+    o.truth_checks = [TruthCheck("friction.d_c", 1500.0, 1490.0, "3 %", True, "+0.67 %")]
+    o.validations = [ValidationOutcome(tmp_path / "v.mcap", [ch], plots=[_png(tmp_path / "val.png")])]
+    o.baseline = {"friction": {"d_c": {"value": 1400.0}}}
+    return o
+
+
+def test_report_is_self_contained_with_verdict(tmp_path):
+    path = write_report(tmp_path / "report.html", outcome(tmp_path))
+    text = path.read_text()
+    assert "PASS" in text and "id='verdict'" in text
+    assert text.count("data:image/png;base64,") == 2
+    assert not re.search(r"(src|href)=[\"']https?://", text)  # nothing fetched from a network
+    assert "+7.14 %" in text  # drift against the baseline: 1500 vs 1400
+    assert "d_q and d_v correlated" in text
+
+
+def test_failing_channel_gives_fail_verdict_and_junit_failure(tmp_path):
+    o = outcome(tmp_path, good=False)
+    assert not o.passed
+    text = write_report(tmp_path / "report.html", o).read_text()
+    assert "FAIL" in text.split("</p>")[0]
+    cases = junit_cases(o)
+    failed = [c for c in cases if c.failure]
+    assert len(failed) == 1 and "below threshold 90 %" in failed[0].failure
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.browser
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium installed (apt-get install chromium)")
+def test_report_renders_in_headless_chromium(tmp_path):
+    path = write_report(tmp_path / "report.html", outcome(tmp_path))
+    # a probe appended to a copy: counts images the browser actually decoded
+    probe = tmp_path / "probe.html"
+    probe.write_text(path.read_text().replace(
+        "</body>",
+        "<script>window.addEventListener('load',()=>{const i=[...document.images];"
+        "document.body.setAttribute('data-rendered', i.filter(x=>x.complete&&x.naturalWidth>0).length+'/'+i.length);"
+        "document.body.setAttribute('data-verdict', document.getElementById('verdict').textContent);});</script></body>"))
+    r = subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         f"--user-data-dir={tmp_path / 'chrome'}", "--virtual-time-budget=5000", "--dump-dom", probe.as_uri()],
+        capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    m = re.search(r'data-rendered="(\d+)/(\d+)"', r.stdout)
+    assert m, r.stdout[:2000]
+    assert m.group(1) == m.group(2) == "2"
+    assert re.search(r'data-verdict="PASS:', r.stdout)
