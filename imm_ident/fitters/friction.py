@@ -1,0 +1,562 @@
+"""`imm-ident fit friction`: cylinder friction (2) of the servo-pump machine from dry runs.
+
+[1] Fröhlich, Kemmetmüller, Kugi: Control-oriented modeling of servo-pump driven
+    injection molding machines in the filling and packing phase (the paper, seeds/001).
+
+On a dry run the barrel is empty, so p_ac = p0 and F_fr,s = 0, and the force balance (1)
+with the momentum balance (5) gives the friction force from measured signals:
+
+    F_fr = -2 A_ci (p_ci - p0) - m_s dv_s/dt        (1) and (5) of [1], gauge p_ci
+
+which is fitted with F_fr,c(v_s) of eq. (2). Only the injection strokes (v_s < 0, the
+screw off the end stop) are used; pull-back strokes, rest and the end-stop phase are left
+out, and the inertia term is kept where the velocity changes. A constant offset of the
+cylinder pressure sensor is taken from the zero-flow stretches (screw at rest away from
+the end stop, pump standing), where the true gauge pressure is zero: with v_s = 0 the
+friction (2) vanishes and any pressure would accelerate the screw.
+
+Machines with `machine.drive: valve` are handed to `imm_ident.fitters.friction_valve`.
+
+This module also holds the helpers the other servo-pump fitters (`pump`,
+`bulk_modulus`) share: profile look-ups, putting a log on one time base, smoothing
+derivatives, run finding and the offset estimate.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
+from imm_ident.fitters.base import Estimate, FitResult, Segment
+
+# --------------------------------------------------------------------------------------
+# shared helpers of the servo-pump fitters
+# --------------------------------------------------------------------------------------
+
+
+def constant(profile: dict[str, Any], name: str, needed_by: str) -> float:
+    """A construction constant [SI] of profile.md, or a one-line ProfileError naming it."""
+    try:
+        return float(profile["constants"][name]["value"])
+    except (KeyError, TypeError, ValueError):
+        raise ProfileError(
+            f"profile has no constants.{name} (needed by `imm-ident fit {needed_by}`; it is construction data: add it to the profile's constants)"
+        ) from None
+
+
+def parameter(profile: dict[str, Any], path: Sequence[str], needed_by: str, provider: str | None) -> float:
+    """A fitted or given parameter's value at the key path `path`, or a ProfileError."""
+    node: Any = profile
+    try:
+        for key in path:
+            node = node[key]
+        return float(node["value"])
+    except (KeyError, TypeError, ValueError):
+        how = f"run `imm-ident fit {provider}` first" if provider else "add it to the profile"
+        raise ProfileError(f"profile has no {'.'.join(path)} (needed by `imm-ident fit {needed_by}`; {how})") from None
+
+
+def has_parameter(profile: dict[str, Any], path: Sequence[str]) -> bool:
+    node: Any = profile
+    try:
+        for key in path:
+            node = node[key]
+        float(node["value"])
+        return True
+    except (KeyError, TypeError, ValueError):
+        return False
+
+
+def ambient(profile: dict[str, Any]) -> float:
+    """Ambient (= tank) pressure p0 [Pa]; 101325 Pa when the profile does not say (logs.md)."""
+    try:
+        return float(profile["constants"]["ambient_pressure"]["value"])
+    except (KeyError, TypeError, ValueError):
+        return 101325.0
+
+
+def check_logs(logs: Sequence[Any], kinds: tuple[str, ...], needed_by: str) -> None:
+    if not logs:
+        raise BadInput(f"`imm-ident fit {needed_by}` needs at least one log of kind {' or '.join(kinds)}")
+    for log in logs:
+        log.require_experiment(*kinds)
+
+
+def odd_window(rate: float, seconds: float, minimum: int = 5) -> int:
+    n = max(minimum, int(round(rate * seconds)))
+    return n if n % 2 else n + 1
+
+
+def smooth(y: np.ndarray, window: int, deriv: int = 0, dt: float = 1.0) -> np.ndarray:
+    """Savitzky-Golay smoothing / derivative (zero phase); quadratic polynomials."""
+    from scipy.signal import savgol_filter
+
+    if y.size < window:
+        window = y.size if y.size % 2 else y.size - 1
+    if window < 3:
+        return np.gradient(y, dt) if deriv == 1 else (np.zeros_like(y) if deriv else y.copy())
+    order = 3 if deriv >= 2 and window > 5 else 2
+    return savgol_filter(y, window, order, deriv=deriv, delta=dt, mode="interp")
+
+
+def runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Index ranges [i0, i1) of the True runs of a boolean array."""
+    m = np.concatenate(([False], np.asarray(mask, bool), [False]))
+    d = np.diff(m.astype(np.int8))
+    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)))
+
+
+def grow(mask: np.ndarray, n: int) -> np.ndarray:
+    """True wherever a True of `mask` lies within n samples."""
+    if n <= 0 or not mask.any():
+        return mask.copy()
+    k = np.ones(2 * n + 1)
+    return np.convolve(mask.astype(float), k, mode="same") > 0.5
+
+
+@dataclass
+class Signals:
+    """One log on one uniform time base, smoothed, with derivatives (SI, gauge)."""
+
+    name: str
+    t: np.ndarray
+    dt: float
+    raw: dict[str, np.ndarray]  # resampled, not smoothed
+    x: np.ndarray  # smoothed screw position [m]
+    v: np.ndarray  # smoothed screw velocity [m/s]
+    a: np.ndarray  # screw acceleration [m/s^2]
+    window: int  # samples of the smoothing window of v
+    window_a: int  # samples of the smoothing window of a and of the pressures
+    velocity_derived: bool
+
+    def smooth(self, name: str, wide: bool = True, deriv: int = 0) -> np.ndarray:
+        return smooth(self.raw[name], self.window_a if wide else self.window, deriv, self.dt)
+
+
+def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_by: str, *, t_v: float = 0.025, t_a: float = 0.05) -> Signals:
+    """Resample `log` on the fastest rate of its required channels; smooth x, v, a.
+
+    Velocity comes from `screw_velocity` when the log has it, else from the derivative
+    of `screw_position` (Savitzky-Golay over `t_v` seconds); acceleration and the
+    pressures are smoothed over `t_a` seconds.
+    """
+    log.require(*required, needed_by=f"`imm-ident fit {needed_by}`")
+    names = list(dict.fromkeys([*required, *[c for c in optional if c in log]]))
+    rate = max(log[c].rate for c in required)
+    if not math.isfinite(rate) or rate <= 0:
+        raise LogError(f"channel '{required[0]}' has too few samples", path=log.path)
+    df = log.resample(rate=rate, channels=names)
+    df = df.dropna()
+    if len(df) < 50:
+        raise LogError("fewer than 50 samples where all needed channels overlap", path=log.path)
+    t = df.index.to_numpy(dtype=float)
+    dt = float(np.median(np.diff(t)))
+    raw = {c: df[c].to_numpy(dtype=float) for c in df.columns}
+    w = odd_window(1.0 / dt, t_v)
+    wa = odd_window(1.0 / dt, t_a)
+    x = smooth(raw["screw_position"], w, 0, dt) if "screw_position" in raw else None
+    if "screw_velocity" in raw:
+        v = smooth(raw["screw_velocity"], w, 0, dt)
+        a = smooth(raw["screw_velocity"], wa, 1, dt)
+        derived = False
+    elif "screw_position" in raw:
+        v = smooth(raw["screw_position"], w, 1, dt)
+        a = smooth(raw["screw_position"], wa, 2, dt)
+        derived = True
+    else:
+        v = a = None
+        derived = False
+    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived)
+
+
+def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2, min_time: float = 0.1) -> tuple[float | None, list[tuple[float, float]]]:
+    """Offset [Pa] of a pressure sensor from zero-flow stretches, and the stretches used.
+
+    A zero-flow stretch: the screw at rest away from the end stop and, when the log has
+    it, the pump standing. The injection chamber is then at tank pressure, so the median
+    reading is the sensor's zero error. None when the log has no such stretch.
+    """
+    # velocity over 0.1 s windows: rest is told from motion whatever the sensor noise
+    v_slow = smooth(sig.raw["screw_position"], odd_window(1.0 / sig.dt, 0.1), 1, sig.dt)
+    still = (np.abs(v_slow) < v_still) & (np.abs(sig.v) < 5 * v_still) & (sig.x > x_stop + 2e-3)
+    if "pump_speed" in sig.raw:
+        still &= np.abs(sig.smooth("pump_speed", wide=False)) < n_still
+    # leave the edges: the pressure settles after the screw stops
+    keep = ~grow(~still, sig.window_a)
+    pieces = [(i0, i1) for i0, i1 in runs(keep) if (i1 - i0) * sig.dt >= min_time]
+    if not pieces:
+        return None, []
+    vals = np.concatenate([sig.raw[channel][i0:i1] for i0, i1 in pieces])
+    return float(np.median(vals)), [(float(sig.t[i0]), float(sig.t[i1 - 1])) for i0, i1 in pieces]
+
+
+def effective_samples_factor(resid: np.ndarray, max_lag: int = 200) -> float:
+    """1 + 2 sum rho_k of the residuals: how many samples make one independent one."""
+    r = resid - resid.mean()
+    den = float(np.dot(r, r))
+    if den <= 0 or r.size < 10:
+        return 1.0
+    s = 0.0
+    for k in range(1, min(max_lag, r.size // 4)):
+        rho = float(np.dot(r[:-k], r[k:])) / den
+        if rho < 0.05:
+            break
+        s += rho
+    return max(1.0, 1.0 + 2.0 * s)
+
+
+def lmfit_report(result: Any, names: Sequence[str], inflate: float = 1.0) -> tuple[dict[str, float | None], dict[tuple[str, str], float], list[str]]:
+    """Stderr (scaled by sqrt(inflate)), correlations and at-bound notes of an lmfit result."""
+    errs: dict[str, float | None] = {}
+    corr: dict[tuple[str, str], float] = {}
+    atb: list[str] = []
+    for n in names:
+        p = result.params[n]
+        e = p.stderr
+        errs[n] = None if e is None or not np.isfinite(e) else float(e) * math.sqrt(inflate)
+        span = (p.max - p.min) if np.isfinite(p.max - p.min) else abs(p.value) + 1.0
+        tol = 1e-6 * max(span, abs(p.value), 1e-30)
+        if (np.isfinite(p.min) and abs(p.value - p.min) <= tol) or (np.isfinite(p.max) and abs(p.value - p.max) <= tol):
+            atb.append(n)
+    for i, a in enumerate(names):
+        pa = result.params[a]
+        if pa.correl is None:
+            continue
+        for b in names[i + 1 :]:
+            c = pa.correl.get(b)
+            if c is not None and np.isfinite(c):
+                corr[(a, b)] = float(c)
+    return errs, corr, atb
+
+
+def estimate(value: float, unit: str, stderr: float | None, at_bound: bool, why: str = "singular covariance") -> Estimate:
+    if at_bound:
+        return Estimate(value, unit, None, "at a bound of the fit")
+    if stderr is None:
+        return Estimate(value, unit, None, why)
+    return Estimate(value, unit, stderr)
+
+
+def fit_metrics(y: np.ndarray, yfit: np.ndarray, nvarys: int) -> dict[str, float]:
+    r = y - yfit
+    rmse = float(np.sqrt(np.mean(r**2)))
+    span = float(np.ptp(y)) or 1.0
+    ss = float(np.sum((y - y.mean()) ** 2)) or 1.0
+    n = int(y.size)
+    return {
+        "rmse": rmse,
+        "nrmse": rmse / span,
+        "r2": 1.0 - float(np.sum(r**2)) / ss,
+        "n_samples": n,
+        "n_params": nvarys,
+    }
+
+
+def correlation_warnings(corr: dict[tuple[str, str], float], limit: float = 0.95) -> list[str]:
+    return [f"parameters {a} and {b} are correlated ({c:+.3f}); the logs do not separate them well" for (a, b), c in corr.items() if abs(c) > limit]
+
+
+def savefig(fig: Any, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return path
+
+
+# --------------------------------------------------------------------------------------
+# friction
+# --------------------------------------------------------------------------------------
+
+UNITS = {"d_v": "N s/m", "d_q": "N s^2/m^2", "d_c": "N", "v_t0": "m/s"}
+
+
+@dataclass
+class StrokeData:
+    """Samples of the injection strokes of one log that enter the friction fit."""
+
+    log: str
+    t: np.ndarray
+    v: np.ndarray
+    force: np.ndarray  # F_fr from (1) and (5) [N]
+    plateaus: list[tuple[float, float, float, float]]  # t0, t1, mean v, mean F
+
+
+def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, min_stroke: float = 0.1, offset: float | None = None) -> tuple[StrokeData, dict[str, Any]]:
+    """The friction force of the injection strokes of one dry run, and what was found.
+
+    F_fr = -2 A_ci (p_ci - offset) - m_s a over the samples with v_s < -v_move, the screw
+    off the end stop, in strokes of at least `min_stroke` seconds; samples near a
+    pull-back (v_s > v_move) or near the end stop are left out.
+    """
+    A_ci = constant(profile, "cylinder_area", "friction")
+    m_s = constant(profile, "moving_mass", "friction")
+    x_stop = constant(profile, "end_stop_position", "friction") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+    sig = prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction")
+    info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt}
+    found, still = zero_flow_offset(sig, "cylinder_pressure", x_stop)
+    info["offset"] = found
+    offset = found if found is not None else offset
+    info["still"] = still
+    p = sig.smooth("cylinder_pressure") - (offset or 0.0)
+    force = -2.0 * A_ci * p - m_s * sig.a  # eqs. (1) and (5) of [1] with p_ac = p0
+    near_stop = grow(sig.x < x_stop + 1e-3, sig.window_a)
+    near_pull = grow(sig.v > v_move, sig.window_a)
+    inj = (sig.v < -v_move) & ~near_stop & ~near_pull
+    strokes = [(i0, i1) for i0, i1 in runs(inj) if (i1 - i0) * sig.dt >= min_stroke]
+    info["strokes"] = [(float(sig.t[i0]), float(sig.t[i1 - 1])) for i0, i1 in strokes]
+    sel = np.zeros(sig.t.size, bool)
+    for i0, i1 in strokes:
+        # smoothing windows reach over the edges of a stroke: leave half a window out
+        h = sig.window_a // 2
+        sel[i0 + h : max(i0 + h, i1 - h)] = True
+    # constant-velocity plateaus: |a| small for at least 0.1 s
+    plateaus = []
+    if sel.any():
+        vs = np.abs(sig.v[sel])
+        a_wide = smooth(sig.v, odd_window(1.0 / sig.dt, 0.1), 1, sig.dt)
+        a_thr = max(0.02, 0.05 * float(np.percentile(np.abs(a_wide[sel]), 99)))
+        flat = sel & (np.abs(a_wide) < a_thr)
+        for i0, i1 in runs(flat):
+            if (i1 - i0) * sig.dt >= 0.1:
+                vv = sig.v[i0:i1]
+                if np.ptp(vv) < 0.1 * np.abs(vv).mean() + 5e-4:
+                    plateaus.append((float(sig.t[i0]), float(sig.t[i1 - 1]), float(np.mean(vv)), float(np.median(force[i0:i1]))))
+        info["v_range"] = (float(vs.min()), float(vs.max()))
+    return StrokeData(log.name, sig.t[sel], sig.v[sel], force[sel], plateaus), info
+
+
+def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None = None) -> tuple[np.ndarray, float]:
+    """d_v, d_q, d_c of eq. (2) for a fixed v_t0 by (weighted) linear least squares."""
+    X = np.column_stack([v, v * np.abs(v), np.tanh(v / v_t0)])
+    if w is not None:
+        X = X * w[:, None]
+        F = F * w
+    coef, *_ = np.linalg.lstsq(X, F, rcond=None)
+    r = F - X @ coef
+    return coef, float(np.dot(r, r))
+
+
+class FrictionFitter:
+    """Cylinder friction (2) from dry runs (servo drive) or flow-valve sweeps (valve drive)."""
+
+    subsystem = "friction"
+    experiments = ("dry_run",)
+
+    def __init__(self, *, v_move: float = 1e-3, outlier_sigma: float = 5.0, **options: Any) -> None:
+        self.v_move = v_move
+        self.outlier_sigma = outlier_sigma
+        self.options = options  # polymer/mold of the generic command: not used here
+
+    # ----------------------------------------------------------------------------------
+    def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
+        drive = (profile.get("machine") or {}).get("drive")
+        if drive == "valve":
+            return self._valve().fit(logs, profile)
+        import lmfit
+
+        check_logs(logs, ("dry_run",), "friction")
+        warnings: list[str] = []
+        data: list[StrokeData] = []
+        infos = []
+        for log in logs:
+            d, info = stroke_samples(log, profile, v_move=self.v_move)
+            data.append(d)
+            infos.append(info)
+            if info["offset"] is None:
+                warnings.append(
+                    f"{log.name}: no zero-flow stretch (screw at rest off the end stop) to take the cylinder-pressure offset from"
+                    + ("; used that of the other logs" if any(i["offset"] is not None for i in infos) or len(logs) > 1 else "; a sensor offset would go into d_c")
+                )
+            if not info["strokes"]:
+                warnings.append(f"{log.name}: no injection stroke found (v_s < 0 for 0.1 s off the end stop)")
+        known = [i["offset"] for i in infos if i["offset"] is not None]
+        if known and len(known) < len(infos):
+            # one sensor, one zero error: take it from the logs that show it
+            off = float(np.mean(known))
+            for k, (log, info) in enumerate(zip(logs, infos)):
+                if info["offset"] is None:
+                    data[k], infos[k] = stroke_samples(log, profile, v_move=self.v_move, offset=off)
+        v = np.concatenate([d.v for d in data]) if data else np.empty(0)
+        F = np.concatenate([d.force for d in data]) if data else np.empty(0)
+        plateaus = [(d.log, *pl) for d in data for pl in d.plateaus]
+        if v.size < 20:
+            raise FitFailed("friction: no usable injection-stroke samples in the logs (need v_s < 0 off the end stop)")
+
+        # --- starts: variable projection over v_t0 (d_v, d_q, d_c are linear) ---------
+        vmax = float(np.max(np.abs(v)))
+        grid = np.geomspace(2e-4, max(0.5 * vmax, 1e-3), 40)
+        costs = []
+        for vt in grid:
+            coef, c = _linear_fit(v, F, vt)
+            costs.append((c, vt, coef))
+        costs.sort(key=lambda r: r[0])
+        starts = [costs[0]] + [r for r in costs[1:] if all(abs(math.log(r[1] / s[1])) > 0.5 for s in costs[:1])][:2]
+
+        def residual(pars, vv, FF, ww):
+            p = pars.valuesdict()
+            from imm_ident.models.friction import cylinder_friction
+
+            return (FF - cylinder_friction(vv, p["d_v"], p["d_q"], p["d_c"], p["v_t0"])) * ww
+
+        def make_params(coef, vt):
+            pars = lmfit.Parameters()
+            pars.add("d_v", value=max(coef[0], 1.0), min=0.0, max=1e7)
+            pars.add("d_q", value=max(coef[1], 1.0), min=0.0, max=1e8)
+            pars.add("d_c", value=max(coef[2], 1.0), min=0.0, max=1e7)
+            pars.add("v_t0", value=vt, min=1e-5, max=max(vmax, 1e-3))
+            return pars
+
+        scale = float(np.median(np.abs(F - np.median(F)))) or 1.0
+        f_scale = 0.05 * scale
+
+        def robust_cost(r):
+            z = (residual(r.params, v, F, np.ones_like(v)) / f_scale) ** 2
+            return float(np.sum(2.0 * (np.sqrt(1.0 + z) - 1.0)))  # soft_l1 of scipy
+
+        best, best_cost = None, np.inf
+        for _, vt, coef in starts:
+            r = lmfit.minimize(residual, make_params(coef, vt), args=(v, F, np.ones_like(v)), method="least_squares", loss="soft_l1", f_scale=f_scale)
+            c = robust_cost(r)
+            if c < best_cost:
+                best, best_cost = r, c
+        # outliers out, then a plain least-squares fit for the covariance
+        res0 = residual(best.params, v, F, np.ones_like(v))
+        sigma = 1.4826 * float(np.median(np.abs(res0 - np.median(res0)))) or 1.0
+        keep = np.abs(res0) < self.outlier_sigma * sigma
+        n_out = int((~keep).sum())
+        final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep], np.ones(keep.sum())), method="leastsq")
+        resid = residual(final.params, v[keep], F[keep], np.ones(keep.sum()))
+        inflate = effective_samples_factor(resid)
+        names = ["d_v", "d_q", "d_c", "v_t0"]
+        errs, corr, atb = lmfit_report(final, names, inflate)
+        vals = {n: float(final.params[n].value) for n in names}
+
+        params: dict[str, Estimate] = {}
+        for n in names:
+            params[n] = estimate(vals[n], UNITS[n], errs[n], n in atb)
+        # is the Coulomb ramp excited? v_t0 needs samples of |v_s| comparable to v_t0
+        n_low = int(np.sum(np.abs(v[keep]) < 3.0 * vals["v_t0"]))
+        vt_err = errs["v_t0"]
+        if n_low < 20 or vt_err is None or vt_err > 0.5 * vals["v_t0"]:
+            params.pop("v_t0")
+            warnings.append(
+                f"v_t0 is not determined by these logs (only {n_low} samples below 3 v_t0 = {3e3 * vals['v_t0']:.3g} mm/s); not written, the profile keeps its value"
+            )
+        for n in atb:
+            warnings.append(f"{n} is at a bound of the fit ({vals[n]:.4g} {UNITS[n]})")
+        warnings.extend(correlation_warnings(corr))
+        speeds = sorted({round(abs(pl[3]), 4) for pl in plateaus})
+        if len(plateaus) < 3:
+            warnings.append(f"too few constant-velocity segments ({len(plateaus)}); at least 3 speeds are needed for d_v, d_q and d_c")
+        if speeds and max(speeds) < 3.0 * min(speeds):
+            warnings.append(
+                f"narrow speed range ({1e3 * min(speeds):.3g}..{1e3 * max(speeds):.3g} mm/s): d_q and d_v are correlated; use a staircase over a wider range of speeds"
+            )
+        if n_out:
+            warnings.append(f"{n_out} outlier samples (beyond {self.outlier_sigma:g} sigma) left out")
+        if any(i["velocity_derived"] for i in infos):
+            warnings.append("screw_velocity derived from screw_position (smoothing derivative)")
+
+        from imm_ident.models.friction import cylinder_friction
+
+        metrics = fit_metrics(F[keep], cylinder_friction(v[keep], *(vals[n] for n in names)), 4)
+        metrics["n_outliers"] = n_out
+        metrics["residual_correlation_samples"] = float(inflate)
+        offs = [i["offset"] for i in infos if i["offset"] is not None]
+        if offs:
+            metrics["cylinder_pressure_offset"] = float(np.mean(offs))
+        segments = []
+        for d, info in zip(data, infos):
+            for t0, t1 in info["strokes"]:
+                segments.append(Segment(d.log, t0, t1, "injection stroke"))
+            for t0, t1, vm, _ in d.plateaus:
+                segments.append(Segment(d.log, t0, t1, f"constant velocity {1e3 * vm:.4g} mm/s"))
+            for t0, t1 in info["still"]:
+                segments.append(Segment(d.log, t0, t1, "zero flow (pressure offset)"))
+        return FitResult(
+            subsystem="friction",
+            section=("friction",),
+            params=params,
+            method="eq. (2) fitted to F_fr = -2 A_ci p_ci - m_s dv/dt (eqs. (1), (5)) on injection strokes; lmfit least_squares (soft_l1) from a v_t0 grid, then leastsq without outliers",
+            metrics=metrics,
+            correlations=corr,
+            warnings=tuple(warnings),
+            segments=tuple(segments),
+            uses=("constants.cylinder_area", "constants.moving_mass", "constants.end_stop_position", "screw_position", "cylinder_pressure", "screw_velocity (optional)", "pump_speed (optional)"),
+            ok=bool(final.success or final.nfev > 0) and all(np.isfinite(list(vals.values()))),
+            plot_data={"v": v, "F": F, "keep": keep, "values": vals, "plateaus": plateaus, "data": data},
+        )
+
+    # ----------------------------------------------------------------------------------
+    def _valve(self):
+        try:
+            from imm_ident.fitters import friction_valve
+        except ModuleNotFoundError as exc:
+            from imm_ident.errors import NotImplementedYet
+
+            raise NotImplementedYet("friction for valve machines (imm_ident.fitters.friction_valve) is not available yet") from exc
+        cls = getattr(friction_valve, "ValveFrictionFitter", None) or getattr(friction_valve, "FrictionValveFitter")
+        return cls(**self.options)
+
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]:
+        if result.plot_data is None:
+            return []
+        if result.plot_data.get("valve"):
+            return self._valve().plot(result, outdir)
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from imm_ident.models.friction import cylinder_friction
+
+        pd_ = result.plot_data
+        v, F, keep, vals = pd_["v"], pd_["F"], pd_["keep"], pd_["values"]
+        fig, (ax, axr) = plt.subplots(2, 1, figsize=(8, 7), height_ratios=[3, 1.3])
+        step = max(1, v.size // 20000)
+        ax.plot(1e3 * v[::step], F[::step], ".", ms=1.5, color="0.6", label="samples: -2 A_ci p_ci - m_s dv/dt")
+        if (~keep).any():
+            ax.plot(1e3 * v[~keep], F[~keep], "x", ms=3, color="C3", label="outliers (left out)")
+        pls = pd_["plateaus"]
+        if pls:
+            ax.plot([1e3 * p[3] for p in pls], [p[4] for p in pls], "o", color="C1", label="constant-velocity segments")
+        vg = np.linspace(min(v.min(), -1e-4), 0, 400)
+        ax.plot(1e3 * vg, cylinder_friction(vg, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"]), "C0", lw=2, label="eq. (2) fitted")
+        ax.set_xlabel("screw velocity v_s [mm/s]")
+        ax.set_ylabel("friction force F_fr [N]")
+        ax.set_title("friction: " + ", ".join(f"{k}={vals[k]:.4g}" for k in ("d_v", "d_q", "d_c", "v_t0")), fontsize=9)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        res = F - cylinder_friction(v, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"])
+        axr.plot(1e3 * v[::step], res[::step], ".", ms=1.5, color="C0")
+        axr.axhline(0, color="k", lw=0.8)
+        axr.set_xlabel("screw velocity v_s [mm/s]")
+        axr.set_ylabel("residual [N]")
+        axr.grid(alpha=0.3)
+        fig.tight_layout()
+        out = [savefig(fig, Path(outdir) / "friction.png")]
+        # one time plot per log with the segments marked
+        for d in pd_["data"]:
+            fig, ax = plt.subplots(figsize=(9, 3.5))
+            ax.plot(d.t, d.force, ".", ms=1, color="0.5", label="F_fr from (1), (5)")
+            ax.plot(d.t, cylinder_friction(d.v, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"]), ".", ms=1, color="C0", label="eq. (2)")
+            for seg in result.segments:
+                if seg.log == d.log and seg.label.startswith("constant"):
+                    ax.axvspan(seg.t_start, seg.t_end, color="C1", alpha=0.15)
+                elif seg.log == d.log and seg.label.startswith("zero"):
+                    ax.axvspan(seg.t_start, seg.t_end, color="C2", alpha=0.15)
+            ax.set_xlabel("time [s]")
+            ax.set_ylabel("force [N]")
+            ax.set_title(f"{d.log}: injection strokes (orange: constant velocity, green: zero flow)", fontsize=9)
+            ax.legend(fontsize=8)
+            fig.tight_layout()
+            stem = Path(d.log).stem.replace("<", "").replace(">", "") or "log"
+            out.append(savefig(fig, Path(outdir) / f"friction_{stem}.png"))
+        return out
