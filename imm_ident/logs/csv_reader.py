@@ -1,0 +1,242 @@
+"""CSV logs (logs.md, "CSV").
+
+Layout: optional leading ``# key: value`` metadata lines, one header line of
+``name [unit]`` columns, then rows. The first column is time (``time [s]`` or
+``[ms]``) unless the channel map names the time column. Comma or semicolon separated,
+decimal point or decimal comma; the dialect is sniffed from the header and first row.
+
+A blank cell means "no sample at this time" (multi-rate exports put slow channels on the
+fast channels' rows), a literal ``NaN`` is a NaN value (a few are dropped with a
+warning, many are an error).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from imm_ident.errors import LogError
+from imm_ident.logs.maps import ChannelMap
+from imm_ident.logs.model import Log
+from imm_ident.logs.resolve import Source, finish_channel, plan
+from imm_ident.logs.units import time_unit
+
+_HEADER = re.compile(r"^\s*(?P<name>.*?)\s*(?:\[(?P<unit>[^\]]*)\])?\s*$")
+_TIME_NAMES = {"time", "t", "timestamp", "zeit", "time_s"}
+_DECIMAL_COMMA = re.compile(r"(?:^|;)\s*[-+]?\d+,\d+\s*(?:;|$)")
+_NAN_TEXT = re.compile(rb"(?i)(?<![a-z])nan(?![a-z])")
+
+
+def split_header(text: str) -> tuple[str, str | None]:
+    """``'cylinder_pressure [bar]'`` -> ``('cylinder_pressure', 'bar')``."""
+    text = text.strip().strip('"').strip("'")
+    m = _HEADER.match(text)
+    name = m.group("name").strip().strip('"')
+    unit = m.group("unit")
+    return name, (unit.strip() if unit is not None else None)
+
+
+def _head(path: Path) -> tuple[dict[str, str], int, str, str | None]:
+    """Metadata words, number of leading comment lines, header line, first data line."""
+    meta: dict[str, str] = {}
+    n_comment = 0
+    header = None
+    first = None
+    try:
+        with open(path, "r", encoding="utf-8-sig", newline="") as f:
+            for line in f:
+                s = line.strip()
+                if header is None:
+                    if s.startswith("#"):
+                        n_comment += 1
+                        body = s.lstrip("#").strip()
+                        if ":" in body:
+                            k, v = body.split(":", 1)
+                            if k.strip():
+                                meta[k.strip()] = v.strip()
+                        continue
+                    if not s:
+                        n_comment += 1
+                        continue
+                    header = line.rstrip("\r\n")
+                    continue
+                if s:
+                    first = line.rstrip("\r\n")
+                    break
+    except UnicodeDecodeError as exc:
+        raise LogError(f"not a text CSV file ({exc.reason} at byte {exc.start})", path=path) from None
+    except OSError as exc:
+        raise LogError(f"cannot read: {exc.strerror or exc}", path=path) from None
+    if header is None:
+        raise LogError("empty file: no header line", path=path)
+    return meta, n_comment, header, first
+
+
+def _dialect(header: str, first: str | None) -> tuple[str, str]:
+    if ";" in header:
+        sep = ";"
+    elif "\t" in header:
+        sep = "\t"
+    else:
+        sep = ","
+    decimal = "."
+    if sep != "," and first is not None and _DECIMAL_COMMA.search(first.replace("\t", ";")):
+        decimal = ","
+    return sep, decimal
+
+
+def read_csv(
+    path: Path,
+    *,
+    cmap: ChannelMap | None,
+    extra_meta: dict[str, str],
+    channels=None,
+    window=None,
+) -> Log:
+    import pandas as pd
+
+    meta, n_comment, header, first = _head(path)
+    if first is None:
+        raise LogError("empty file: a header but no rows", path=path)
+    sep, decimal = _dialect(header, first)
+    cols = [c for c in header.split(sep)]
+    parsed = [split_header(c) for c in cols]
+    names = [n for n, _ in parsed]
+    seen: dict[str, int] = {}
+    for i, n in enumerate(names):
+        if n in seen:
+            raise LogError(f"line {n_comment + 1}: column '{n}' appears twice (columns {seen[n] + 1} and {i + 1})", path=path)
+        seen[n] = i
+
+    # time column
+    if cmap is not None and cmap.time is not None:
+        src = cmap.time.source
+        hits = [i for i, c in enumerate(cols) if c.strip().strip('"') == src or names[i] == src]
+        if not hits:
+            raise LogError(f"channel map names time column '{src}', which the log does not have", path=path)
+        ti = hits[0]
+        t_unit = time_unit(cmap.time.unit if cmap.time.unit is not None else parsed[ti][1], path=path, what=f"time column '{names[ti]}'")
+    else:
+        ti = 0
+        name0, unit0 = parsed[0]
+        u = None
+        if unit0:
+            from imm_ident.logs.units import lookup
+
+            u = lookup(unit0)
+        if name0.lower() not in _TIME_NAMES and not (u is not None and u.kind == "time"):
+            raise LogError(
+                f"line {n_comment + 1}: no time column (first column is '{cols[0].strip()}'; expected 'time [s]' "
+                f"or a channel map with 'time: {{source: ...}}')",
+                path=path,
+            )
+        t_unit = time_unit(unit0, path=path, what=f"time column '{name0}'")
+
+    sources = [
+        Source(key=i, name=names[i], aliases=(cols[i].strip(),), unit=parsed[i][1], label=cols[i].strip())
+        for i in range(len(cols))
+        if i != ti
+    ]
+    pl = plan(sources, cmap, wanted=channels, path=path)
+    use = sorted({ti, *pl.keys})
+
+    df = _read_frame(pd, path, n_comment, sep, decimal, use, len(cols))
+    data_line0 = n_comment + 2  # 1-based line number of the first data row
+
+    cache: dict[int, np.ndarray] = {}
+
+    def col(i: int) -> np.ndarray:
+        if i not in cache:
+            cache[i] = _col(i)
+        return cache[i]
+
+    def _col(i: int) -> np.ndarray:
+        s = df.iloc[:, use.index(i)]
+        if s.dtype.kind not in "fiu":
+            num = pd.to_numeric(s, errors="coerce")
+            bad = num.isna() & s.notna() & ~s.astype(str).str.strip().str.lower().isin(["nan", ""])
+            if bad.any():
+                r = int(np.argmax(bad.to_numpy()))
+                raise LogError(
+                    f"line {data_line0 + r}, column '{names[i]}': not a number: {str(s.iloc[r])!r}", path=path
+                )
+            s = num
+        return s.to_numpy(dtype=np.float64, na_value=np.nan)
+
+    t_raw = col(ti)
+    if np.isnan(t_raw).any():
+        r = int(np.argmax(np.isnan(t_raw)))
+        raise LogError(f"line {data_line0 + r}: time is empty or not a number", path=path)
+    t_abs = t_raw * t_unit.factor
+    t0 = float(t_abs[0])
+    t = t_abs - t0
+    d = np.diff(t)
+    if (d < 0).any():
+        r = int(np.argmax(d < 0)) + 1
+        raise LogError(f"line {data_line0 + r}: time goes backwards (non-monotonic time stamps)", path=path)
+    rows = np.arange(t.size)
+    if window is not None:
+        lo, hi = window
+        m = np.ones(t.size, dtype=bool)
+        if lo is not None:
+            m &= t >= lo
+        if hi is not None:
+            m &= t < hi
+        rows = rows[m]
+
+    # Which NaNs are literal "NaN" text (values) rather than blank cells (no sample)?
+    text_nan: dict[int, np.ndarray] = {}
+    nan_cols = [p.source.key for p in pl.channels if np.isnan(col(p.source.key)).any()]
+    if nan_cols and _NAN_TEXT.search(path.read_bytes()):
+        raw = pd.read_csv(
+            path, skiprows=n_comment, sep=sep, usecols=nan_cols, dtype=str, keep_default_na=False, engine="c"
+        )
+        for i in nan_cols:
+            text_nan[i] = raw.iloc[:, nan_cols.index(i)].str.strip().str.lower().eq("nan").to_numpy()
+
+    warnings = list(pl.warnings)
+    out = {}
+    for p in pl.channels:
+        i = p.source.key
+        v = col(i)
+        keep = ~np.isnan(v)
+        if i in text_nan:
+            keep |= text_nan[i]
+        sel = rows[keep[rows]] if not keep.all() else rows
+        ch = finish_channel(
+            p, t[sel], v[sel], path=path, warnings=warnings, where=lambda k, sel=sel: f"line {data_line0 + int(sel[k])}"
+        )
+        if ch is not None:
+            out[p.name] = ch
+    return Log(
+        path=path,
+        format=f"csv (sep '{sep}', decimal '{decimal}')",
+        metadata={**meta, **extra_meta},
+        channels=out,
+        t0_ns=int(round(t0 * 1e9)),
+        warnings=warnings,
+    )
+
+
+def _read_frame(pd, path: Path, n_comment: int, sep: str, decimal: str, use: list[int], ncols: int):
+    kw = dict(skiprows=n_comment, sep=sep, header=0, usecols=use)
+    if decimal != ".":
+        kw["decimal"] = decimal
+    try:
+        # pyarrow's multi-threaded parser is the fast path; it is strict about ragged rows,
+        # where the C parser below gives the line number.
+        return pd.read_csv(path, engine="pyarrow", **kw)
+    except Exception:
+        pass
+    try:
+        return pd.read_csv(path, engine="c", **kw)
+    except pd.errors.ParserError as exc:
+        msg = str(exc).split("\n")[0]
+        m = re.search(r"line (\d+)", msg)
+        if m:
+            msg = re.sub(r"line (\d+)", lambda g: f"line {int(g.group(1)) + n_comment}", msg)
+        raise LogError(f"malformed CSV: {msg}", path=path) from None
+    except pd.errors.EmptyDataError:
+        raise LogError("empty file", path=path) from None

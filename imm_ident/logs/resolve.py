@@ -1,0 +1,183 @@
+"""One code path for every format: from a log's sources to canonical SI channels.
+
+A reader lists what the file holds (`Source`: a column or a message field, its own name,
+the other names a map may use for it, and the unit the file gives). `plan` lays the
+channel map over that list and decides, per output channel, which source it reads and
+how it converts; `finish_channel` turns raw arrays into a checked `Channel` (NaNs,
+duplicate and non-monotonic time stamps).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Iterable
+
+import numpy as np
+
+from imm_ident.errors import LogError
+from imm_ident.logs.maps import ChannelMap
+from imm_ident.logs.model import Channel
+from imm_ident.logs.units import CHANNEL_KIND, Unit, lookup, to_si, unit_for
+
+#: Up to this fraction of a channel's samples may be NaN: they are dropped with a warning.
+NAN_WARN_FRACTION = 0.01
+#: Up to this fraction of duplicate time stamps are dropped with a warning; more is an error.
+DUPLICATE_WARN_FRACTION = 0.05
+
+
+@dataclass(frozen=True)
+class Source:
+    """A column (CSV) or a message field (MCAP) as the log names it."""
+
+    key: object  # reader-specific handle (column index, (topic, field), ...)
+    name: str  # the channel name it gets without a map
+    aliases: tuple[str, ...] = ()  # other spellings a map may use
+    unit: str | None = None  # unit the log gives (None: SI)
+    label: str = ""  # how the file spells it (for `inspect`), default `name`
+
+
+@dataclass(frozen=True)
+class Planned:
+    """One output channel: canonical name, where it comes from, how to convert."""
+
+    name: str
+    source: Source
+    unit: Unit
+    unit_text: str  # the unit as read (map or log), "" for SI
+    scale: float = 1.0
+    offset: float = 0.0
+    raw_unit_ok: bool = True  # False: an extra channel with a unit we do not know, kept raw
+
+    def convert(self, raw: np.ndarray) -> np.ndarray:
+        v = raw
+        if self.scale != 1.0:
+            v = v * self.scale
+        if self.offset != 0.0:
+            v = v + self.offset
+        return to_si(v, self.unit) if self.raw_unit_ok else v
+
+
+@dataclass
+class Plan:
+    channels: list[Planned] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def keys(self) -> set:
+        return {p.source.key for p in self.channels}
+
+
+def plan(
+    sources: list[Source],
+    cmap: ChannelMap | None,
+    *,
+    wanted: Iterable[str] | None,
+    path: str | Path | None,
+) -> Plan:
+    """Decide the output channels (see module doc)."""
+    index: dict[str, Source] = {}
+    for s in sources:
+        for n in (s.name, *s.aliases):
+            index.setdefault(n, s)
+    want = None if wanted is None else set(wanted)
+    out = Plan()
+    used: set = set()
+    taken: set[str] = set()
+    if cmap is not None:
+        for name, entry in cmap.channels.items():
+            if want is not None and name not in want:
+                continue
+            src = index.get(entry.source)
+            if src is None:
+                have = ", ".join(s.name for s in sources[:12]) + (", ..." if len(sources) > 12 else "")
+                where = f" ({cmap.origin})" if cmap.origin else ""
+                raise LogError(
+                    f"channel map{where} names source '{entry.source}' for '{name}', which the log does not have "
+                    f"(has: {have})",
+                    path=path,
+                )
+            text = entry.unit if entry.unit is not None else (src.unit or "")
+            unit = unit_for(name, text, path=path, what=f"{name}' (source '{entry.source}")
+            out.channels.append(Planned(name, src, unit, text, entry.scale, entry.offset))
+            used.add(src.key)
+            taken.add(name)
+    for s in sources:
+        if s.key in used or s.name in taken:
+            continue
+        if want is not None and s.name not in want:
+            continue
+        text = s.unit or ""
+        if s.name in CHANNEL_KIND or not text or lookup(text) is not None:
+            unit = unit_for(s.name, text, path=path)
+            out.channels.append(Planned(s.name, s, unit, text))
+        else:
+            out.warnings.append(f"channel '{s.name}': unknown unit '{text}', values kept as read")
+            out.channels.append(Planned(s.name, s, Unit(text, "dimensionless", 1.0), text, raw_unit_ok=False))
+        taken.add(s.name)
+    return out
+
+
+def finish_channel(
+    p: Planned,
+    t: np.ndarray,
+    raw: np.ndarray,
+    *,
+    path: str | Path | None,
+    warnings: list[str],
+    where: Callable[[int], str] | None = None,
+    sort: bool = False,
+) -> Channel | None:
+    """Convert and check one channel; None (with a warning) when no sample is left.
+
+    `t` [s] relative to the log start, `raw` as read. `where(i)` describes sample i for a
+    message (a CSV line, default the time). `sort`: order by time first (MCAP, whose
+    order is log_time by definition) instead of rejecting a non-monotonic time stamp.
+    """
+    name = p.name
+    loc = where or (lambda i: f"t = {t[i]:.6g} s")
+    t = np.asarray(t, dtype=np.float64)
+    v = p.convert(np.asarray(raw, dtype=np.float64))
+    if v is raw:
+        v = v.copy() if not v.flags.writeable else v
+    n = t.size
+    if n == 0:
+        warnings.append(f"channel '{name}': no samples")
+        return None
+    bad_t = np.isnan(t)
+    if bad_t.any():
+        raise LogError(f"channel '{name}': time stamp is not a number at {loc(int(np.argmax(bad_t)))}", path=path)
+    nan = np.isnan(v)
+    n_nan = int(np.count_nonzero(nan))
+    if n_nan:
+        if n_nan > max(1, NAN_WARN_FRACTION * n) or n_nan == n:
+            raise LogError(
+                f"channel '{name}': {n_nan} of {n} samples are NaN (first at {loc(int(np.argmax(nan)))})", path=path
+            )
+        warnings.append(f"channel '{name}': dropped {n_nan} NaN sample{'s' if n_nan > 1 else ''} of {n}")
+        keep = ~nan
+        t, v = t[keep], v[keep]
+    if sort:
+        d = np.diff(t)
+        if (d < 0).any():
+            order = np.argsort(t, kind="stable")
+            t, v = t[order], v[order]
+    d = np.diff(t)
+    if (d < 0).any():
+        i = int(np.argmax(d < 0)) + 1
+        raise LogError(f"channel '{name}': time goes backwards at {loc(i)} (non-monotonic time stamps)", path=path)
+    dup = d == 0
+    n_dup = int(np.count_nonzero(dup))
+    if n_dup:
+        if n_dup > DUPLICATE_WARN_FRACTION * t.size:
+            raise LogError(
+                f"channel '{name}': {n_dup} duplicate time stamps of {t.size} (first at {loc(int(np.argmax(dup)) + 1)})",
+                path=path,
+            )
+        keep = np.concatenate(([True], ~dup))
+        t, v = t[keep], v[keep]
+        warnings.append(
+            f"channel '{name}': dropped {n_dup} sample{'s' if n_dup > 1 else ''} with a duplicate time stamp "
+            f"(kept the first of each)"
+        )
+    return Channel(name=name, t=t, values=v, source=p.source.label or p.source.name, unit=p.unit_text)
