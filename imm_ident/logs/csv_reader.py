@@ -197,6 +197,7 @@ def read_csv(
             text_nan[i] = raw.iloc[:, nan_cols.index(i)].str.strip().str.lower().eq("nan").to_numpy()
 
     warnings = list(pl.warnings)
+    quality: dict[str, dict[str, int]] = {}
     out = {}
     for p in pl.channels:
         i = p.source.key
@@ -206,7 +207,7 @@ def read_csv(
             keep |= text_nan[i]
         sel = rows[keep[rows]] if not keep.all() else rows
         ch = finish_channel(
-            p, t[sel], v[sel], path=path, warnings=warnings, where=lambda k, sel=sel: f"line {data_line0 + int(sel[k])}"
+            p, t[sel], v[sel], path=path, warnings=warnings, quality=quality, where=lambda k, sel=sel: f"line {data_line0 + int(sel[k])}"
         )
         if ch is not None:
             out[p.name] = ch
@@ -217,6 +218,7 @@ def read_csv(
         channels=out,
         t0_ns=int(round(t0 * 1e9)),
         warnings=warnings,
+        quality=quality,
     )
 
 

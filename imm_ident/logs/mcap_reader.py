@@ -202,6 +202,7 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
             columns[(cid, fld)] = arr
 
     warnings = list(pl.warnings)
+    quality: dict[str, dict[str, int]] = {}
     out = {}
     for p in pl.channels:
         cid, fld = p.source.key
@@ -210,7 +211,7 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
             warnings.append(f"channel '{p.name}': no samples" + (" in the window" if window is not None else ""))
             continue
         t = (lt.astype(np.int64) - np.int64(t0)).astype(np.float64) * 1e-9
-        ch = finish_channel(p, t, columns[(cid, fld)], path=path, warnings=warnings, sort=True)
+        ch = finish_channel(p, t, columns[(cid, fld)], path=path, warnings=warnings, quality=quality, sort=True)
         if ch is not None:
             out[p.name] = ch
     return Log(
@@ -220,6 +221,7 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
         channels=out,
         t0_ns=int(t0),
         warnings=warnings,
+        quality=quality,
     )
 
 
@@ -429,6 +431,7 @@ def _read_linear(f, path, cmap, extra_meta, channels, window, metadata) -> Log:
     lo, hi = _window_ns(window, t0)
     pl = plan(_sources(topics), cmap, wanted=channels, path=path)
     warnings = list(pl.warnings)
+    quality: dict[str, dict[str, int]] = {}
     out = {}
     decoded: dict[int, dict[str, np.ndarray]] = {}
     for p in pl.channels:
@@ -445,11 +448,11 @@ def _read_linear(f, path, cmap, extra_meta, channels, window, metadata) -> Log:
             sel = [d for d, k in zip(data, m) if k]
             decoded[cid] = _decode(topics[cid], sel, flds, path)
         t = (lt[m].astype(np.int64) - np.int64(t0)).astype(np.float64) * 1e-9
-        ch = finish_channel(p, t, decoded[cid][fld], path=path, warnings=warnings, sort=True)
+        ch = finish_channel(p, t, decoded[cid][fld], path=path, warnings=warnings, quality=quality, sort=True)
         if ch is not None:
             out[p.name] = ch
     return Log(path=path, format=_format_name(topics, None), metadata={**metadata, **extra_meta},
-               channels=out, t0_ns=int(t0), warnings=warnings)
+               channels=out, t0_ns=int(t0), warnings=warnings, quality=quality)
 
 
 # --- decoding payloads ------------------------------------------------------------------

@@ -59,6 +59,8 @@ class Log:
     channels: dict[str, Channel]
     t0_ns: int = 0
     warnings: list[str] = field(default_factory=list)
+    #: per channel, what the reader dropped: {"cylinder_pressure": {"nan": 2, "duplicates": 0}}
+    quality: dict[str, dict[str, int]] = field(default_factory=dict)
 
     # --- metadata words of logs.md -------------------------------------------------
     @property

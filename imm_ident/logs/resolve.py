@@ -127,6 +127,7 @@ def finish_channel(
     warnings: list[str],
     where: Callable[[int], str] | None = None,
     sort: bool = False,
+    quality: dict[str, dict[str, int]] | None = None,
 ) -> Channel | None:
     """Convert and check one channel; None (with a warning) when no sample is left.
 
@@ -135,11 +136,12 @@ def finish_channel(
     order is log_time by definition) instead of rejecting a non-monotonic time stamp.
     """
     name = p.name
+    counts = {"nan": 0, "duplicates": 0}
+    if quality is not None:
+        quality[name] = counts
     loc = where or (lambda i: f"t = {t[i]:.6g} s")
     t = np.asarray(t, dtype=np.float64)
     v = p.convert(np.asarray(raw, dtype=np.float64))
-    if v is raw:
-        v = v.copy() if not v.flags.writeable else v
     n = t.size
     if n == 0:
         warnings.append(f"channel '{name}': no samples")
@@ -149,6 +151,7 @@ def finish_channel(
         raise LogError(f"channel '{name}': time stamp is not a number at {loc(int(np.argmax(bad_t)))}", path=path)
     nan = np.isnan(v)
     n_nan = int(np.count_nonzero(nan))
+    counts["nan"] = n_nan
     if n_nan:
         if n_nan > max(1, NAN_WARN_FRACTION * n) or n_nan == n:
             raise LogError(
@@ -168,6 +171,7 @@ def finish_channel(
         raise LogError(f"channel '{name}': time goes backwards at {loc(i)} (non-monotonic time stamps)", path=path)
     dup = d == 0
     n_dup = int(np.count_nonzero(dup))
+    counts["duplicates"] = n_dup
     if n_dup:
         if n_dup > DUPLICATE_WARN_FRACTION * t.size:
             raise LogError(
