@@ -43,9 +43,9 @@ pump:
   # internal gear pump data sheet shape: 98 % at no load, 93 % at 200 bar
   eta_vol0: {value: 0.98, unit: '1', source: given}
   eta_voln: {value: 0.93, unit: '1', source: given}
-  p_voln: {value: 2.01325e7, unit: Pa, source: given}
+  p_voln: {value: 2.01325e+7, unit: Pa, source: given}
   eta_hm:
-    x: [0.0, 2.0e6, 5.0e6, 1.0e7, 1.5e7, 2.0e7]
+    x: [0.0, 2.0e+6, 5.0e+6, 1.0e+7, 1.5e+7, 2.0e+7]
     y: [0.70, 0.80, 0.86, 0.90, 0.91, 0.915]
     x_unit: Pa
     y_unit: '1'
@@ -62,34 +62,34 @@ oil:
   density: {value: 870.0, unit: kg/m^3, source: given}
   cylinder:
     # steel cylinder: close to the oil's own isentropic modulus, rising with pressure
-    beta0: {value: 1.2e9, unit: Pa, source: given}
+    beta0: {value: 1.2e+9, unit: Pa, source: given}
     beta1: {value: 6.0, unit: '1', source: given}
     beta2: {value: -2.0e-8, unit: 1/Pa, source: given}
   supply_line:
     # flexible hoses lower the effective modulus (paper, Remark 2)
-    beta0: {value: 6.0e8, unit: Pa, source: given}
+    beta0: {value: 6.0e+8, unit: Pa, source: given}
     beta1: {value: 4.0, unit: '1', source: given}
     beta2: {value: 0.0, unit: 1/Pa, source: given}
-  vapour_pressure_upper: {value: 2.0e4, unit: Pa, source: given}
-  vapour_pressure_lower: {value: 2.0e3, unit: Pa, source: given}
+  vapour_pressure_upper: {value: 2.0e+4, unit: Pa, source: given}
+  vapour_pressure_lower: {value: 2.0e+3, unit: Pa, source: given}
 polymers:
   PP:
     # PP melt at 230 degC: Tait B/C about 1.0 GPa at low pressure, dK/dp about 10
     flow_index: {value: 0.35, unit: '1', source: given}
     bulk_modulus:
-      beta0: {value: 1.0e9, unit: Pa, source: given}
+      beta0: {value: 1.0e+9, unit: Pa, source: given}
       beta1: {value: 10.0, unit: '1', source: given}
       beta2: {value: -5.0e-9, unit: 1/Pa, source: given}
     # screw and non-return valve compliance, about 1 mm at 2000 bar
     screw_stiffness: {value: 5.0e-12, unit: m/Pa, source: given}
     # melt film between flights and barrel: about 200 N at 0.1 m/s
-    screw_friction: {value: 5.0e5, unit: N s^n m^-(n+3), source: given}
+    screw_friction: {value: 5.0e+5, unit: N s^n m^-(n+3), source: given}
     melt_temperature: {value: 503.15, unit: K, source: given}
     tait:
       # a generic PP grade of the modified two-domain Tait form, melt domain
       b1: {value: 1.29e-3, unit: m^3/kg, source: given}
       b2: {value: 9.3e-7, unit: m^3 kg^-1 K^-1, source: given}
-      b3: {value: 7.9e7, unit: Pa, source: given}
+      b3: {value: 7.9e+7, unit: Pa, source: given}
       b4: {value: 4.7e-3, unit: 1/K, source: given}
       b5: {value: 410.0, unit: K, source: given}
       b6: {value: 1.5e-7, unit: K/Pa, source: given}
@@ -106,12 +106,12 @@ molds:
     fill_end: {value: 0.0232, unit: m, source: given}
     r_no_x:
       x: [0.0232, 0.0240, 0.0260, 0.0300, 0.0340, 0.0360, 0.0380, 0.0440, 0.0480, 0.0500, 0.0530, 0.0550]
-      y: [1.2e8, 6.0e7, 3.6e7, 3.3e7, 3.1e7, 2.2e7, 1.9e7, 1.8e7, 1.7e7, 8.0e6, 6.0e6, 5.0e6]
+      y: [1.2e+8, 6.0e+7, 3.6e+7, 3.3e+7, 3.1e+7, 2.2e+7, 1.9e+7, 1.8e+7, 1.7e+7, 8.0e+6, 6.0e+6, 5.0e+6]
       x_unit: m
       y_unit: Pa s^n m^-n
       interpolation: pchip
       source: given
-    r_fz: {value: 1.0e8, unit: Pa s^n m^-n, source: given}
+    r_fz: {value: 1.0e+8, unit: Pa s^n m^-n, source: given}
     t_fz1: {value: 0.05, unit: s, source: given}
     t_fz2: {value: 0.10, unit: s, source: given}
   B:
@@ -122,12 +122,12 @@ molds:
     fill_end: {value: 0.0261, unit: m, source: given}
     r_no_x:
       x: [0.0261, 0.0268, 0.0280, 0.0300, 0.0340, 0.0380, 0.0420, 0.0460, 0.0500]
-      y: [1.5e8, 7.0e7, 3.8e7, 2.9e7, 2.5e7, 2.2e7, 1.9e7, 1.6e7, 1.4e7]
+      y: [1.5e+8, 7.0e+7, 3.8e+7, 2.9e+7, 2.5e+7, 2.2e+7, 1.9e+7, 1.6e+7, 1.4e+7]
       x_unit: m
       y_unit: Pa s^n m^-n
       interpolation: pchip
       source: given
-    r_fz: {value: 8.0e7, unit: Pa s^n m^-n, source: given}
+    r_fz: {value: 8.0e+7, unit: Pa s^n m^-n, source: given}
     t_fz1: {value: 0.08, unit: s, source: given}
     t_fz2: {value: 0.15, unit: s, source: given}
 fits: []

@@ -2,7 +2,7 @@
 # Reference machine demo-valve-01: the thesis machine (seeds/000, Ch. 6), a constant
 # supply pump with a proportional flow valve (dead zone below 1.71 V, wide open above
 # 9.1 V, 6.1.3.1), about 15 ft of line, an orifice into two injection cylinders, and a
-# proportional relief valve calibrated over 0.844-9.91 V for 1.07e6-1.75e7 Pa (6.1.4.1).
+# proportional relief valve calibrated over 0.844-9.91 V for 1.07e+6-1.75e+7 Pa (6.1.4.1).
 # These are the true values the bundled datasets are simulated with.
 schema: imm-ident/profile/1
 machine:
@@ -10,7 +10,7 @@ machine:
   drive: valve
 constants:
   # constant supply pressure above the relief valve's top setting
-  supply_pressure: {value: 1.9e7, unit: Pa, source: given}
+  supply_pressure: {value: 1.9e+7, unit: Pa, source: given}
   # 15 ft (4.6 m) of 1/2 in line plus fittings and filter (thesis 6.3.2, Table 1)
   line_volume: {value: 6.0e-4, unit: m^3, source: given}
   # two cylinders together, about 50 mm bore each
@@ -18,7 +18,7 @@ constants:
   # 0.15 m stroke of A_a plus 0.1 l dead volume
   actuator_volume_at_zero: {value: 4.0e-4, unit: m^3, source: given}
   moving_mass: {value: 80.0, unit: kg, source: given}
-  relief_pressure_max: {value: 1.75e7, unit: Pa, source: given}
+  relief_pressure_max: {value: 1.75e+7, unit: Pa, source: given}
   ambient_pressure: {value: 101325.0, unit: Pa, source: given}
 flow_valve:
   # manufacturer's curve shape: dead zone below 1.71 V, about linear over 3-8 V,
@@ -44,7 +44,7 @@ relief_valve:
   # two continuous lines through the manufacturer's range (thesis 6.1.4.1, Fig. 17)
   calibration:
     x: [0.844, 4.5, 9.91]
-    y: [1.07e6, 8.0e6, 1.75e7]
+    y: [1.07e+6, 8.0e+6, 1.75e+7]
     x_unit: V
     y_unit: Pa
     interpolation: linear
@@ -60,5 +60,5 @@ friction:
 oil:
   density: {value: 870.0, unit: kg/m^3, source: given}
   # effective modulus of oil in line and hoses
-  bulk_modulus: {value: 1.0e9, unit: Pa, source: given}
+  bulk_modulus: {value: 1.0e+9, unit: Pa, source: given}
 fits: []
