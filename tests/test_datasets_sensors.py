@@ -121,3 +121,12 @@ def test_quantize_and_bad_sensors():
         Sensor(span=(1.0, 0.0))
     with pytest.raises(BadInput):
         SensorLayer(rate=0.0)
+
+
+def test_time_stamps_on_a_microsecond_tick_print_short():
+    layer = SensorLayer(sensors={}, rate=1000.0, jitter=20e-6, tick=1e-6)
+    out = measure(clean_log(), layer, seed=5)
+    t = out["screw_position"].t
+    assert np.all(np.diff(t) > 0)
+    assert all(len(repr(v).split(".")[-1]) <= 6 for v in t[:500].tolist())
+    assert np.all(np.rint(t * 1e6) / 1e6 == t)

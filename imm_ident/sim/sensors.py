@@ -83,18 +83,22 @@ class SensorLayer:
     jitter : standard deviation of the time-stamp jitter of each clock [s]; clipped to
         0.4 sample periods so that time stamps stay strictly increasing
     drop : channels this machine does not log
+    tick : resolution of the time stamps [s] (a microsecond clock: 1e-6); None for none
     """
 
     sensors: Mapping[str, Sensor] = field(default_factory=dict)
     rate: float = 1000.0
     jitter: float = 0.0
     drop: tuple[str, ...] = ()
+    tick: float | None = None
 
     def __post_init__(self) -> None:
         if not self.rate > 0:
             raise BadInput(f"base rate must be > 0, got {self.rate}")
         if self.jitter < 0:
             raise BadInput(f"jitter must be >= 0, got {self.jitter}")
+        if self.tick is not None and not 0 < self.tick < 0.1 / self.rate:
+            raise BadInput(f"time-stamp tick must be > 0 and under a tenth of a period, got {self.tick}")
 
     def with_sensor(self, name: str, **changes) -> "SensorLayer":
         """A copy with one sensor's settings changed (a new sensor when it had none)."""
@@ -108,11 +112,20 @@ def channel_rng(seed: int, name: str) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(entropy=int(seed), spawn_key=(zlib.crc32(name.encode()),)))
 
 
-def sample_clock(t_start: float, t_end: float, rate: float, jitter: float, rng: np.random.Generator, phase: float = 0.0) -> np.ndarray:
+def sample_clock(
+    t_start: float,
+    t_end: float,
+    rate: float,
+    jitter: float,
+    rng: np.random.Generator,
+    phase: float = 0.0,
+    tick: float | None = None,
+) -> np.ndarray:
     """Time stamps [s] of a clock at `rate` [Hz] with Gaussian jitter, inside [t_start, t_end].
 
     The jitter is clipped to +-0.4 periods, so stamps are strictly increasing; the first
-    stamp of a clock without phase is `t_start` exactly.
+    stamp of a clock without phase is `t_start` exactly. With `tick` [s] the stamps
+    (relative to `t_start`) are whole ticks.
     """
     period = 1.0 / rate
     n = int(np.floor((t_end - t_start - phase) * rate + 1e-9)) + 1
@@ -123,7 +136,11 @@ def sample_clock(t_start: float, t_end: float, rate: float, jitter: float, rng: 
     np.clip(dt, -0.4 * period, 0.4 * period, out=dt)
     if phase == 0.0:
         dt[0] = 0.0
-    t = t_start + phase + k * period + dt
+    rel = phase + k * period + dt
+    if tick is not None:
+        ticks_per_s = round(1.0 / tick)
+        rel = np.rint(rel * ticks_per_s) / ticks_per_s  # whole ticks, each the nearest double
+    t = t_start + rel
     return t[(t >= t_start) & (t <= t_end)]
 
 
@@ -159,7 +176,7 @@ def measure(log: Log, layer: SensorLayer, *, seed: int) -> Log:
         raise BadInput("nothing to measure: the clean log has no channels left", path=log.path)
     t_start = min(float(c.t[0]) for c in chans.values())
     t_end = max(float(c.t[-1]) for c in chans.values())
-    base = sample_clock(t_start, t_end, layer.rate, layer.jitter, channel_rng(seed, "<clock>"))
+    base = sample_clock(t_start, t_end, layer.rate, layer.jitter, channel_rng(seed, "<clock>"), tick=layer.tick)
     out: dict[str, Channel] = {}
     for name, ch in chans.items():
         sensor = layer.sensors.get(name, Sensor())
@@ -167,10 +184,16 @@ def measure(log: Log, layer: SensorLayer, *, seed: int) -> Log:
         if sensor.rate is None:
             t = base
         else:
-            t = sample_clock(t_start, t_end, sensor.rate, layer.jitter, channel_rng(seed, f"<clock>{name}"), sensor.phase)
+            t = sample_clock(
+                t_start, t_end, sensor.rate, layer.jitter, channel_rng(seed, f"<clock>{name}"), sensor.phase, layer.tick
+            )
         # a channel that covers less than the whole log is sampled only where it exists
         t = t[(t >= ch.t[0]) & (t <= ch.t[-1])]
-        out[name] = measure_channel(ch, sensor, t - t_start, rng)
+        rel = t - t_start
+        if layer.tick is not None:
+            ticks_per_s = round(1.0 / layer.tick)
+            rel = np.rint(rel * ticks_per_s) / ticks_per_s
+        out[name] = measure_channel(Channel(ch.name, ch.t - t_start, ch.values, ch.source, ch.unit), sensor, rel, rng)
     return Log(
         path=None,
         format="memory",
