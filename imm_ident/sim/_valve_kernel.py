@@ -1,0 +1,332 @@
+"""Compiled fixed-step integrator of the valve machine (thesis 6.1-6.20, 6.1.4).
+
+The equations are those of `imm_ident.models.flow_valve`, `.actuator` and
+`.relief_valve`, written out again here as scalar code so that numba compiles one loop
+(a call per step into the vectorised numpy functions would cost microseconds each).
+`tests/test_sim_valve*.py` checks the two against each other.
+
+Scheme, step h (docs/models-valve.md, "Integration"):
+- ram: symplectic Euler (v first, then x with the new v) with the stick band of 6.18
+  handled as modes: stuck (x, v frozen) until |F_drive| > F_c, the breakaway time found
+  by linear interpolation of F_drive inside the step; sliding until |v| < D_v with a
+  driving force friction can hold;
+- pressures: the orifice 6.13 between the line and the actuator is the stiff part
+  (its slope C_v / (2 sqrt|dP|) is unbounded at dP = 0). The pressure difference is
+  advanced by backward Euler, which for the signed square root is a quadratic with a
+  closed-form root; the pump flow (6.2), the ram's volume change and the leak (6.15)
+  are explicit. Both chambers then get the same orifice flow, so oil is conserved to
+  rounding (the linearised balance of 6.5 and 6.15);
+- relief valve: the limited integrator of 6.7; when the line would pass the relief
+  setting the step is solved again with the line held at it;
+- relief transient: the exact zero-order-hold discretisation of the second-order
+  system of 6.1.4.1 (its transition matrix Phi computed once by the caller).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+# --- indices into `par` -----------------------------------------------------------------
+P_SUP, V_L, A_A, V_A0, M, P0, BETA, C_1, C_V, C_V_PACK, F_C, D_V, TAU, TAU_R, P_RMAX, DZ, SAT, \
+    X_CONTACT, X_REAR, PHI00, PHI01, PHI10, PHI11, P_FLOOR = range(24)
+N_PAR = 24
+
+# --- indices into `ctl` (closed-loop controller, mode 1) -------------------------------
+C_MODE, C_DT, C_KP, C_KI, C_VR_INJ, C_VF_PACK, C_T_START, C_V_IDLE = range(8)
+N_CTL = 8
+
+# --- state ------------------------------------------------------------------------------
+S_X, S_V, S_PL, S_PA, S_PR, S_WR = range(6)
+
+# --- output signals -----------------------------------------------------------------------
+O_X, O_V, O_PL, O_PA, O_PR, O_VF, O_VR, O_QP, O_Q2, O_FF, O_STUCK, O_FIXED = range(12)
+N_OUT = 12
+
+# --- event codes --------------------------------------------------------------------------
+EV_BREAKAWAY, EV_STICK, EV_CONTACT, EV_END_STOP = 1, 2, 3, 4
+
+
+@njit(cache=True, inline="always")
+def _curve(xk, yk, mk, x):
+    """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py)."""
+    n = xk.size
+    if n == 1 or x <= xk[0]:
+        return yk[0]
+    if x >= xk[n - 1]:
+        return yk[n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if xk[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    h = xk[lo + 1] - xk[lo]
+    s = (x - xk[lo]) / h
+    if np.isnan(mk[0]):
+        return yk[lo] + s * (yk[lo + 1] - yk[lo])
+    s2 = s * s
+    s3 = s2 * s
+    return ((2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo]
+            + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1])
+
+
+@njit(cache=True, inline="always")
+def _lookup(tk, vk, t, hold_previous, ptr):
+    """Sample series value at t (pointer ptr[0] only moves forward): linear or previous."""
+    n = tk.size
+    if t <= tk[0]:
+        return vk[0]
+    if t >= tk[n - 1]:
+        ptr[0] = n - 1
+        return vk[n - 1]
+    i = ptr[0]
+    if i > n - 2 or tk[i] > t:
+        i = 0
+    while tk[i + 1] <= t:
+        i += 1
+    ptr[0] = i
+    if hold_previous:
+        return vk[i]
+    return vk[i] + (t - tk[i]) / (tk[i + 1] - tk[i]) * (vk[i + 1] - vk[i])
+
+
+@njit(cache=True, inline="always")
+def _orifice_step(r, hk):
+    """Root of d = r - hk sgn(d) sqrt|d| (backward Euler of the orifice, 6.13): sqrt|d|, sgn."""
+    u = 0.5 * (-hk + np.sqrt(hk * hk + 4.0 * abs(r)))
+    return u, (1.0 if r >= 0.0 else -1.0)
+
+
+@njit(cache=True)
+def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
+              in_t, in_vf, in_vr, ctl, prof_x, prof_v, ff_k, ff_v, pack_t, pack_vr,
+              y0, stuck0, fixed0, out, ev_t, ev_code):
+    """Advance the machine n_steps of h from t0; fill `out` every `decim` steps.
+
+    Returns (status, i_step, n_events, state): status 0 ok, 1 non-finite state,
+    2 ram beyond the rear (actuator volume gone); i_step where it stopped.
+    `fixed0`: 0 free ram, 1 against the mold (reduced orifice), 2 at the front stop.
+    """
+    p_sup = par[P_SUP]
+    C_l = par[V_L] / par[BETA]
+    A = par[A_A]
+    p0 = par[P0]
+    beta = par[BETA]
+    F_c = par[F_C]
+    D_v = par[D_V]
+    m = par[M]
+    closed_loop = ctl[C_MODE] > 0.5
+    x = y0[S_X]
+    v = y0[S_V]
+    pl = y0[S_PL]
+    pa = y0[S_PA]
+    pr = y0[S_PR]
+    wr = y0[S_WR]
+    stuck = stuck0
+    fixed = fixed0
+    n_ev = 0
+    ptr_f = np.zeros(1, np.int64)
+    ptr_r = np.zeros(1, np.int64)
+    ptr_p = np.zeros(1, np.int64)
+    ptr_pk = np.zeros(1, np.int64)
+    ptr_rd = np.zeros(1, np.int64)
+    lin_prof = np.full(prof_x.size, np.nan)
+    lin_ff = np.full(ff_k.size, np.nan)
+    # closed loop: the controller's commands are kept as a zero-order-hold series so that
+    # the line delay reads them like a logged input
+    if closed_loop:
+        n_ctl = in_t.size
+        ctl_dt = ctl[C_DT]
+    else:
+        n_ctl = 0
+        ctl_dt = 1.0
+    k_ctl = 0
+    integ = 0.0
+    t_contact = -1.0
+    fd_prev = -(pa - p0) * A
+    vf_now = 0.0
+    vr_now = 0.0
+    qp = 0.0
+    q2 = 0.0
+    ff = 0.0
+    state = np.empty(6)
+    for i in range(n_steps + 1):
+        t = t0 + i * h
+        # --- controller (mode 1): one sample every ctl_dt ----------------------------
+        if closed_loop:
+            while k_ctl < n_ctl and in_t[k_ctl] <= t + 1e-12:
+                if in_t[k_ctl] < ctl[C_T_START]:
+                    u_f = ctl[C_V_IDLE]
+                    u_r = ctl[C_VR_INJ]
+                elif fixed == 0:
+                    vset = _curve(prof_x, prof_v, lin_prof, x)
+                    dp = p_sup - pl
+                    if dp < 1.0:
+                        dp = 1.0
+                    kneed = (A * abs(vset) + par[C_1] * (pa - p0)) / np.sqrt(dp)
+                    u_ff = _curve(ff_k, ff_v, lin_ff, kneed)
+                    e = v - vset  # > 0: slower than wanted (v less negative)
+                    u_f = u_ff + ctl[C_KP] * e + ctl[C_KI] * integ
+                    if u_f > 10.0:
+                        u_f = 10.0
+                    elif u_f < 0.0:
+                        u_f = 0.0
+                    else:
+                        integ += e * ctl_dt  # conditional integration (anti-windup)
+                    u_r = ctl[C_VR_INJ]
+                else:
+                    u_f = ctl[C_VF_PACK]
+                    u_r = _lookup(pack_t, pack_vr, in_t[k_ctl] - t_contact, False, ptr_pk)
+                in_vf[k_ctl] = u_f
+                in_vr[k_ctl] = u_r
+                k_ctl += 1
+        # --- commands at the valves, through the line delay (6.3) ---------------------
+        vf_now = _lookup(in_t, in_vf, t, closed_loop, ptr_p)
+        vr_now = _lookup(in_t, in_vr, t, closed_loop, ptr_r)
+        vf_d = _lookup(in_t, in_vf, t - par[TAU], closed_loop, ptr_f)
+        vr_d = _lookup(in_t, in_vr, t - par[TAU_R], closed_loop, ptr_rd)
+        if vf_d <= par[DZ]:
+            kv = 0.0  # dead zone, 6.2
+        else:
+            vc = vf_d if vf_d < par[SAT] else par[SAT]
+            kv = _curve(kv_x, kv_y, kv_m, vc)
+            if kv < 0.0:
+                kv = 0.0
+        dps = p_sup - pl
+        qp = kv * np.sqrt(dps) if dps > 0.0 else 0.0  # 6.2
+        p_set = _curve(rc_x, rc_y, rc_m, vr_d) + p0  # calibration is gauge
+        p_max = pr if pr < par[P_RMAX] else par[P_RMAX]
+        if p_max < p0:
+            p_max = p0
+        fd = -(pa - p0) * A  # 6.17
+        # --- output ----------------------------------------------------------------------
+        if i % decim == 0:
+            j = i // decim
+            out[j, O_X] = x
+            out[j, O_V] = v
+            out[j, O_PL] = pl
+            out[j, O_PA] = pa
+            out[j, O_PR] = p_max
+            out[j, O_VF] = vf_now
+            out[j, O_VR] = vr_now
+            out[j, O_QP] = qp
+            out[j, O_Q2] = q2
+            out[j, O_FF] = ff
+            out[j, O_STUCK] = 1.0 if (stuck or fixed) else 0.0
+            out[j, O_FIXED] = fixed
+        if i == n_steps:
+            break
+        # --- ram, 6.17-6.20 with the stick band of 6.18 -------------------------------------
+        v_old = v
+        if fixed != 0:
+            v = 0.0
+            ff = 0.0  # the mold (or the stop) takes the force
+        elif stuck:
+            ff = fd
+            if abs(fd) > F_c:
+                # breakaway inside the last step: F_drive crossed F_c at t - (1 - th) h
+                th = 0.0
+                if abs(fd) != abs(fd_prev):
+                    th = (F_c - abs(fd_prev)) / (abs(fd) - abs(fd_prev))
+                    th = min(max(th, 0.0), 1.0)
+                sg = 1.0 if fd > 0.0 else -1.0
+                ff = sg * F_c
+                v = (fd - ff) / m * (1.0 - th) * h
+                stuck = False
+                if n_ev < ev_t.size:
+                    ev_t[n_ev] = t - (1.0 - th) * h
+                    ev_code[n_ev] = EV_BREAKAWAY
+                n_ev += 1
+            else:
+                v = 0.0
+        if fixed == 0 and not stuck:
+            if abs(v) >= D_v:
+                ff = F_c if v > 0.0 else -F_c  # 6.18
+            elif abs(fd) > F_c:
+                ff = F_c if fd > 0.0 else -F_c
+            else:
+                ff = fd
+            a = (fd - ff) / m  # 6.19
+            v_new = v + h * a
+            if (abs(v_new) < D_v or v_new * v_old < 0.0) and abs(fd) <= F_c and v_old != 0.0:
+                # into the stick band with a force friction holds: the ram stops (6.18)
+                v_new = 0.0
+                stuck = True
+                ff = fd
+                if n_ev < ev_t.size:
+                    ev_t[n_ev] = t + h
+                    ev_code[n_ev] = EV_STICK
+                n_ev += 1
+            v = v_new
+        x_new = x + h * v
+        if fixed == 0 and x_new <= par[X_CONTACT]:
+            # the ram meets the solid mold (or the front stop): fixed from here, 6.1.4.2
+            th = 1.0
+            if x != x_new:
+                th = (x - par[X_CONTACT]) / (x - x_new)
+            x_new = par[X_CONTACT]
+            v = (x_new - x) / h  # volume change of this step, then at rest
+            fixed = 1 if par[X_CONTACT] > 0.0 else 2
+            t_contact = t + th * h
+            if n_ev < ev_t.size:
+                ev_t[n_ev] = t_contact
+                ev_code[n_ev] = EV_CONTACT if fixed == 1 else EV_END_STOP
+            n_ev += 1
+        x = x_new
+        if x > par[X_REAR]:
+            state[0] = x
+            state[1] = v
+            state[2] = pl
+            state[3] = pa
+            state[4] = pr
+            state[5] = wr
+            return 2, i, n_ev, state
+        # --- relief transient, exact ZOH of 6.1.4.1; the line is held at its new value ------
+        e_r = pr - p_set
+        pr_new = p_set + par[PHI00] * e_r + par[PHI01] * wr
+        wr = par[PHI10] * e_r + par[PHI11] * wr
+        pr = pr_new
+        p_max = pr if pr < par[P_RMAX] else par[P_RMAX]
+        if p_max < p0:
+            p_max = p0
+        # --- pressures: orifice 6.13 by backward Euler, 6.5 and 6.15 -----------------------
+        C_a = (par[V_A0] - A * x) / beta
+        cv = par[C_V_PACK] if fixed == 1 else par[C_V]
+        src_a = A * v - par[C_1] * (pa - p0)  # 6.15 (v < 0 grows the volume)
+        hk = h * cv * (1.0 / C_l + 1.0 / C_a)
+        r = (pl - pa) + h * (qp / C_l - src_a / C_a)
+        u, sg = _orifice_step(r, hk)
+        q2 = cv * sg * u
+        pl_new = pl + h * (qp - q2) / C_l  # 6.5
+        if pl_new > p_max or pl_new < p0:
+            # the relief valve (or the zero-gauge floor) holds the line, 6.7
+            pl_new = p_max if pl_new > p_max else p0
+            r = (pl_new - pa) - h * src_a / C_a
+            u, sg = _orifice_step(r, h * cv / C_a)
+            q2 = cv * sg * u
+        pa_new = pa + h * (q2 + src_a) / C_a
+        if pa_new < par[P_FLOOR]:
+            pa_new = par[P_FLOOR]  # cavitating actuator: held at the vapour floor
+        pl = pl_new
+        pa = pa_new
+        if fixed != 0:
+            v = 0.0
+        fd_prev = fd
+        if not (np.isfinite(pl) and np.isfinite(pa) and np.isfinite(v) and np.isfinite(x)):
+            state[0] = x
+            state[1] = v
+            state[2] = pl
+            state[3] = pa
+            state[4] = pr
+            state[5] = wr
+            return 1, i, n_ev, state
+    state[0] = x
+    state[1] = v
+    state[2] = pl
+    state[3] = pa
+    state[4] = pr
+    state[5] = wr
+    return 0, n_steps, n_ev, state
