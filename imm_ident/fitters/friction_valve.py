@@ -1,0 +1,207 @@
+"""`imm-ident fit friction` on a valve machine: Coulomb force F_c and breakaway velocity D_v (6.18).
+
+From the strokes of flow-valve sweeps (logs.md, `flow_valve_sweep`): at steady velocity
+the force balance of the ram (6.17-6.19, `imm_ident.models.actuator.ram_acceleration`)
+
+    m dv/dt = -P_a A_a - F_f,   F_f = sgn(v) F_c  (6.18, viscous friction neglected)
+
+leaves F_c = P_a A_a + m dv/dt (the ram moves forward, v < 0, with P_a gauge). Each
+plateau of the flow-valve voltage that moves the ram steadily gives one estimate; the
+mass term corrects what acceleration is left in its window. The breakaway velocity D_v
+shows where steady sliding gives way to stick-slip: plateaus whose mean speed is below
+D_v move in jerks (the ram sticks while |v| < D_v, 6.18), those above it slide steadily.
+
+`imm_ident.fitters.friction.FrictionFitter` dispatches here when `machine.drive` is
+`valve`; `ValveFrictionFitter` is the same fitter as a class of its own.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from imm_ident.errors import BadInput
+from imm_ident.fitters import segments as seg
+from imm_ident.fitters.base import Estimate, FitResult, Segment
+from imm_ident.fitters.flow_valve import check_logs, load_sweep, plateau_flows, profile_value
+
+CHANNELS = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
+
+
+def stick_fraction(v: np.ndarray, v_mean: float) -> float:
+    """Share of samples at which the ram stands (|v| below 30 % of the mean speed)."""
+    return float(np.mean(np.abs(v) < 0.3 * abs(v_mean))) if v.size else 0.0
+
+
+def stick_entries(t: np.ndarray, v: np.ndarray, speed: float) -> tuple[list[float], float]:
+    """Speeds at which a sliding ram sticks (|v| jumps to zero, 6.18), and the velocity noise.
+
+    A stick is a run of at least two samples with |v| below 3 noise sigmas (and below
+    15 % of the plateau's mean speed); the speed it sticks at is the line through the
+    four samples before the run, taken at the run's first sample.
+    """
+    sigma = seg.noise_sigma(v)
+    low = np.abs(v) < max(3 * sigma, 1e-9)
+    low &= np.abs(v) < 0.15 * speed if speed > 0 else low
+    edges = np.diff(np.concatenate([[0], low.astype(int), [0]]))
+    out = []
+    for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]):
+        if b - a < 2 or a < 5:
+            continue
+        pre = slice(a - 4, a)
+        if np.any(low[pre]):
+            continue
+        c = np.polyfit(t[pre] - t[a], v[pre], 1)
+        vs = abs(float(np.polyval(c, -0.5 * (t[a] - t[a - 1]))))
+        if vs > 3 * sigma:
+            out.append(vs)
+    return out, sigma
+
+
+def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5, **_: Any) -> FitResult:
+    """Coulomb force and breakaway velocity of the valve machine's ram (6.18) from sweeps.
+
+    Parameters
+    ----------
+    logs : flow_valve_sweep logs (channels flow_valve_voltage, screw_position,
+        line_pressure, cylinder_pressure)
+    profile : the profile mapping; needs constants.actuator_area, constants.moving_mass,
+        constants.supply_pressure, constants.line_volume, constants.actuator_volume_at_zero
+        and oil.bulk_modulus (the plateau windows come from the flow balance)
+    """
+    who = "fit friction (valve machine)"
+    check_logs(logs, "flow_valve_sweep", CHANNELS, who)
+    A_a = profile_value(profile, "constants", "actuator_area", needed_by=who)
+    m = profile_value(profile, "constants", "moving_mass", needed_by=who)
+    p_sup = profile_value(profile, "constants", "supply_pressure", needed_by=who)
+    V_l = profile_value(profile, "constants", "line_volume", needed_by=who)
+    V_a0 = profile_value(profile, "constants", "actuator_volume_at_zero", needed_by=who)
+    beta = profile_value(profile, "oil", "bulk_modulus", needed_by=who)
+    delay = profile_value(profile, "flow_valve", "delay", needed_by=who, required=False) or 0.0
+    warnings: list[str] = []
+    rows = []
+    sweeps = [load_sweep(lg, p_limit=0.02 * p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
+    for sw in sweeps:
+        warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
+        flows = plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=0.0, delay=delay, rest_level=rest_level)
+        v_fine = seg.local_slope(sw.t, sw.x, 0.005)
+        for f in flows:
+            if not f.moving:
+                continue
+            w = (sw.t >= f.w_start) & (sw.t <= f.w_end)
+            tt = sw.t[w]
+            vv = sw.v[w]
+            acc = float(np.polyfit(tt - tt[0], vv, 1)[0]) if tt.size > 3 else 0.0
+            pa = sw.p_a[w]
+            F = float(np.median(pa)) * A_a + m * acc  # 6.19 with v < 0: -P_a A_a - F_f = m a, F_f = -F_c
+            n = pa.size
+            se = 1.2533 * 1.4826 * float(np.median(np.abs(pa - np.median(pa)))) * A_a / math.sqrt(n)
+            sf = stick_fraction(v_fine[w], f.velocity)
+            rows.append({"log": sw.name, "voltage": f.voltage, "speed": abs(f.velocity), "F": F, "se": max(se, 1e-3), "stick": sf, "w": (f.w_start, f.w_end), "n": n})
+    if not rows:
+        raise BadInput(f"{logs[0].name}: no plateau of flow_valve_voltage moves the ram; no stroke to take the friction from")
+    steady = [r for r in rows if r["stick"] < 0.1]
+    sticky = [r for r in rows if r["stick"] >= 0.1]
+    if len(steady) < 2:
+        raise BadInput(f"{logs[0].name}: fewer than two strokes at steady velocity; F_c needs them")
+    F = np.array([r["F"] for r in steady])
+    se = np.array([r["se"] for r in steady])
+    speed = np.array([r["speed"] for r in steady])
+    # robust mean over the strokes (median, then the scatter as the error)
+    Fc = float(np.median(F))
+    scatter = 1.4826 * float(np.median(np.abs(F - Fc)))
+    Fc_se = max(1.2533 * scatter / math.sqrt(F.size), float(1.0 / math.sqrt(np.sum(1.0 / se**2))))
+    if F.size < 3:
+        warnings.append(f"only {F.size} steady strokes: too few segments for F_c")
+    # viscous friction is neglected by 6.18; say so when the strokes show it
+    if F.size >= 3 and np.ptp(speed) > 0:
+        slope, icpt = np.polyfit(speed, F, 1)
+        pred = np.polyval([slope, icpt], speed)
+        s_res = float(np.sqrt(np.sum((F - pred) ** 2) / max(F.size - 2, 1)))
+        s_slope = s_res / math.sqrt(float(np.sum((speed - speed.mean()) ** 2)))
+        if abs(slope) > 3 * s_slope and abs(slope) * speed.max() > 0.05 * abs(Fc):
+            warnings.append(f"the friction force changes with speed ({slope:.3g} N s/m): viscous friction, neglected by 6.18, is visible")
+    # breakaway velocity: the speed at which the sliding ram sticks (6.18)
+    entries, v_noise = [], []
+    for sw in sweeps:
+        v_sig = sw.v_meas if sw.v_meas is not None else seg.local_slope(sw.t, sw.x, 0.003)
+        for r in sticky:
+            if r["log"] != sw.name:
+                continue
+            w = (sw.t >= r["w"][0]) & (sw.t <= r["w"][1])
+            e, nv = stick_entries(sw.t[w], v_sig[w], r["speed"])
+            entries += e
+            v_noise.append(nv)
+    Dv_est = None
+    if len(entries) >= 5:
+        ent = np.array(entries)
+        Dv = float(np.median(ent))
+        Dv_se = float(1.2533 * 1.4826 * np.median(np.abs(ent - Dv)) / math.sqrt(ent.size))
+        if max(v_noise) < 0.5 * Dv:
+            Dv_est = Estimate(Dv, "m/s", Dv_se, None)
+        else:
+            warnings.append("the velocity signal is too noisy to resolve the breakaway velocity")
+    if Dv_est is None:
+        v_bound = float(speed.min())
+        Dv_est = Estimate(
+            v_bound, "m/s", None,
+            f"not excited: {len(entries)} stick events resolved (no stick-slip plateau, or velocity too noisy); "
+            "the value is an upper bound (the slowest steady stroke)",
+        )
+        warnings.append("breakaway_velocity is not excited by these logs; it is only an upper bound")
+    resid = F - Fc
+    rmse = float(np.sqrt(np.mean(resid**2)))
+    ss = float(np.sum((F - F.mean()) ** 2))
+    metrics = {
+        "rmse": rmse,
+        "nrmse": rmse / abs(Fc) if Fc else float("nan"),
+        "r2": 1.0 - float(np.sum(resid**2)) / ss if ss > 0 else 0.0,
+        "n_samples": int(sum(r["n"] for r in steady)),
+        "n_strokes": len(steady),
+        "n_stick_slip": len(sticky),
+    }
+    for sw in sweeps:
+        if sw.offsets.get("cylinder_pressure"):
+            metrics["offset_cylinder_pressure"] = sw.offsets["cylinder_pressure"]
+    segs = tuple(Segment(r["log"], r["w"][0], r["w"][1], f"stroke {r['voltage']:.3g} V{' (stick-slip)' if r in sticky else ''}") for r in rows)
+    return FitResult(
+        subsystem="friction",
+        section=("friction",),
+        params={"coulomb_force": Estimate(Fc, "N", Fc_se), "breakaway_velocity": Dv_est},
+        method="F_c = P_a A_a + m dv/dt over the steady part of each stroke (6.17-6.19), median over strokes; "
+        "D_v between the fastest stick-slip and the slowest steady stroke (6.18)",
+        metrics=metrics,
+        warnings=tuple(dict.fromkeys(warnings)),
+        segments=segs,
+        uses=("constants.actuator_area", "constants.moving_mass", "constants.supply_pressure", "constants.line_volume",
+              "constants.actuator_volume_at_zero", "oil.bulk_modulus", "flow_valve.delay (optional)", *CHANNELS),
+        ok=True,
+        plot_data={"rows": rows, "Fc": Fc, "Fc_se": Fc_se, "sweeps": sweeps},
+    )
+
+
+class ValveFrictionFitter:
+    """Coulomb friction and breakaway velocity of the valve machine (6.18), as a fitter class."""
+
+    subsystem = "friction"
+    experiments = ("flow_valve_sweep",)
+
+    def __init__(self, *, min_plateau: float = 0.3, rest_level: float = 0.5, **_: Any) -> None:
+        self.min_plateau = min_plateau
+        self.rest_level = rest_level
+
+    def fit(self, logs: Sequence[Any], profile: dict) -> FitResult:
+        return fit_valve_friction(logs, profile, min_plateau=self.min_plateau, rest_level=self.rest_level)
+
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]:
+        return plot_valve_friction(result, outdir)
+
+
+def plot_valve_friction(result: FitResult, outdir: Path) -> list[Path]:
+    """The standard figure of the valve friction fit (PNG paths)."""
+    from imm_ident.fitters import plotting
+
+    return plotting.friction_valve_figures(result, Path(outdir))

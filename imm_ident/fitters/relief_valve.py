@@ -1,0 +1,339 @@
+"""`imm-ident fit relief-valve`: calibration and transient of the proportional relief valve.
+
+From relief-valve steps (logs.md, `relief_valve_steps`; thesis 6.1.4.1): the ram is held
+against a solid mold, the flow valve feeds a constant flow and the relief-valve voltage
+is stepped through its range. Per voltage plateau the steady line pressure gives the
+calibration, fitted as two continuous lines with a free breakpoint (three knots, the
+thesis' "two linear continuous functions"); the pressure transient after each step is a
+second-order response with a dead time, fitted jointly over all steps (natural
+frequency, damping ratio, delay), with the model functions of
+`imm_ident.models.relief_valve`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from imm_ident.errors import BadInput, FitFailed
+from imm_ident.fitters import segments as seg
+from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
+from imm_ident.fitters.flow_valve import (
+    check_logs,
+    correlation_warnings,
+    initial_rest,
+    lmfit_stderr,
+    on_common_grid,
+    at_bound,
+    zero_offset,
+)
+
+
+@dataclass
+class ReliefPlateau:
+    log: str
+    voltage: float
+    t_start: float
+    t_end: float
+    w_start: float
+    w_end: float
+    pressure: float  # steady gauge pressure [Pa]
+    stderr: float
+    settled: bool
+
+
+@dataclass
+class ReliefLog:
+    name: str
+    t: np.ndarray
+    Vr: np.ndarray
+    p: np.ndarray  # gauge, offset removed [Pa]
+    channel: str
+    plateaus: list[seg.Plateau]
+    steps: list[seg.Step]
+    offset: float
+    note: str | None
+
+
+def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit: float) -> ReliefLog:
+    """The pressure (line_pressure, else cylinder_pressure) and the relief command on one grid."""
+    channel = "line_pressure" if "line_pressure" in log else "cylinder_pressure"
+    names = ["relief_valve_voltage", channel] + (["flow_valve_voltage"] if "flow_valve_voltage" in log else [])
+    t, d = on_common_grid(log, names)
+    if "flow_valve_voltage" in d:
+        rest = initial_rest(t, d["flow_valve_voltage"], rest_level)
+        off, note = zero_offset(d[channel], rest, p_limit)
+    else:
+        off, note = 0.0, "no flow_valve_voltage channel to find the unpressurised start; a constant sensor offset is not removed"
+    p = d[channel] - off
+    Vr = d["relief_valve_voltage"]
+    # plateaus only where the pump feeds (after the first opening of the flow valve)
+    pls = seg.find_plateaus(t, Vr, min_duration=min_plateau)
+    steps = seg.find_steps(t, Vr, min_duration=min_plateau)
+    if "flow_valve_voltage" in d:
+        opened = np.nonzero(d["flow_valve_voltage"] > rest_level)[0]
+        t_open = float(t[opened[0]]) if opened.size else float("inf")
+        pls = [q for q in pls if q.t_end > t_open + 0.2]
+        pls = [q if q.t_start >= t_open else seg.Plateau(t_open + 0.2, q.t_end, q.level, int(np.searchsorted(t, t_open + 0.2)), q.i_end, q.spread) for q in pls]
+        steps = [s for s in steps if s.t_step > t_open]
+    return ReliefLog(log.name, t, Vr, p, channel, pls, steps, off, note)
+
+
+def steady_pressures(rl: ReliefLog, settle_fraction: float = 0.4) -> list[ReliefPlateau]:
+    """Median pressure over the last part of each plateau, and whether it had settled."""
+    out = []
+    sigma = max(seg.noise_sigma(rl.p), 1.0)
+    for q in rl.plateaus:
+        w0 = q.t_end - settle_fraction * q.duration
+        m = (rl.t >= w0) & (rl.t <= q.t_end)
+        n = int(m.sum())
+        if n < 10:
+            continue
+        pv = rl.p[m]
+        med = float(np.median(pv))
+        se = 1.2533 * max(1.4826 * float(np.median(np.abs(pv - med))), sigma) / math.sqrt(n)
+        half = n // 2
+        drift = abs(float(np.median(pv[half:])) - float(np.median(pv[:half])))
+        settled = drift < 6 * se * math.sqrt(2) + 2e-3 * abs(med)
+        out.append(ReliefPlateau(rl.name, q.level, q.t_start, q.t_end, float(rl.t[m][0]), float(rl.t[m][-1]), med, se, settled))
+    return out
+
+
+def fit_calibration(V: np.ndarray, p: np.ndarray, sp: np.ndarray):
+    """Two continuous lines with a free breakpoint (6.1.4.1), ends held outside the knots.
+
+    The outer knots sit at the lowest and highest plateau voltages unless the data show
+    a held (flat) end, in which case that knot is free too (chosen by BIC). Robust
+    (soft-L1) least squares, several starts for the breakpoint.
+    """
+    import lmfit
+
+    from imm_ident.models.relief_valve import relief_calibration
+
+    lo, hi = float(V.min()), float(V.max())
+    best = None
+    for free_lo in (False, True):
+        for free_hi in (False, True):
+            for xb0 in np.linspace(lo, hi, 7)[1:-1]:
+                pars = lmfit.Parameters()
+                pars.add("x0", value=lo, vary=free_lo, min=lo - 1e-9, max=hi)
+                pars.add("xb", value=xb0, min=lo, max=hi)
+                pars.add("x1", value=hi, vary=free_hi, min=lo, max=hi + 1e-9)
+                for name, xv in (("y0", lo), ("yb", xb0), ("y1", hi)):
+                    pars.add(name, value=float(np.interp(xv, V, p)))
+
+                def res(pp):
+                    kx = [pp["x0"].value, pp["xb"].value, pp["x1"].value]
+                    if not kx[0] < kx[1] < kx[2]:
+                        return 1e6 * np.ones_like(p)
+                    return (relief_calibration(V, kx, [pp["y0"].value, pp["yb"].value, pp["y1"].value]) - p) / sp
+
+                try:
+                    r = lmfit.minimize(res, pars, method="least_squares", loss="soft_l1", f_scale=3.0)
+                except (ValueError, np.linalg.LinAlgError):
+                    continue
+                k = sum(1 for q in r.params.values() if q.vary)
+                chi2 = float(np.sum(np.minimum(r.residual**2, 100.0)))
+                bic = chi2 + k * math.log(max(V.size, 2))
+                if best is None or bic < best[0]:
+                    best = (bic, r)
+    if best is None:
+        raise FitFailed("the relief calibration fit did not converge")
+    return best[1]
+
+
+def _windows(rls: Sequence[ReliefLog], steady: dict[tuple[str, float], float], horizon: float):
+    """Per step: (t, p, t_step, p_from, p_to, log) over the plateau after it (up to `horizon` s)."""
+    wins = []
+    for rl in rls:
+        for st in rl.steps:
+            a = steady.get((rl.name, st.before.t_end))
+            b = steady.get((rl.name, st.after.t_end))
+            if a is None or b is None or abs(b - a) < 1.0:
+                continue
+            m = (rl.t >= st.t_step - 0.05) & (rl.t <= min(st.t_step + horizon, st.after.t_end))
+            if m.sum() < 10:
+                continue
+            wins.append((rl.t[m], rl.p[m], st.t_step, a, b, rl.name))
+    return wins
+
+
+class ReliefValveFitter:
+    """Relief-valve calibration (two lines, three knots) and its second-order transient with delay.
+
+    Parameters
+    ----------
+    min_plateau : shortest relief-voltage plateau to use [s]
+    horizon : longest stretch after a step used for the transient [s]
+    rest_level : flow-valve voltages up to this count as the pump shut off [V]
+    """
+
+    subsystem = "relief-valve"
+    experiments = ("relief_valve_steps",)
+
+    def __init__(self, *, min_plateau: float = 0.3, horizon: float = 1.0, rest_level: float = 0.5, **_: Any) -> None:
+        self.min_plateau = min_plateau
+        self.horizon = horizon
+        self.rest_level = rest_level
+
+    def fit(self, logs: Sequence[Any], profile: dict) -> FitResult:
+        import lmfit
+
+        from imm_ident.models.relief_valve import relief_calibration, second_order_step
+
+        check_logs(logs, "relief_valve_steps", ("relief_valve_voltage",), "fit relief-valve")
+        for lg in logs:
+            if "line_pressure" not in lg and "cylinder_pressure" not in lg:
+                lg.require("line_pressure", needed_by="fit relief-valve; record it in the relief_valve_steps log")
+        p_max = ((profile.get("constants") or {}).get("relief_pressure_max") or {}).get("value")
+        p_limit = 0.02 * float(p_max) if p_max else 5e5
+        warnings: list[str] = []
+        rls = [load_relief_log(lg, min_plateau=self.min_plateau, rest_level=self.rest_level, p_limit=p_limit) for lg in logs]
+        plats: list[ReliefPlateau] = []
+        for rl in rls:
+            if rl.note:
+                warnings.append(f"{rl.name}: {rl.note}")
+            plats += steady_pressures(rl)
+        used = [q for q in plats if q.settled]
+        if len(plats) - len(used):
+            warnings.append(f"{len(plats) - len(used)} plateau(s) had not settled and are left out of the calibration")
+        if len(used) < 4:
+            raise BadInput(f"{logs[0].name}: only {len(used)} settled relief-voltage plateaus; the calibration needs at least 4")
+        V = np.array([q.voltage for q in used])
+        P = np.array([q.pressure for q in used])
+        sP = np.array([max(q.stderr, 1e-4 * abs(q.pressure), 1.0) for q in used])
+        cal = fit_calibration(V, P, sP)
+        kx = [cal.params[n].value for n in ("x0", "xb", "x1")]
+        ky = [cal.params[n].value for n in ("y0", "yb", "y1")]
+        model = relief_calibration(V, kx, ky)
+        # plateaus that stay well below the setting: the flow could not build the pressure
+        short = (P < model - np.maximum(5 * sP, 0.02 * np.abs(model)))
+        if short.any():
+            warnings.append(f"{int(short.sum())} plateau(s) stay below the relief setting (flow too small to reach it) and are left out")
+            V, P, sP = V[~short], P[~short], sP[~short]
+            used = [q for q, s in zip(used, short) if not s]
+            cal = fit_calibration(V, P, sP)
+            kx = [cal.params[n].value for n in ("x0", "xb", "x1")]
+            ky = [cal.params[n].value for n in ("y0", "yb", "y1")]
+            model = relief_calibration(V, kx, ky)
+        y_se = []
+        for n in ("y0", "yb", "y1"):
+            se, _ = lmfit_stderr(cal.params[n])
+            y_se.append(float("nan") if se is None else se)
+        corr, cw = correlation_warnings(cal)
+        warnings.extend(cw)
+        for n in ("xb",):
+            if at_bound(cal.params[n]):
+                warnings.append("the calibration breakpoint is at the end of the voltage range: the data show one line")
+        # transient: each step from the steady level before to the one after (keyed by plateau end)
+        steady = {(q.log, q.t_end): q.pressure for q in plats}
+        wins = _windows(rls, steady, self.horizon)
+        if len(wins) < 2:
+            raise BadInput(f"{logs[0].name}: fewer than two relief-voltage steps with a steady level before and after")
+        dt = min(float(np.median(np.diff(rl.t))) for rl in rls)
+        wn0, z0, d0 = self._initial_transient(wins, dt)
+        tp = lmfit.Parameters()
+        tp.add("natural_frequency", value=wn0, min=1.0, max=2 * math.pi / (2 * dt))
+        tp.add("damping_ratio", value=z0, min=0.02, max=3.0)
+        tp.add("delay", value=d0, min=0.0, max=self.horizon / 2)
+
+        def tres(pp):
+            wn, z, d = pp["natural_frequency"].value, pp["damping_ratio"].value, pp["delay"].value
+            return np.concatenate([second_order_step(t, ts, a, b, wn, z, d) - p for t, p, ts, a, b, _ in wins])
+
+        tfit = lmfit.minimize(tres, tp, method="least_squares", loss="soft_l1", f_scale=3 * max(seg.noise_sigma(rls[0].p), 1.0))
+        c2, w2 = correlation_warnings(tfit)
+        corr.update(c2)
+        warnings.extend(w2)
+        params: dict[str, Estimate] = {}
+        for n, unit in (("natural_frequency", "rad/s"), ("damping_ratio", "1"), ("delay", "s")):
+            par = tfit.params[n]
+            se, note = lmfit_stderr(par)
+            if at_bound(par):
+                warnings.append(f"{n} is at a bound of the fit")
+                se, note = None, "at a bound"
+            params[n] = Estimate(float(par.value), unit, se, note)
+        cal_curve = CurveEstimate(
+            x=tuple(float(v) for v in kx), y=tuple(float(v) for v in ky), x_unit="V", y_unit="Pa",
+            y_stderr=tuple(y_se) if all(np.isfinite(y_se)) else None, interpolation="linear",
+        )
+        resid = P - model
+        rmse = float(np.sqrt(np.mean(resid**2)))
+        ss = float(np.sum((P - P.mean()) ** 2))
+        tr = np.concatenate([second_order_step(t, ts, a, b, params["natural_frequency"].value, params["damping_ratio"].value, params["delay"].value) - p for t, p, ts, a, b, _ in wins])
+        pall = np.concatenate([p for _, p, *_ in wins])
+        metrics = {
+            "rmse": rmse,
+            "nrmse": rmse / float(np.ptp(P)) if np.ptp(P) > 0 else float("nan"),
+            "r2": 1.0 - float(np.sum(resid**2)) / ss if ss > 0 else float("nan"),
+            "n_samples": int(pall.size),
+            "n_plateaus": len(used),
+            "n_steps": len(wins),
+            "transient_rmse": float(np.sqrt(np.mean(tr**2))),
+            "transient_r2": 1.0 - float(np.sum(tr**2)) / float(np.sum((pall - pall.mean()) ** 2)),
+        }
+        for rl in rls:
+            if rl.offset:
+                metrics[f"offset_{rl.channel}"] = rl.offset
+        if len(used) < 6:
+            warnings.append(f"only {len(used)} plateaus for a three-knot calibration: too few segments")
+        segs = tuple(Segment(q.log, q.w_start, q.w_end, f"steady {q.voltage:.3g} V") for q in used)
+        segs += tuple(Segment(name, t[0], t[-1], "step") for t, _, _, _, _, name in wins)
+        channel = sorted({rl.channel for rl in rls})
+        return FitResult(
+            subsystem=self.subsystem,
+            section=("relief_valve",),
+            params=params,
+            curves={"calibration": cal_curve},
+            method=(
+                "steady pressure = median of the last 40 % of each relief-voltage plateau; two continuous lines "
+                "with a free breakpoint by robust lmfit least squares (BIC over held ends); second-order step "
+                "response with dead time fitted jointly over all steps (6.1.4.1)"
+            ),
+            metrics=metrics,
+            correlations=corr,
+            warnings=tuple(dict.fromkeys(warnings)),
+            segments=segs,
+            uses=tuple(["relief_valve_voltage", *channel, "flow_valve_voltage (zero reference, optional)", "constants.relief_pressure_max (optional)"]),
+            ok=True,
+            plot_data={"plateaus": used, "V": V, "P": P, "sP": sP, "wins": wins, "rls": rls},
+        )
+
+    @staticmethod
+    def _initial_transient(wins, dt: float) -> tuple[float, float, float]:
+        """Starting values from the mean normalised step response, over a grid of starts."""
+        import lmfit
+
+        from imm_ident.models.relief_valve import second_order_step
+
+        T = np.arange(0.0, min(w[0][-1] - w[2] for w in wins), dt)
+        acc = np.zeros_like(T)
+        wsum = 0.0
+        for t, p, ts, a, b, _ in wins:
+            g = (np.interp(ts + T, t, p) - a) / (b - a)
+            acc += (b - a) ** 2 * g
+            wsum += (b - a) ** 2
+        g = acc / wsum
+        best = None
+        for wn in (10.0, 30.0, 100.0, 300.0):
+            for z in (0.2, 0.5, 0.9):
+                for d in (0.0, 0.02, 0.1):
+                    if d >= T[-1] / 2:
+                        continue
+                    pars = lmfit.Parameters()
+                    pars.add("wn", value=wn, min=0.5, max=math.pi / dt)
+                    pars.add("z", value=z, min=0.02, max=3.0)
+                    pars.add("d", value=d, min=0.0, max=max(T[-1] / 2, dt))
+                    r = lmfit.minimize(lambda pp: second_order_step(T, 0.0, 0.0, 1.0, pp["wn"].value, pp["z"].value, pp["d"].value) - g, pars, method="least_squares")
+                    if best is None or r.chisqr < best.chisqr:
+                        best = r
+        return best.params["wn"].value, best.params["z"].value, best.params["d"].value
+
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]:
+        from imm_ident.fitters import plotting
+
+        return plotting.relief_valve_figures(result, Path(outdir))
