@@ -1,10 +1,214 @@
-"""`imm-ident simulate` (cli.md)."""
+"""`imm-ident simulate PROFILE --experiment KIND -o LOG` (cli.md): run the model, write a log.
+
+Dispatches on the profile's `machine.drive`: `valve` runs `imm_ident.sim.valve`,
+`servo_pump` runs `imm_ident.sim.servo`. The log is written by
+`imm_ident.logs.write_log` (MCAP or CSV by the suffix of LOG) with the experiment's
+metadata of logs.md; `--units` converts channels from SI on writing.
+"""
 
 from __future__ import annotations
 
-from imm_ident.errors import NotImplementedYet
+from pathlib import Path
+from typing import Annotated, Any, Optional
+
+import typer
+
+VALVE_KINDS = ("flow_valve_sweep", "relief_valve_steps", "injection")
+SERVO_KINDS = ("dry_run", "melt_cushion", "injection")
 
 
-def simulate() -> int:
-    """Not implemented yet."""
-    raise NotImplementedYet("'simulate' is not implemented yet")
+def simulate(
+    profile: Annotated[Path, typer.Argument(help="Machine profile (YAML, profile.md) to simulate.", show_default=False)],
+    experiment: Annotated[
+        str,
+        typer.Option(
+            "--experiment",
+            "-e",
+            help="Experiment of logs.md: flow_valve_sweep, relief_valve_steps, injection (valve machine); "
+            "dry_run, melt_cushion, injection (servo machine).",
+            show_default=False,
+        ),
+    ],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Log to write: NAME.mcap or NAME.csv.", show_default=False)],
+    mold: Annotated[Optional[str], typer.Option("--mold", help="Mold id (profile `molds`), for injection.")] = None,
+    polymer: Annotated[Optional[str], typer.Option("--polymer", help="Polymer id (profile `polymers`).")] = None,
+    units: Annotated[
+        Optional[str],
+        typer.Option(
+            "--units",
+            help="Units to write instead of SI, comma separated, e.g. 'bar,mm,rpm': each applies to every "
+            "channel of its kind (a length unit also sets the velocity, mm -> mm/s).",
+        ),
+    ] = None,
+    duration: Annotated[Optional[float], typer.Option("--duration", help="Length of the whole run [s] (default: the experiment's own).")] = None,
+    seed: Annotated[
+        Optional[int],
+        typer.Option("--seed", help="Record through the bundled datasets' sensor layer (noise, ADC, clock jitter) with this seed; without it the log is exact."),
+    ] = None,
+    option: Annotated[
+        Optional[list[str]],
+        typer.Option("--option", help="Experiment option KEY=VALUE (YAML value), e.g. --option flow_voltage=2; repeatable."),
+    ] = None,
+) -> int:
+    """Simulate one experiment on the machine of PROFILE and write it as a log."""
+    import sys
+
+    result = run_simulation(profile, experiment, mold=mold, polymer=polymer, duration=duration, seed=seed,
+                            options=parse_options(option or []))
+    from imm_ident.logs import write_log
+
+    unit_map = parse_units(units, list(result.channels))
+    write_log(output, result, units=unit_map)
+    typer.echo(
+        f"wrote {output}: {experiment} on {result.metadata.get('machine', '?')}, "
+        f"{result.duration:.3f} s, channels {', '.join(result.channels)}"
+    )
+    if seed is None:
+        print("note: exact signals (no sensor layer); pass --seed N for measured-looking ones", file=sys.stderr)
+    return 0
+
+
+def parse_options(items: list[str]) -> dict[str, Any]:
+    """`KEY=VALUE` strings to a dict, the value read as YAML (numbers, lists, mappings)."""
+    from imm_ident.errors import BadInput
+
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise BadInput(f"--option '{item}': expected KEY=VALUE")
+        import yaml
+
+        try:
+            out[key.strip()] = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise BadInput(f"--option '{item}': the value is not YAML ({str(exc).splitlines()[0]})") from None
+    return out
+
+
+def parse_units(text: str | None, channels: list[str]) -> dict[str, str] | None:
+    """'bar,mm,rpm' to {channel: unit} for the channels of each unit's kind."""
+    if not text:
+        return None
+    from imm_ident.errors import BadInput
+    from imm_ident.logs.units import channel_kind, lookup
+
+    by_kind: dict[str, str] = {}
+    for sym in (s.strip() for s in text.split(",")):
+        if not sym:
+            continue
+        u = lookup(sym)
+        if u is None:
+            raise BadInput(f"--units: unknown unit '{sym}'")
+        by_kind[u.kind] = sym
+    if "length" in by_kind and "velocity" not in by_kind and lookup(by_kind["length"] + "/s") is not None:
+        by_kind["velocity"] = by_kind["length"] + "/s"
+    return {ch: by_kind[channel_kind(ch)] for ch in channels if channel_kind(ch) in by_kind}
+
+
+def _read_profile(path: Path) -> dict:
+    """The profile as a plain dict (imm_ident.profile.read_profile checks it fully)."""
+    from imm_ident.errors import ProfileError
+
+    if not path.is_file():
+        raise ProfileError("no such profile file", path=path)
+    try:
+        from imm_ident.profile import read_profile
+    except ImportError:  # pragma: no cover - only before the profile layer exists
+        from ruamel.yaml import YAML, YAMLError
+
+        try:
+            data = YAML(typ="safe").load(path.read_text())
+        except YAMLError as exc:
+            raise ProfileError(f"not readable as YAML: {str(exc).splitlines()[0]}", path=path) from None
+        if not isinstance(data, dict):
+            raise ProfileError("not a profile (expected a mapping)", path=path)
+        return data
+    return read_profile(path)
+
+
+def run_simulation(
+    profile: Path,
+    experiment: str,
+    *,
+    mold: str | None = None,
+    polymer: str | None = None,
+    duration: float | None = None,
+    seed: int | None = None,
+    options: dict[str, Any] | None = None,
+):
+    """Read the profile, run the experiment on its drive's simulator; returns a `Log` (SI, gauge)."""
+    from imm_ident.errors import BadInput, NotImplementedYet, ProfileError
+
+    prof = _read_profile(profile)
+    drive = (prof.get("machine") or {}).get("drive")
+    machine_id = str((prof.get("machine") or {}).get("id", ""))
+    kinds = {"valve": VALVE_KINDS, "servo_pump": SERVO_KINDS}.get(drive)
+    if kinds is None:
+        raise ProfileError(f"machine.drive is '{drive}', expected valve or servo_pump", path=profile)
+    if experiment not in kinds:
+        raise BadInput(f"--experiment '{experiment}' is not one the {drive} machine runs ({', '.join(kinds)})")
+    if duration is not None and not duration > 0:
+        raise BadInput(f"--duration must be positive, got {duration} s")
+    try:
+        from imm_ident.profile import missing_for_simulation
+    except ImportError:  # pragma: no cover
+        missing = []
+    else:
+        missing = missing_for_simulation(prof)
+    if drive == "valve":
+        missing = [m for m in missing if not m.startswith(("molds", "polymers"))]
+    if missing:
+        raise ProfileError(f"missing what the {drive} model needs: {', '.join(missing)}", path=profile)
+    opts = dict(options or {})
+    if duration is not None:
+        opts["duration"] = duration
+    metadata = {"experiment": experiment, "machine": machine_id}
+    if drive == "valve":
+        from imm_ident.sim.valve import response_to_log, run_experiment
+
+        try:
+            resp = run_experiment(prof, experiment, options=opts)
+        except ProfileError as exc:
+            raise ProfileError(exc.message, path=profile) from None
+        if experiment == "injection":
+            # the thesis' packing phase presses against an already solid mold (6.1.4)
+            metadata["mold"] = mold or "solid"
+            metadata["polymer"] = polymer or "unspecified"
+        else:
+            metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
+        log = response_to_log(resp, metadata)
+    else:
+        try:
+            from imm_ident.sim import servo
+        except ImportError:
+            raise NotImplementedYet("simulate: the servo_pump simulator is not implemented yet") from None
+        if not hasattr(servo, "run_experiment"):
+            raise NotImplementedYet("simulate: the servo_pump simulator is not implemented yet")
+        resp = servo.run_experiment(prof, experiment, mold=mold, polymer=polymer, options=opts or None)
+        metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
+        from imm_ident.logs.model import Log
+
+        if isinstance(resp, Log):
+            log = resp
+            log.metadata.update({k: v for k, v in metadata.items() if k not in log.metadata})
+        elif hasattr(servo, "response_to_log"):
+            log = servo.response_to_log(resp, metadata)
+        else:
+            raise NotImplementedYet("simulate: the servo_pump simulator gives no log yet (response_to_log)")
+    if seed is not None:
+        log = _measure(log, drive, seed)
+    return log
+
+
+def _measure(log, drive: str, seed: int):
+    """Record the clean log through the sensor layer of the bundled datasets."""
+    from imm_ident.errors import NotImplementedYet
+
+    try:
+        from imm_ident.datasets import SERVO_SENSORS, VALVE_SENSORS
+        from imm_ident.sim.sensors import measure
+    except ImportError:  # pragma: no cover
+        raise NotImplementedYet("simulate --seed: the sensor layer is not available") from None
+    layer = VALVE_SENSORS if drive == "valve" else SERVO_SENSORS
+    return measure(log, layer, seed=int(seed))

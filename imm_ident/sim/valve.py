@@ -522,7 +522,7 @@ def run_experiment(profile: Mapping[str, Any], experiment: str, *, options: Mapp
 def _voltages(opts, key) -> np.ndarray:
     v = np.asarray(opts[key], dtype=float).ravel()
     if v.size == 0 or np.any(~np.isfinite(v)) or np.any(v < 0) or np.any(v > 10):
-        raise BadInput(f"{key}: voltages must lie in 0-10 V, got {list(v)}")
+        raise BadInput(f"{key}: voltages must lie in 0-10 V, got {[float(x) for x in v]}")
     return v
 
 
