@@ -101,8 +101,16 @@ def read_csv(
     if first is None:
         raise LogError("empty file: a header but no rows", path=path)
     sep, decimal = _dialect(header, first)
-    cols = [c for c in header.split(sep)]
-    parsed = [split_header(c) for c in cols]
+    split = header.split(sep)
+    try:  # the parser's own reading of the header (quotes, stray blanks)
+        cols = [str(c) for c in pd.read_csv(path, skiprows=n_comment, sep=sep, nrows=0, engine="c").columns]
+    except Exception:
+        cols = split
+    if len(cols) == len(split):
+        labels = [c.strip().strip('"') for c in split]
+    else:
+        labels = cols
+    parsed = [split_header(c) for c in labels]
     names = [n for n, _ in parsed]
     seen: dict[str, int] = {}
     for i, n in enumerate(names):
@@ -113,7 +121,7 @@ def read_csv(
     # time column
     if cmap is not None and cmap.time is not None:
         src = cmap.time.source
-        hits = [i for i, c in enumerate(cols) if c.strip().strip('"') == src or names[i] == src]
+        hits = [i for i, c in enumerate(labels) if c == src or names[i] == src]
         if not hits:
             raise LogError(f"channel map names time column '{src}', which the log does not have", path=path)
         ti = hits[0]
@@ -128,21 +136,21 @@ def read_csv(
             u = lookup(unit0)
         if name0.lower() not in _TIME_NAMES and not (u is not None and u.kind == "time"):
             raise LogError(
-                f"line {n_comment + 1}: no time column (first column is '{cols[0].strip()}'; expected 'time [s]' "
+                f"line {n_comment + 1}: no time column (first column is '{labels[0]}'; expected 'time [s]' "
                 f"or a channel map with 'time: {{source: ...}}')",
                 path=path,
             )
         t_unit = time_unit(unit0, path=path, what=f"time column '{name0}'")
 
     sources = [
-        Source(key=i, name=names[i], aliases=(cols[i].strip(),), unit=parsed[i][1], label=cols[i].strip())
+        Source(key=i, name=names[i], aliases=(labels[i],), unit=parsed[i][1], label=labels[i])
         for i in range(len(cols))
         if i != ti
     ]
     pl = plan(sources, cmap, wanted=channels, path=path)
     use = sorted({ti, *pl.keys})
 
-    df = _read_frame(pd, path, n_comment, sep, decimal, use, len(cols))
+    df = _read_frame(pd, path, n_comment, sep, decimal, use, cols)
     data_line0 = n_comment + 2  # 1-based line number of the first data row
 
     cache: dict[int, np.ndarray] = {}
@@ -176,15 +184,13 @@ def read_csv(
     if (d < 0).any():
         r = int(np.argmax(d < 0)) + 1
         raise LogError(f"line {data_line0 + r}: time goes backwards (non-monotonic time stamps)", path=path)
-    rows = np.arange(t.size)
+    r0, r1 = 0, t.size  # rows of the window (t is monotonic here)
     if window is not None:
         lo, hi = window
-        m = np.ones(t.size, dtype=bool)
         if lo is not None:
-            m &= t >= lo
+            r0 = int(np.searchsorted(t, lo, side="left"))
         if hi is not None:
-            m &= t < hi
-        rows = rows[m]
+            r1 = max(r0, int(np.searchsorted(t, hi, side="left")))
 
     # Which NaNs are literal "NaN" text (values) rather than blank cells (no sample)?
     text_nan: dict[int, np.ndarray] = {}
@@ -202,13 +208,20 @@ def read_csv(
     for p in pl.channels:
         i = p.source.key
         v = col(i)
-        keep = ~np.isnan(v)
+        tw, vw = t[r0:r1], v[r0:r1]  # views: channels share the time array
+        blank = np.isnan(vw)
         if i in text_nan:
-            keep |= text_nan[i]
-        sel = rows[keep[rows]] if not keep.all() else rows
-        ch = finish_channel(
-            p, t[sel], v[sel], path=path, warnings=warnings, quality=quality, where=lambda k, sel=sel: f"line {data_line0 + int(sel[k])}"
-        )
+            blank &= ~text_nan[i][r0:r1]
+        if blank.any():
+            sel = np.flatnonzero(~blank)
+            tw, vw = tw[sel], vw[sel]
+        else:
+            sel = None
+
+        def where(k, sel=sel):
+            return f"line {data_line0 + r0 + int(k if sel is None else sel[k])}"
+
+        ch = finish_channel(p, tw, vw, path=path, warnings=warnings, quality=quality, where=where)
         if ch is not None:
             out[p.name] = ch
     return Log(
@@ -222,16 +235,20 @@ def read_csv(
     )
 
 
-def _read_frame(pd, path: Path, n_comment: int, sep: str, decimal: str, use: list[int], ncols: int):
-    kw = dict(skiprows=n_comment, sep=sep, header=0, usecols=use)
+def _read_frame(pd, path: Path, n_comment: int, sep: str, decimal: str, use: list[int], cols: list[str]):
+    kw = dict(skiprows=n_comment, sep=sep, header=0)
     if decimal != ".":
         kw["decimal"] = decimal
     try:
-        # pyarrow's multi-threaded parser is the fast path; it is strict about ragged rows,
-        # where the C parser below gives the line number.
-        return pd.read_csv(path, engine="pyarrow", **kw)
+        # pyarrow's multi-threaded parser is the fast path (it takes column names, not
+        # positions); it is strict about ragged rows, where the C parser below gives the
+        # line number.
+        if len(set(cols)) == len(cols):
+            df = pd.read_csv(path, engine="pyarrow", usecols=[cols[i] for i in use], **kw)
+            return df[[cols[i] for i in use]]
     except Exception:
         pass
+    kw["usecols"] = use
     try:
         return pd.read_csv(path, engine="c", **kw)
     except pd.errors.ParserError as exc:

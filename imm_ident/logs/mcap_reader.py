@@ -180,37 +180,37 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
             need[cid].append(fld)
     lo_ns, hi_ns = _window_ns(window, t0)
 
+    times: dict[int, np.ndarray] = {}
+    columns: dict[tuple[int, str], np.ndarray] = {}
     if need:
         try:
             if summary.chunk_indexes and all(ci.message_index_offsets for ci in summary.chunk_indexes):
-                times, payloads = _collect_indexed(f, summary, set(need), lo_ns, hi_ns)
+                times, columns = _collect_indexed(f, summary, topics, need, counts, lo_ns, hi_ns, path)
             else:
                 times, payloads = _collect_iter(reader, topics, set(need), lo_ns, hi_ns)
+                for cid, flds in need.items():
+                    for fld, arr in _decode(topics[cid], payloads.get(cid, []), flds, path).items():
+                        columns[(cid, fld)] = arr
         except LogError:
             raise
         except Exception as exc:
             raise _corrupt(path, exc) from None
-    else:
-        times, payloads = {}, {}
-
-    columns: dict[tuple[int, str], np.ndarray] = {}
-    for cid, flds in need.items():
-        tp = topics[cid]
-        data = payloads.get(cid, [])
-        cols = _decode(tp, data, flds, path)
-        for fld, arr in cols.items():
-            columns[(cid, fld)] = arr
+    # seconds from the log start, one array per topic (its channels share it)
+    seconds = {}
+    for cid, lt in times.items():
+        lt = lt.view(np.int64) if lt.dtype == np.uint64 else lt
+        lt -= np.int64(t0)
+        seconds[cid] = lt * 1e-9
 
     warnings = list(pl.warnings)
     quality: dict[str, dict[str, int]] = {}
     out = {}
     for p in pl.channels:
         cid, fld = p.source.key
-        lt = times.get(cid)
-        if lt is None or lt.size == 0:
+        t = seconds.get(cid)
+        if t is None or t.size == 0:
             warnings.append(f"channel '{p.name}': no samples" + (" in the window" if window is not None else ""))
             continue
-        t = (lt.astype(np.int64) - np.int64(t0)).astype(np.float64) * 1e-9
         ch = finish_channel(p, t, columns[(cid, fld)], path=path, warnings=warnings, quality=quality, sort=True)
         if ch is not None:
             out[p.name] = ch
@@ -320,16 +320,49 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
     raise _Corrupt(f"unsupported chunk compression '{compression}'")
 
 
-def _collect_indexed(f, summary, want: set[int], lo: int | None, hi: int | None):
-    """Per wanted channel: log_time array [ns] and the list of raw payloads."""
-    time_parts: dict[int, list[np.ndarray]] = defaultdict(list)
-    payloads: dict[int, list[bytes]] = defaultdict(list)
+class _Column:
+    """A growing float64 (or int64) array: preallocated when the count is known."""
+
+    def __init__(self, capacity: int | None, dtype):
+        self.dtype = dtype
+        self.buf = np.empty(capacity, dtype) if capacity else None
+        self.parts: list[np.ndarray] = []
+        self.n = 0
+
+    def add(self, a: np.ndarray) -> None:
+        k = a.size
+        if self.buf is not None and self.n + k <= self.buf.size:
+            self.buf[self.n : self.n + k] = a
+        else:
+            if self.buf is not None:  # the count was wrong: fall back to parts
+                self.parts.append(self.buf[: self.n].copy())
+                self.buf = None
+            self.parts.append(np.asarray(a, dtype=self.dtype))
+        self.n += k
+
+    def array(self) -> np.ndarray:
+        if self.buf is not None:
+            return self.buf if self.n == self.buf.size else self.buf[: self.n].copy()
+        return np.concatenate(self.parts) if self.parts else np.empty(0, self.dtype)
+
+
+def _collect_indexed(f, summary, topics, need: dict[int, list[str]], counts, lo: int | None, hi: int | None, path):
+    """Times [ns] per wanted channel and decoded columns per (channel, field), chunk by chunk.
+
+    Each chunk is decompressed once; the wanted messages are located through the chunk's
+    message index, cut out and decoded in bulk while the chunk is at hand, straight into
+    preallocated arrays (the summary's message counts give their sizes).
+    """
+    windowed = lo is not None or hi is not None
+    tcol = {cid: _Column(None if windowed else counts.get(cid), np.int64) for cid in need}
+    vcol = {(cid, fld): _Column(None if windowed else counts.get(cid), np.float64) for cid, flds in need.items() for fld in flds}
+    seen = dict.fromkeys(need, 0)
     for ci in sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset):
         if lo is not None and ci.message_end_time < lo:
             continue
         if hi is not None and ci.message_start_time >= hi:
             continue
-        here = [cid for cid in ci.message_index_offsets if cid in want]
+        here = [cid for cid in ci.message_index_offsets if cid in need]
         if not here:
             continue
         f.seek(ci.chunk_start_offset)
@@ -346,6 +379,7 @@ def _collect_indexed(f, summary, want: set[int], lo: int | None, hi: int | None)
         if pos + rlen > len(raw):
             raise _Corrupt(f"chunk at byte {ci.chunk_start_offset} is cut short")
         buf = _decompress(compression, raw[pos : pos + rlen], usize)
+        del raw
         if len(buf) != usize:
             raise _Corrupt(f"chunk at byte {ci.chunk_start_offset} decompresses to {len(buf)} bytes, not {usize}")
         # the message index records follow the chunk
@@ -360,11 +394,11 @@ def _collect_indexed(f, summary, want: set[int], lo: int | None, hi: int | None)
             op, _len = _REC.unpack_from(idx, o)
             if op != 0x07:
                 raise _Corrupt(f"message index for channel {cid} not where the chunk index says")
-            rcid, nbytes = struct.unpack_from("<HI", idx, o + 9)
+            _rcid, nbytes = struct.unpack_from("<HI", idx, o + 9)
             pairs = np.frombuffer(idx, dtype="<u8", count=nbytes // 8, offset=o + 9 + 6).reshape(-1, 2)
             lt = pairs[:, 0]
             off = pairs[:, 1]
-            if lo is not None or hi is not None:
+            if windowed:
                 m = np.ones(lt.size, dtype=bool)
                 if lo is not None:
                     m &= lt >= lo
@@ -373,19 +407,22 @@ def _collect_indexed(f, summary, want: set[int], lo: int | None, hi: int | None)
                 lt, off = lt[m], off[m]
             if lt.size == 0:
                 continue
-            if int(off.max()) + _MSG_HEADER > len(buf):
-                raise _Corrupt(f"message index for channel {cid} points past its chunk")
-            # record length (u64 after the opcode byte), gathered for all messages at once
-            gather = off[:, None].astype(np.int64) + 1 + np.arange(8)
-            lengths = u8[gather].copy().view("<u8").ravel()
-            starts = (off + _MSG_HEADER).astype(np.int64)
-            ends = (off + 9 + lengths).astype(np.int64)
-            if int(ends.max()) > len(buf) or (u8[off.astype(np.int64)] != 0x05).any():
-                raise _Corrupt(f"message records of channel {cid} do not match the message index")
-            time_parts[cid].append(lt.copy())
-            payloads[cid].extend([buf[s:e] for s, e in zip(starts.tolist(), ends.tolist())])
-    times = {cid: np.concatenate(parts) for cid, parts in time_parts.items()}
-    return times, payloads
+            off = off.astype(np.int64)
+            if int(off.max()) + _MSG_HEADER > len(buf) or (u8[off] != 0x05).any():
+                raise _Corrupt(f"message index for channel {cid} does not match the chunk's records")
+            # record lengths (u64 after the opcode byte), gathered for all messages at once
+            lengths = u8[off[:, None] + np.arange(1, 9)].copy().view("<u8").ravel().astype(np.int64)
+            ends = off + 9 + lengths
+            if int(ends.max()) > len(buf):
+                raise _Corrupt(f"message records of channel {cid} run past their chunk")
+            data = [buf[a:b] for a, b in zip((off + _MSG_HEADER).tolist(), ends.tolist())]
+            cols = _decode(topics[cid], data, need[cid], path, first=seen[cid])
+            seen[cid] += len(data)
+            tcol[cid].add(lt.view(np.int64))
+            for fld in need[cid]:
+                vcol[(cid, fld)].add(cols[fld])
+    times = {cid: c.array() for cid, c in tcol.items()}
+    return times, {k: c.array() for k, c in vcol.items()}
 
 
 def _collect_iter(reader, topics: dict[int, _Topic], want: set[int], lo, hi):
@@ -456,12 +493,13 @@ def _read_linear(f, path, cmap, extra_meta, channels, window, metadata) -> Log:
 
 
 # --- decoding payloads ------------------------------------------------------------------
-def _decode(tp: _Topic, data: list[bytes], fields: list[str], path) -> dict[str, np.ndarray]:
+def _decode(tp: _Topic, data: list[bytes], fields: list[str], path, first: int = 0) -> dict[str, np.ndarray]:
+    """Numeric `fields` of the payloads `data` (message numbers start at `first`)."""
     n = len(data)
     if n == 0:
         return {f: np.empty(0) for f in fields}
     if tp.encoding == "json":
-        return _decode_json(tp, data, fields, path)
+        return _decode_json(tp, data, fields, path, first)
     dec = _decoder_for(tp)
     cols = {f: np.empty(n) for f in fields}
     try:
@@ -470,11 +508,11 @@ def _decode(tp: _Topic, data: list[bytes], fields: list[str], path) -> dict[str,
             for f in fields:
                 cols[f][i] = getattr(msg, f)
     except Exception as exc:
-        raise LogError(f"topic '{tp.topic}': message {i} cannot be decoded ({exc})", path=path) from None
+        raise LogError(f"topic '{tp.topic}': message {first + i} cannot be decoded ({exc})", path=path) from None
     return cols
 
 
-def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path) -> dict[str, np.ndarray]:
+def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path, first: int = 0) -> dict[str, np.ndarray]:
     blob = b"\n".join(data)
     if blob.count(b"\n") == len(data) - 1:  # one message per line: pyarrow's bulk reader
         try:
@@ -497,9 +535,9 @@ def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path) -> dict
         try:
             obj = loads(d)
         except ValueError as exc:
-            raise LogError(f"topic '{tp.topic}': message {i} is not valid JSON ({exc})", path=path) from None
+            raise LogError(f"topic '{tp.topic}': message {first + i} is not valid JSON ({exc})", path=path) from None
         if not isinstance(obj, dict):
-            raise LogError(f"topic '{tp.topic}': message {i} is not a JSON object", path=path)
+            raise LogError(f"topic '{tp.topic}': message {first + i} is not a JSON object", path=path)
         for f in fields:
             v = obj.get(f)
             if v is None:
@@ -507,5 +545,5 @@ def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path) -> dict
             elif isinstance(v, (int, float)) and not isinstance(v, bool):
                 cols[f][i] = v
             else:
-                raise LogError(f"topic '{tp.topic}', field '{f}': message {i} holds {v!r}, not a number", path=path)
+                raise LogError(f"topic '{tp.topic}', field '{f}': message {first + i} holds {v!r}, not a number", path=path)
     return cols

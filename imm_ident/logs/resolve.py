@@ -160,12 +160,11 @@ def finish_channel(
         warnings.append(f"channel '{name}': dropped {n_nan} NaN sample{'s' if n_nan > 1 else ''} of {n}")
         keep = ~nan
         t, v = t[keep], v[keep]
-    if sort:
-        d = np.diff(t)
-        if (d < 0).any():
-            order = np.argsort(t, kind="stable")
-            t, v = t[order], v[order]
     d = np.diff(t)
+    if sort and (d < 0).any():
+        order = np.argsort(t, kind="stable")
+        t, v = t[order], v[order]
+        d = np.diff(t)
     if (d < 0).any():
         i = int(np.argmax(d < 0)) + 1
         raise LogError(f"channel '{name}': time goes backwards at {loc(i)} (non-monotonic time stamps)", path=path)
@@ -184,4 +183,16 @@ def finish_channel(
             f"channel '{name}': dropped {n_dup} sample{'s' if n_dup > 1 else ''} with a duplicate time stamp "
             f"(kept the first of each)"
         )
+    t, v = _writeable(t), _writeable(v)
     return Channel(name=name, t=t, values=v, source=p.source.label or p.source.name, unit=p.unit_text)
+
+
+def _writeable(a: np.ndarray) -> np.ndarray:
+    """Callers get ordinary arrays (pandas hands out read-only views of its frames)."""
+    if a.flags.writeable:
+        return a
+    try:
+        a.flags.writeable = True
+        return a
+    except ValueError:
+        return a.copy()

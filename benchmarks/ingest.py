@@ -1,0 +1,163 @@
+"""Ingest benchmark: a 10-channel, 1 kHz, 10-minute log in MCAP-JSON and CSV, read to SI arrays.
+
+Each reader is timed against the bare floor measured in the same run:
+- MCAP: the `mcap` reader's own `iter_messages()` plus one `json.loads` per message
+  (no arrays, no units, nothing kept);
+- CSV: `pandas.read_csv` of the file (default engine), nothing else.
+Goal: `read_log` within 1.5x of its floor. Memory: the peak resident memory a fresh
+process gains while reading, against the size of the decoded arrays (t and values of
+every channel); goal within 3x. Also the cold start of `imm-ident --help` (goal < 0.3 s)
+next to a bare `python -c pass`.
+
+    python benchmarks/ingest.py              # the full 10-minute log (about a minute)
+    python benchmarks/ingest.py --minutes 1  # a quick look
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+CHANNELS = (
+    "screw_position", "screw_velocity", "cylinder_pressure", "pump_pressure", "pump_speed",
+    "pump_speed_setpoint", "motor_torque", "servo_valve_opening", "melt_pressure", "melt_temperature",
+)
+
+
+def make_log(minutes: float, rate: float = 1000.0):
+    from imm_ident.logs import Channel, Log
+
+    n = int(minutes * 60 * rate)
+    t = np.arange(n) / rate
+    rng = np.random.default_rng(1)
+    chans = {}
+    for k, name in enumerate(CHANNELS):
+        v = (k + 1) * 1e3 * np.sin(2 * np.pi * (0.1 + 0.05 * k) * t) + rng.normal(0, 1.0, n)
+        chans[name] = Channel(name, t, v)
+    return Log(None, "memory", {"experiment": "dry_run", "machine": "bench"}, chans, t0_ns=1_760_000_000_000_000_000)
+
+
+def floor_mcap(path: Path) -> int:
+    from mcap.reader import make_reader
+
+    n = 0
+    loads = json.loads
+    with open(path, "rb") as f:
+        for _schema, _channel, message in make_reader(f).iter_messages():
+            loads(message.data)
+            n += 1
+    return n
+
+
+def floor_csv(path: Path):
+    import pandas as pd
+
+    return pd.read_csv(path, comment="#")
+
+
+def ours(path: Path):
+    from imm_ident.logs import read_log
+
+    return read_log(path)
+
+
+def best_of(fn, arg, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn(arg)
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+_MEM_CHILD = r"""
+import os, resource, sys
+sys.path.insert(0, {bench_dir!r})
+import ingest  # noqa: E402
+import numpy, pandas, pyarrow, pyarrow.json, mcap.reader, imm_ident.logs, imm_ident.logs.mcap_reader, imm_ident.logs.csv_reader
+def rss():
+    with open('/proc/self/statm') as f:
+        return int(f.read().split()[1]) * os.sysconf('SC_PAGE_SIZE')
+base = rss()
+out = getattr(ingest, {fn!r})(__import__('pathlib').Path({path!r}))
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(max(peak - base, 0))
+"""
+
+
+def peak_extra_memory(fn: str, path: Path) -> int:
+    code = _MEM_CHILD.format(bench_dir=str(Path(__file__).parent), fn=fn, path=str(path))
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return int(r.stdout.strip().splitlines()[-1])
+
+
+def cold_start(repeat: int = 7) -> tuple[float, float]:
+    def run(args):
+        ts = []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            subprocess.run(args, capture_output=True, check=True)
+            ts.append(time.perf_counter() - t)
+        return statistics.median(ts)
+
+    return run([sys.executable, "-m", "imm_ident", "--help"]), run([sys.executable, "-c", "pass"])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--minutes", type=float, default=10.0)
+    ap.add_argument("--repeat", type=int, default=2)
+    args = ap.parse_args()
+
+    from imm_ident.logs import write_log
+
+    log = make_log(args.minutes)
+    n = len(log["screw_position"])
+    decoded = sum(c.t.nbytes + c.values.nbytes for c in log.channels.values())
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        files = {}
+        for fmt in ("mcap", "csv"):
+            p = Path(tmp) / f"bench.{fmt}"
+            t = time.perf_counter()
+            write_log(p, log)
+            files[fmt] = (p, time.perf_counter() - t)
+        for fmt, floor, label in (("mcap", floor_mcap, "iter_messages + json.loads"), ("csv", floor_csv, "pandas.read_csv")):
+            p, t_write = files[fmt]
+            back = ours(p)  # warm caches, and check the values
+            for name, ch in log.channels.items():
+                assert np.array_equal(back[name].values, ch.values), name
+            t_floor = best_of(floor, p, args.repeat)
+            t_ours = best_of(ours, p, args.repeat)
+            m_ours = peak_extra_memory("ours", p)
+            m_floor = peak_extra_memory(f"floor_{fmt}", p)
+            rows.append((fmt, p.stat().st_size, t_write, label, t_floor, t_ours, m_floor, m_ours))
+    t_help, t_python = cold_start()
+
+    mb = 1e6
+    print(f"ingest: {len(CHANNELS)} channels x {n} samples ({args.minutes:g} min at 1 kHz), "
+          f"decoded arrays {decoded / mb:.0f} MB; best of {args.repeat}")
+    print(f"{'format':<6} {'file MB':>8} {'write s':>8}  {'floor':<28} {'floor s':>8} {'read_log s':>10} "
+          f"{'ratio':>6} {'goal':>5}  {'floor MB':>8} {'read MB':>8} {'mem/arrays':>10} {'goal':>5}")
+    for fmt, size, t_write, label, t_floor, t_ours, m_floor, m_ours in rows:
+        ratio = t_ours / t_floor
+        mem = m_ours / decoded
+        print(f"{fmt:<6} {size / mb:>8.1f} {t_write:>8.2f}  {label:<28} {t_floor:>8.2f} {t_ours:>10.2f} "
+              f"{ratio:>6.2f} {'ok' if ratio <= 1.5 else 'MISS':>5}  {m_floor / mb:>8.0f} {m_ours / mb:>8.0f} "
+              f"{mem:>10.2f} {'ok' if mem <= 3.0 else 'MISS':>5}")
+    print(f"cold start: imm-ident --help {t_help:.3f} s (python -c pass {t_python:.3f} s) "
+          f"{'ok' if t_help < 0.3 else 'MISS'} (goal < 0.3 s)")
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("PYTHONHASHSEED", "0")
+    main()
