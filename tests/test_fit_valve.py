@@ -1,0 +1,241 @@
+"""Round trips for the valve-machine fitters: simulate -> measure -> fit -> recover.
+
+The valve simulator (imm_ident.sim.valve) runs the true machine of
+examples/demo-valve-01.yaml; a sensor layer adds noise, ADC quantization, a jittered
+clock and a constant offset on one pressure sensor; the fitters must recover the true
+values within the tolerances of issue 6: dead zone within 0.05 V, saturation within
+0.1 V, K_v within 3 % over 3-8 V, relief knots within 1 % in pressure, natural frequency
+and damping within 5 %, delays within one sample period, F_c within 5 %. Every log is
+fitted at 1 kHz and again at 200 Hz with doubled noise.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from imm_ident.errors import BadInput, LogError, ProfileError
+from imm_ident.fitters.flow_valve import FlowValveFitter
+from imm_ident.fitters.friction_valve import ValveFrictionFitter
+from imm_ident.fitters.relief_valve import ReliefValveFitter
+from imm_ident.models.curves import evaluate_curve
+from imm_ident.sim.sensors import Sensor, SensorLayer, measure
+
+ROOT = Path(__file__).resolve().parents[1]
+BAR = 1e5
+
+
+def truth() -> dict:
+    from imm_ident.profile import read_profile
+
+    return read_profile(ROOT / "examples" / "demo-valve-01.yaml")
+
+
+def layer(rate: float, noise_factor: float, offset_on: str) -> SensorLayer:
+    """Sensors as a real DAQ: 0.3 bar noise, 14 bit over -3..207 bar, 16-bit position."""
+    p = dict(noise=0.3 * BAR * noise_factor, span=(-3 * BAR, 207 * BAR), bits=14)
+    sensors = {
+        "screw_position": Sensor(noise=2e-6 * noise_factor, span=(0.0, 0.2), bits=16),
+        "screw_velocity": Sensor(noise=3e-4 * noise_factor, resolution=1e-5),
+        "line_pressure": Sensor(**p, offset=0.4 * BAR if offset_on == "line_pressure" else 0.0),
+        "cylinder_pressure": Sensor(**p, offset=0.4 * BAR if offset_on == "cylinder_pressure" else 0.0),
+    }
+    return SensorLayer(sensors=sensors, rate=rate, jitter=0.02 / rate)
+
+
+_CACHE: dict = {}
+
+
+def clean(kind: str, **options):
+    """A clean simulated log (cached per kind and options)."""
+    from imm_ident.sim import valve
+
+    key = (kind, tuple(sorted((k, str(v)) for k, v in options.items())))
+    if key not in _CACHE:
+        resp = valve.run_experiment(truth(), kind, options=options or None)
+        _CACHE[key] = valve.response_to_log(resp, {"experiment": kind, "machine": "demo-valve-01"})
+    return _CACHE[key]
+
+
+def measured(kind: str, rate: float, offset_on: str, seed: int = 7, **options):
+    noise = 1.0 if rate >= 1000 else 2.0
+    return measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
+
+
+RATES = [pytest.param(1000.0, id="1kHz"), pytest.param(200.0, id="200Hz-2xnoise")]
+
+
+# --- flow valve ---------------------------------------------------------------------------
+@pytest.mark.parametrize("rate", RATES)
+def test_flow_valve_round_trip(rate):
+    prof = truth()
+    log = measured("flow_valve_sweep", rate, "cylinder_pressure")
+    res = FlowValveFitter().fit([log], prof)
+    fv = prof["flow_valve"]
+    p = res.params
+    assert abs(p["dead_zone_voltage"].value - fv["dead_zone_voltage"]["value"]) < 0.05
+    assert abs(p["saturation_voltage"].value - fv["saturation_voltage"]["value"]) < 0.1
+    assert p["saturation_voltage"].stderr is not None
+    assert abs(p["delay"].value - fv["delay"]["value"]) < 1.0 / rate
+    assert p["orifice_coefficient"].value == pytest.approx(fv["orifice_coefficient"]["value"], rel=0.05)
+    # K_v within 3 % over 3-8 V, evaluated between the knots too
+    c = res.curves["flow_coefficient"]
+    V = np.linspace(3.0, 8.0, 51)
+    got = evaluate_curve((c.x, c.y, c.interpolation), V)
+    want = evaluate_curve(fv["flow_coefficient"], V)
+    assert np.max(np.abs(got / want - 1)) < 0.03
+    assert c.y_stderr is not None and len(c.y_stderr) == len(c.x)
+    assert all(np.diff(c.y) >= 0)  # monotone
+    # the leak is not excited by a sweep: no error bar, and the note says so
+    assert p["leakage_coefficient"].stderr is None and "not excited" in p["leakage_coefficient"].note
+    # the offset on the cylinder sensor was read at the unpressurised start
+    assert res.metrics["offset_cylinder_pressure"] == pytest.approx(0.4 * BAR, abs=0.05 * BAR)
+    # the profile section it writes
+    sec = res.section_values()
+    assert res.section == ("flow_valve",)
+    assert sec["flow_coefficient"]["x_unit"] == "V" and sec["delay"]["unit"] == "s"
+    assert sec["leakage_coefficient"]["stderr"] is None and sec["leakage_coefficient"]["note"]
+    assert "[[Parameters]]" in res.report() and "dead_zone_voltage" in res.report()
+
+
+def test_flow_valve_sweep_without_saturation_says_so():
+    volts = [0.5, 1.0, 1.5, 1.8, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]
+    log = measured("flow_valve_sweep", 1000.0, "none", voltages=volts)
+    res = FlowValveFitter().fit([log], truth())
+    sat = res.params["saturation_voltage"]
+    assert sat.stderr is None
+    assert "never reached saturation" in sat.note
+    assert sat.value == pytest.approx(8.0)  # the highest plateau, a lower bound, not invented
+    assert any("saturation" in w for w in res.warnings)
+    assert res.section_values()["saturation_voltage"]["stderr"] is None
+
+
+def test_two_sweeps_fit_together():
+    prof = truth()
+    a = measured("flow_valve_sweep", 1000.0, "none", seed=1)
+    b = measured("flow_valve_sweep", 1000.0, "none", seed=2)
+    one = FlowValveFitter().fit([a], prof)
+    both = FlowValveFitter().fit([a, b], prof)
+    assert both.metrics["n_plateaus"] == 2 * one.metrics["n_plateaus"]
+    assert len({s.log for s in both.segments}) >= 1
+    assert abs(both.params["dead_zone_voltage"].value - 1.71) < 0.05
+
+
+# --- relief valve ---------------------------------------------------------------------------
+@pytest.mark.parametrize("rate", RATES)
+def test_relief_valve_round_trip(rate):
+    prof = truth()
+    log = measured("relief_valve_steps", rate, "cylinder_pressure")
+    res = ReliefValveFitter().fit([log], prof)
+    rv = prof["relief_valve"]
+    c = res.curves["calibration"]
+    assert len(c.x) == 3
+    tx, ty = np.array(rv["calibration"]["x"]), np.array(rv["calibration"]["y"])
+    got = evaluate_curve((c.x, c.y, "linear"), tx)
+    assert np.max(np.abs(got / ty - 1)) < 0.01
+    p = res.params
+    assert p["natural_frequency"].value == pytest.approx(rv["natural_frequency"]["value"], rel=0.05)
+    assert p["damping_ratio"].value == pytest.approx(rv["damping_ratio"]["value"], rel=0.05)
+    assert abs(p["delay"].value - rv["delay"]["value"]) < 1.0 / rate
+    for k in ("natural_frequency", "damping_ratio", "delay"):
+        assert p[k].stderr is not None and p[k].stderr > 0
+    assert res.section == ("relief_valve",)
+    assert res.metrics["transient_r2"] > 0.99
+
+
+def relief_log_with_rest(offset_on: str, rate: float = 1000.0, seed: int = 3):
+    """Relief steps that begin unpressurised (flow valve shut for 0.5 s), then 5 V flow."""
+    from imm_ident.sim import valve
+
+    m = valve.ValveMachine.from_profile(truth())
+    volts = np.linspace(0.844, 9.91, 12)
+    step = 0.8
+    t_knots, vf, vr = [0.0, 0.5 - 1e-6, 0.5], [0.0, 0.0, 5.0], [volts[0]] * 3
+    for i, V in enumerate(volts):
+        ts = 1.0 + i * step
+        t_knots += [ts - 1e-6, ts]
+        vf += [5.0, 5.0]
+        vr += [vr[-1], V]
+    t_end = 1.0 + len(volts) * step
+    t_knots.append(t_end)
+    vf.append(5.0)
+    vr.append(volts[-1])
+    resp = m.simulate(np.array(t_knots), np.array(vf), np.array(vr), x0=0.03, fixed=True, t_end=t_end)
+    log = valve.response_to_log(resp, {"experiment": "relief_valve_steps", "machine": "demo-valve-01"})
+    return measure(log, layer(rate, 1.0, offset_on), seed=seed)
+
+
+def test_relief_offset_removed_against_the_unpressurised_start():
+    prof = truth()
+    log = relief_log_with_rest("line_pressure")
+    res = ReliefValveFitter().fit([log], prof)
+    assert res.metrics["offset_line_pressure"] == pytest.approx(0.4 * BAR, abs=0.05 * BAR)
+    c = res.curves["calibration"]
+    tx, ty = np.array(prof["relief_valve"]["calibration"]["x"]), np.array(prof["relief_valve"]["calibration"]["y"])
+    assert np.max(np.abs(evaluate_curve((c.x, c.y, "linear"), tx) / ty - 1)) < 0.01
+
+
+# --- friction -------------------------------------------------------------------------------
+@pytest.mark.parametrize("rate", RATES)
+def test_valve_friction_round_trip(rate):
+    prof = truth()
+    log = measured("flow_valve_sweep", rate, "cylinder_pressure")
+    res = ValveFrictionFitter().fit([log], prof)
+    assert res.section == ("friction",)
+    assert res.params["coulomb_force"].value == pytest.approx(prof["friction"]["coulomb_force"]["value"], rel=0.05)
+    assert res.params["coulomb_force"].stderr > 0
+    dv = res.params["breakaway_velocity"]
+    if dv.stderr is not None:
+        assert dv.value == pytest.approx(prof["friction"]["breakaway_velocity"]["value"], rel=0.25)
+    else:
+        assert "not excited" in dv.note
+
+
+def test_friction_offset_would_bias_without_the_zero_reference():
+    """The 0.4 bar offset on the cylinder sensor is 80 N on A_a: it must be removed."""
+    prof = truth()
+    log = measured("flow_valve_sweep", 1000.0, "cylinder_pressure")
+    res = ValveFrictionFitter().fit([log], prof)
+    assert abs(res.params["coulomb_force"].value - 800.0) < 0.4 * BAR * 2e-3 / 2
+
+
+# --- bad input ------------------------------------------------------------------------------
+def test_missing_channel_names_it():
+    log = copy.copy(measured("flow_valve_sweep", 1000.0, "none"))
+    log.channels = {k: v for k, v in log.channels.items() if k != "line_pressure"}
+    with pytest.raises(LogError, match="line_pressure"):
+        FlowValveFitter().fit([log], truth())
+
+
+def test_missing_constant_names_it_and_its_source():
+    prof = truth()
+    del prof["constants"]["actuator_area"]
+    with pytest.raises(ProfileError, match=r"constants\.actuator_area.*constants"):
+        FlowValveFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], prof)
+    prof = truth()
+    del prof["oil"]["bulk_modulus"]
+    with pytest.raises(ProfileError, match=r"oil\.bulk_modulus"):
+        ValveFrictionFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], prof)
+
+
+def test_wrong_experiment_is_bad_input():
+    log = measured("relief_valve_steps", 1000.0, "none")
+    with pytest.raises(BadInput, match="flow_valve_sweep"):
+        FlowValveFitter().fit([log], truth())
+    with pytest.raises(BadInput, match="relief_valve_steps"):
+        ReliefValveFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], truth())
+
+
+# --- plots ----------------------------------------------------------------------------------
+def test_plots_are_written(tmp_path):
+    prof = truth()
+    sweep = measured("flow_valve_sweep", 200.0, "none")
+    for fitter, log in ((FlowValveFitter(), sweep), (ReliefValveFitter(), measured("relief_valve_steps", 200.0, "none")), (ValveFrictionFitter(), sweep)):
+        res = fitter.fit([log], prof)
+        paths = fitter.plot(res, tmp_path / res.subsystem)
+        assert paths
+        for p in paths:
+            assert p.suffix == ".png" and p.stat().st_size > 5000
