@@ -103,47 +103,82 @@ def steady_pressures(rl: ReliefLog, settle_fraction: float = 0.4) -> list[Relief
     return out
 
 
+def _linear_knots(V: np.ndarray, p: np.ndarray, w: np.ndarray, kx: Sequence[float]) -> tuple[np.ndarray, float]:
+    """Knot pressures of the held two-line curve at fixed knot voltages: weighted LS, chi2."""
+    x0, xb, x1 = kx
+    Vc = np.clip(V, x0, x1)
+    # hat functions of the three knots
+    B = np.zeros((V.size, 3))
+    left = Vc <= xb
+    B[left, 0] = (xb - Vc[left]) / (xb - x0)
+    B[left, 1] = (Vc[left] - x0) / (xb - x0)
+    B[~left, 1] = (x1 - Vc[~left]) / (x1 - xb)
+    B[~left, 2] = (Vc[~left] - xb) / (x1 - xb)
+    y, *_ = np.linalg.lstsq(B * w[:, None], p * w, rcond=None)
+    return y, float(np.sum(((B @ y - p) * w) ** 2))
+
+
 def fit_calibration(V: np.ndarray, p: np.ndarray, sp: np.ndarray):
     """Two continuous lines with a free breakpoint (6.1.4.1), ends held outside the knots.
 
     The outer knots sit at the lowest and highest plateau voltages unless the data show
-    a held (flat) end, in which case that knot is free too (chosen by BIC). Robust
-    (soft-L1) least squares, several starts for the breakpoint.
+    a held (flat) end, in which case that knot is free too (chosen by BIC). The knot
+    voltages are first searched on a grid (the pressures are linear in them), then all
+    six are polished together by robust (soft-L1) lmfit least squares.
     """
     import lmfit
 
     from imm_ident.models.relief_valve import relief_calibration
 
     lo, hi = float(V.min()), float(V.max())
-    best = None
+    w = 1.0 / sp
+    inner = np.unique(V)
+    grid_b = np.linspace(lo, hi, 82)[1:-1]
+    best_b = min(grid_b, key=lambda xb: _linear_knots(V, p, w, (lo, xb, hi))[1])
+    span = hi - lo
+    cands = []
     for free_lo in (False, True):
         for free_hi in (False, True):
-            for xb0 in np.linspace(lo, hi, 7)[1:-1]:
-                pars = lmfit.Parameters()
-                pars.add("x0", value=lo, vary=free_lo, min=lo - 1e-9, max=hi)
-                pars.add("xb", value=xb0, min=lo, max=hi)
-                pars.add("x1", value=hi, vary=free_hi, min=lo, max=hi + 1e-9)
-                for name, xv in (("y0", lo), ("yb", xb0), ("y1", hi)):
-                    pars.add(name, value=float(np.interp(xv, V, p)))
+            g0 = np.linspace(lo, lo + 0.4 * span, 12) if free_lo else [lo]
+            g1 = np.linspace(hi - 0.4 * span, hi, 12) if free_hi else [hi]
+            gb = np.linspace(best_b - 0.1 * span, best_b + 0.1 * span, 9)
+            best = None
+            for x0 in g0:
+                for x1 in g1:
+                    for xb in gb:
+                        if not x0 + 1e-3 < xb < x1 - 1e-3:
+                            continue
+                        # a free end must leave at least one plateau on the held part
+                        if free_lo and not np.any(V < x0):
+                            continue
+                        if free_hi and not np.any(V > x1):
+                            continue
+                        y, c2 = _linear_knots(V, p, w, (x0, xb, x1))
+                        if best is None or c2 < best[0]:
+                            best = (c2, (x0, xb, x1), y)
+            if best is None:
+                continue
+            k = 4 + int(free_lo) + int(free_hi)
+            cands.append((best[0] + k * math.log(max(V.size, 2)), free_lo, free_hi, best[1], best[2]))
+    del inner
+    _, free_lo, free_hi, kx, ky = min(cands, key=lambda c: c[0])
+    pars = lmfit.Parameters()
+    pars.add("x0", value=kx[0], vary=free_lo, min=lo - 1e-9, max=hi)
+    pars.add("xb", value=kx[1], min=lo, max=hi)
+    pars.add("x1", value=kx[2], vary=free_hi, min=lo, max=hi + 1e-9)
+    for name, yv in zip(("y0", "yb", "y1"), ky):
+        pars.add(name, value=float(yv))
 
-                def res(pp):
-                    kx = [pp["x0"].value, pp["xb"].value, pp["x1"].value]
-                    if not kx[0] < kx[1] < kx[2]:
-                        return 1e6 * np.ones_like(p)
-                    return (relief_calibration(V, kx, [pp["y0"].value, pp["yb"].value, pp["y1"].value]) - p) / sp
+    def res(pp):
+        kk = [pp["x0"].value, pp["xb"].value, pp["x1"].value]
+        if not kk[0] < kk[1] < kk[2]:
+            return 1e6 * np.ones_like(p)
+        return (relief_calibration(V, kk, [pp["y0"].value, pp["yb"].value, pp["y1"].value]) - p) / sp
 
-                try:
-                    r = lmfit.minimize(res, pars, method="least_squares", loss="soft_l1", f_scale=3.0)
-                except (ValueError, np.linalg.LinAlgError):
-                    continue
-                k = sum(1 for q in r.params.values() if q.vary)
-                chi2 = float(np.sum(np.minimum(r.residual**2, 100.0)))
-                bic = chi2 + k * math.log(max(V.size, 2))
-                if best is None or bic < best[0]:
-                    best = (bic, r)
-    if best is None:
-        raise FitFailed("the relief calibration fit did not converge")
-    return best[1]
+    try:
+        return lmfit.minimize(res, pars, method="least_squares", loss="soft_l1", f_scale=3.0)
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise FitFailed(f"the relief calibration fit did not converge ({exc})") from None
 
 
 def _windows(rls: Sequence[ReliefLog], steady: dict[tuple[str, float], float], horizon: float):
@@ -236,6 +271,9 @@ class ReliefValveFitter:
             raise BadInput(f"{logs[0].name}: fewer than two relief-voltage steps with a steady level before and after")
         dt = min(float(np.median(np.diff(rl.t))) for rl in rls)
         wn0, z0, d0 = self._initial_transient(wins, dt)
+        # keep what the transient needs: 10 time constants of its envelope after the delay
+        keep_t = min(self.horizon, d0 + 10.0 / max(z0 * wn0, 1e-3) + 0.05)
+        wins = [(t[t <= ts + keep_t], p[t <= ts + keep_t], ts, a, b, nm) for t, p, ts, a, b, nm in wins]
         tp = lmfit.Parameters()
         tp.add("natural_frequency", value=wn0, min=1.0, max=2 * math.pi / (2 * dt))
         tp.add("damping_ratio", value=z0, min=0.02, max=3.0)
@@ -318,19 +356,21 @@ class ReliefValveFitter:
             acc += (b - a) ** 2 * g
             wsum += (b - a) ** 2
         g = acc / wsum
+        wmax = min(math.pi / dt, 2000.0)
+        grid = [(wn, z, d) for wn in np.geomspace(3.0, wmax, 30) for z in (0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5)
+                for d in np.linspace(0.0, min(0.2, T[-1] / 3), 21)]
+        sse = [float(np.sum((second_order_step(T, 0.0, 0.0, 1.0, wn, z, d) - g) ** 2)) for wn, z, d in grid]
+        order = np.argsort(sse)
         best = None
-        for wn in (10.0, 30.0, 100.0, 300.0):
-            for z in (0.2, 0.5, 0.9):
-                for d in (0.0, 0.02, 0.1):
-                    if d >= T[-1] / 2:
-                        continue
-                    pars = lmfit.Parameters()
-                    pars.add("wn", value=wn, min=0.5, max=math.pi / dt)
-                    pars.add("z", value=z, min=0.02, max=3.0)
-                    pars.add("d", value=d, min=0.0, max=max(T[-1] / 2, dt))
-                    r = lmfit.minimize(lambda pp: second_order_step(T, 0.0, 0.0, 1.0, pp["wn"].value, pp["z"].value, pp["d"].value) - g, pars, method="least_squares")
-                    if best is None or r.chisqr < best.chisqr:
-                        best = r
+        for i in order[:3]:
+            wn, z, d = grid[int(i)]
+            pars = lmfit.Parameters()
+            pars.add("wn", value=wn, min=0.5, max=math.pi / dt)
+            pars.add("z", value=z, min=0.02, max=3.0)
+            pars.add("d", value=d, min=0.0, max=max(T[-1] / 2, dt))
+            r = lmfit.minimize(lambda pp: second_order_step(T, 0.0, 0.0, 1.0, pp["wn"].value, pp["z"].value, pp["d"].value) - g, pars, method="leastsq")
+            if best is None or r.chisqr < best.chisqr:
+                best = r
         return best.params["wn"].value, best.params["z"].value, best.params["d"].value
 
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
