@@ -1,0 +1,622 @@
+"""Compiled core of the servo-pump simulator: right-hand side, ROS2 steps, events, controller.
+
+The right-hand side is the paper's model (seeds/001, eqs. (1)-(25)) in scalar form for
+numba; `imm_ident.sim.servo.python_rhs` is the same model built from the vectorised
+functions of `imm_ident.models`, and tests check that both agree at random states.
+
+Integration: fixed-step, linearly implicit two-stage Rosenbrock-W method ROS2 of
+Verwer, Spee, Blom and Hundsdorfer (SIAM J. Sci. Comput. 20, 1999), L-stable and of
+order two for any approximation of the Jacobian (here finite differences, refreshed
+every step). Events (end stop, release from the stop, melt contact, fill end,
+switch-over) are located inside a step by the Illinois variant of regula falsi, each
+trial re-taking the step from its start with a shorter length, so that the model
+switches exactly where the event function crosses zero.
+
+Nothing here is imported by `imm-ident --help`: numba compiles (or loads from its
+cache) only when a simulation runs.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# ---- parameter vector layout (filled by imm_ident.sim.servo.pack_parameters) --------
+I_AAC, I_ACI, I_VCI0, I_VP, I_VTH, I_MS, I_XSTOP, I_XS0, I_L0, I_ANO, I_ALPHA, I_ASV, I_P0 = range(13)
+I_DV, I_DQ, I_DC, I_VT0 = range(13, 17)
+I_ETA0, I_ETAN, I_PVOLN, I_JP, I_DCMOT, I_DVMOT, I_TDT = range(17, 24)
+I_RHO0, I_BC0, I_BC1, I_BC2, I_BP0, I_BP1, I_BP2, I_PVU, I_PVL, I_RHOGL, I_KAPPA, I_RHOT = range(24, 36)
+I_MELT, I_N, I_BA0, I_BA1, I_BA2, I_RS, I_DST, I_TAC = range(36, 44)
+I_TB1 = 44  # b1..b9 at 44..52, c1 at 53
+I_TC1 = 53
+I_MOLD, I_XSF0, I_XSFE, I_PLIM, I_RFZ, I_TFZ1, I_TFZ2 = range(54, 61)
+I_DPREG, I_VREG, I_PFLOOR = range(61, 64)
+N_PAR = 64
+
+# ---- controller vector layout (imm_ident.sim.controller.ServoController.pack) ---------
+C_ON, C_KPV, C_KIV, C_KPP, C_KIP, C_NMAX, C_NMIN, C_TAUMAX, C_SWKIND, C_SWVAL, C_PLIMF, C_AMAX, C_KPLIM = range(13)
+N_CTRL = 13
+SW_POSITION, SW_PRESSURE, SW_END_STOP, SW_MELT_PRESSURE, SW_NONE = 0, 1, 2, 3, 4
+
+# ---- event codes ---------------------------------------------------------------------
+EV_END_STOP, EV_RELEASE, EV_MELT_CONTACT, EV_FILL_END, EV_SWITCH = range(5)
+N_EV = 5
+
+# ---- output columns ------------------------------------------------------------------
+O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRLMODE = range(12)
+N_OUT = 12
+
+GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
+
+
+@njit(cache=True)
+def _liquid_log_density(p, b0, b1, b2, p0):
+    # ln(rho/rho0) = int_p0^p dp'/beta(p'), eq. (6); twin of oil.compressibility_integral
+    if b2 == 0.0:
+        if b1 == 0.0:
+            return (p - p0) / b0
+        return math.log1p(b1 * (p - p0) / (b0 + b1 * p0)) / b1
+    disc = b1 * b1 - 4.0 * b0 * b2
+    if disc > 0.0:
+        s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
+        r1 = 2.0 * b0 / (b1 + s)
+        return (math.log1p((p - p0) / (p0 + r1)) - math.log1p(2.0 * b2 * (p - p0) / (2.0 * b2 * p0 + b1 + s))) / s
+    if disc < 0.0:
+        q = math.sqrt(-disc)
+        return 2.0 / q * (math.atan((2.0 * b2 * p + b1) / q) - math.atan((2.0 * b2 * p0 + b1) / q))
+    return 2.0 / (2.0 * b2 * p0 + b1) - 2.0 / (2.0 * b2 * p + b1)
+
+
+@njit(cache=True)
+def oil_rho_beta(p, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa):
+    """(rho, beta) of the three-region oil model; twin of imm_ident.models.oil.oil_properties."""
+    if p >= pvu:
+        return rho0 * math.exp(_liquid_log_density(p, b0, b1, b2, p0)), b0 + b1 * p + b2 * p * p
+    rho_G = rhogl * (p / pvl) ** (1.0 / kappa)
+    if p <= pvl:
+        return rho_G, kappa * p
+    rho_L = rho0 * math.exp(_liquid_log_density(p, b0, b1, b2, p0))
+    beta_L = b0 + b1 * p + b2 * p * p
+    w = pvu - pvl
+    s = (pvu - p) / w
+    a = s * s * (3.0 - 2.0 * s)
+    da = -6.0 * s * (1.0 - s) / w
+    rho = (1.0 - a) * rho_L + a * rho_G
+    drho = (1.0 - a) * rho_L / beta_L + a * rho_G / (kappa * p) + da * (rho_G - rho_L)
+    return rho, rho / drho
+
+
+@njit(cache=True)
+def hermite(xk, yk, mk, x):
+    """Profile curve at x (held at the ends); twin of imm_ident.models.curves.hermite_eval."""
+    n = xk.size
+    if n == 1 or x <= xk[0]:
+        return yk[0]
+    if x >= xk[n - 1]:
+        return yk[n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if xk[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    h = xk[lo + 1] - xk[lo]
+    s = (x - xk[lo]) / h
+    if math.isnan(mk[0]):
+        return yk[lo] + s * (yk[lo + 1] - yk[lo])
+    s2 = s * s
+    s3 = s2 * s
+    return (2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo] + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1]
+
+
+@njit(cache=True)
+def series_at(tq, T, V, cnt):
+    """Piecewise-linear series (value, slope) at tq, held at the ends (slope 0 there)."""
+    if cnt == 0:
+        return 0.0, 0.0
+    if tq <= T[0]:
+        return V[0], 0.0
+    if tq >= T[cnt - 1]:
+        return V[cnt - 1], 0.0
+    lo = 0
+    hi = cnt - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if T[mid] <= tq:
+            lo = mid
+        else:
+            hi = mid
+    sl = (V[lo + 1] - V[lo]) / (T[lo + 1] - T[lo])
+    return V[lo] + sl * (tq - T[lo]), sl
+
+
+@njit(cache=True)
+def melt_beta(pac, P):
+    if P[I_MELT] == 2.0:
+        # Tait (17)-(19) through (6): beta = -v / (dv/dp); twin of antechamber.tait_bulk_modulus
+        T = P[I_TAC]
+        b1 = P[I_TB1]
+        b2 = P[I_TB1 + 1]
+        b3 = P[I_TB1 + 2]
+        b4 = P[I_TB1 + 3]
+        b5 = P[I_TB1 + 4]
+        b6 = P[I_TB1 + 5]
+        b7 = P[I_TB1 + 6]
+        b8 = P[I_TB1 + 7]
+        b9 = P[I_TB1 + 8]
+        c1 = P[I_TC1]
+        v0 = b1 + b2 * (T - b5)
+        B = b3 * math.exp(-b4 * (T - b5))
+        vT = 0.0
+        if T <= b5 + b6 * pac:
+            vT = b7 * math.exp(b8 * (T - b5) - b9 * pac)
+        v = v0 * (1.0 - c1 * math.log1p(pac / B)) + vT
+        dv = -v0 * c1 / (B + pac) - b9 * vT
+        return -v / dv
+    return P[I_BA0] + P[I_BA1] * pac + P[I_BA2] * pac * pac  # eq. (20)
+
+
+@njit(cache=True)
+def mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm):
+    if filled:
+        dt = t - t_fe
+        e = dt / P[I_TFZ2]
+        if e > 600.0:
+            e = 600.0
+        return (r_fe + P[I_RFZ] * (1.0 - math.exp(-dt / P[I_TFZ1]))) * math.exp(e)  # eq. (24)
+    return hermite(rx, ry, rm, x)  # r_no,x, eq. (25)
+
+
+@njit(cache=True)
+def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, filled, t_fe, r_fe, dy):
+    """dy/dt of the state (x_s, v_s, p_ci, p_p, p_ac); returns F_tot [N] of eq. (1)."""
+    pf = P[I_PFLOOR]
+    x = y[0]
+    v = y[1]
+    pci = max(y[2], pf)
+    pp = max(y[3], pf)
+    pac = max(y[4], pf)
+    p0 = P[I_P0]
+    rho_ci, beta_ci = oil_rho_beta(pci, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA])
+    rho_p, beta_p = oil_rho_beta(pp, P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA])
+    # pump, eqs. (7)-(8), upstream density: tank when delivering
+    r = (pp - p0) / (P[I_PVOLN] - p0)
+    eta_vol = P[I_ETA0] - (P[I_ETA0] - P[I_ETAN]) * r * r
+    rho_up = P[I_RHOT] if n_p >= 0.0 else rho_p
+    m_p = rho_up * P[I_VTH] * n_p * eta_vol
+    # servo valve, eq. (13a), regularised root, upstream density
+    dp = pp - pci
+    rho_v = rho_p if dp >= 0.0 else rho_ci
+    dpr = P[I_DPREG]
+    sq = dp / (dp * dp + dpr * dpr) ** 0.25 if dpr > 0.0 else math.copysign(math.sqrt(abs(dp)), dp)
+    m_sv = P[I_ALPHA] * math.sqrt(2.0 * rho_v) * x_sv * P[I_ASV] * sq
+    dy[3] = beta_p / (P[I_VP] * rho_p) * (m_p - m_sv)  # eq. (14)
+    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * x)
+    dy[2] = beta_ci / Vc * (m_sv / rho_ci + 2.0 * P[I_ACI] * v)  # eq. (12)
+    # melt and mold
+    F_s = 0.0
+    dy[4] = 0.0
+    if P[I_MELT] > 0.0:
+        n = P[I_N]
+        q = 0.0
+        if P[I_MOLD] > 0.0:
+            rno = mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm)
+            z = (pac - p0) / rno
+            q = P[I_ANO] * math.copysign(abs(z) ** (1.0 / n), z)  # eq. (23)
+        if x <= P[I_XSF0]:
+            b = melt_beta(pac, P)
+            dy[4] = b / (P[I_XS0] + x + P[I_RS] * (pac + b)) * (-v - q / P[I_AAC])  # eqs. (21)-(22)
+        vr = P[I_VREG]
+        F_s = P[I_DST] * (P[I_L0] - x) * P[I_AAC] * v * (v * v + vr * vr) ** (0.5 * (n - 1.0))  # eqs. (3)-(4), regularised
+    F_c = P[I_DV] * v + P[I_DQ] * v * abs(v) + P[I_DC] * math.tanh(v / P[I_VT0])  # eq. (2)
+    F = P[I_AAC] * (pac - p0) - 2.0 * P[I_ACI] * (pci - p0) - (F_c + F_s)  # eq. (1)
+    if at_stop:
+        dy[0] = 0.0
+        dy[1] = 0.0
+    else:
+        dy[0] = v
+        dy[1] = F / P[I_MS]  # eq. (5)
+    return F
+
+
+@njit(cache=True)
+def _solve5(A, b, n):
+    """In-place Gaussian elimination with partial pivoting (A n x n, b length n)."""
+    for k in range(n):
+        piv = k
+        amax = abs(A[k, k])
+        for i in range(k + 1, n):
+            if abs(A[i, k]) > amax:
+                amax = abs(A[i, k])
+                piv = i
+        if piv != k:
+            for j in range(n):
+                tmp = A[k, j]
+                A[k, j] = A[piv, j]
+                A[piv, j] = tmp
+            tmp = b[k]
+            b[k] = b[piv]
+            b[piv] = tmp
+        akk = A[k, k]
+        for i in range(k + 1, n):
+            f = A[i, k] / akk
+            if f != 0.0:
+                for j in range(k + 1, n):
+                    A[i, j] -= f * A[k, j]
+                b[i] -= f * b[k]
+    for k in range(n - 1, -1, -1):
+        s = b[k]
+        for j in range(k + 1, n):
+            s -= A[k, j] * b[j]
+        b[k] = s / A[k, k]
+
+
+@njit(cache=True)
+def _lu(A, n, perm):
+    for k in range(n):
+        perm[k] = k
+    for k in range(n):
+        piv = k
+        amax = abs(A[k, k])
+        for i in range(k + 1, n):
+            if abs(A[i, k]) > amax:
+                amax = abs(A[i, k])
+                piv = i
+        if piv != k:
+            for j in range(n):
+                tmp = A[k, j]
+                A[k, j] = A[piv, j]
+                A[piv, j] = tmp
+            tp = perm[k]
+            perm[k] = perm[piv]
+            perm[piv] = tp
+        akk = A[k, k]
+        for i in range(k + 1, n):
+            A[i, k] /= akk
+            f = A[i, k]
+            if f != 0.0:
+                for j in range(k + 1, n):
+                    A[i, j] -= f * A[k, j]
+
+
+@njit(cache=True)
+def _lusolve(LU, perm, b, out, n):
+    for i in range(n):
+        out[i] = b[perm[i]]
+    for i in range(n):
+        s = out[i]
+        for j in range(i):
+            s -= LU[i, j] * out[j]
+        out[i] = s
+    for i in range(n - 1, -1, -1):
+        s = out[i]
+        for j in range(i + 1, n):
+            s -= LU[i, j] * out[j]
+        out[i] = s / LU[i, i]
+
+
+@njit(cache=True)
+def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, filled, t_fe, r_fe, ynew, work, W, perm, scale):
+    """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h."""
+    f0 = work[0]
+    f1 = work[1]
+    yp = work[2]
+    k1 = work[3]
+    k2 = work[4]
+    rhs(t, y, P, rx, ry, rm, n0, xsv0, at_stop, filled, t_fe, r_fe, f0)
+    # finite-difference Jacobian, W = I - gamma h J
+    for j in range(5):
+        for i in range(5):
+            yp[i] = y[i]
+        d = 1.5e-8 * max(abs(y[j]), scale[j])
+        yp[j] = y[j] + d
+        rhs(t, yp, P, rx, ry, rm, n0, xsv0, at_stop, filled, t_fe, r_fe, f1)
+        for i in range(5):
+            W[i, j] = -GAMMA * h * (f1[i] - f0[i]) / d
+        W[j, j] += 1.0
+    _lu(W, 5, perm)
+    _lusolve(W, perm, f0, k1, 5)
+    for i in range(5):
+        yp[i] = y[i] + h * k1[i]
+    rhs(t + h, yp, P, rx, ry, rm, n1, xsv1, at_stop, filled, t_fe, r_fe, f1)
+    for i in range(5):
+        f1[i] -= 2.0 * k1[i]
+    _lusolve(W, perm, f1, k2, 5)
+    for i in range(5):
+        ynew[i] = y[i] + h * (1.5 * k1[i] + 0.5 * k2[i])
+    if at_stop:
+        ynew[0] = y[0]
+        ynew[1] = 0.0
+    for i in range(2, 5):
+        if ynew[i] < 0.0:
+            ynew[i] = 0.0
+
+
+@njit(cache=True)
+def _force(t, y, P, rx, ry, rm, n_p, xsv, filled, t_fe, r_fe, tmp):
+    return rhs(t, y, P, rx, ry, rm, n_p, xsv, True, filled, t_fe, r_fe, tmp)
+
+
+@njit(cache=True)
+def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
+    """Event functions; an event fires where its g goes from > 0 to <= 0 (nan: inactive)."""
+    p0 = P[I_P0]
+    for k in range(N_EV):
+        g[k] = np.nan
+    if not at_stop:
+        g[EV_END_STOP] = y[0] - P[I_XSTOP]
+    else:
+        g[EV_RELEASE] = -_force(t, y, P, rx, ry, rm, n_p, xsv, filled, t_fe, r_fe, tmp)
+    if P[I_MELT] > 0.0 and not contact:
+        g[EV_MELT_CONTACT] = y[0] - P[I_XSF0]
+    if P[I_MOLD] > 0.0 and contact and not filled:
+        ge = y[0] - P[I_XSFE]
+        if P[I_PLIM] > 0.0:
+            ge = min(ge, P[I_PLIM] - y[4])
+        g[EV_FILL_END] = ge
+    if C[C_ON] > 0.0 and ctrl_mode == 0:
+        kind = C[C_SWKIND]
+        if kind == SW_POSITION:
+            g[EV_SWITCH] = y[0] - C[C_SWVAL]
+        elif kind == SW_PRESSURE:
+            g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[2]
+        elif kind == SW_MELT_PRESSURE:
+            g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[4]
+
+
+@njit(cache=True)
+def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_prev, u_prev, Tc):
+    """One controller tick: returns (n_d, new integrator, new speed reference).
+
+    Filling (ctrl_mode 0): speed reference u_ref(x_s) from the stroke profile, rate
+    limited by C_AMAX, feed-forward n = 2 A_ci u / (V_th eta_vol) plus PI on the speed
+    error, limited by a proportional pressure limiter; packing (ctrl_mode 1): PI on the
+    cylinder pressure to the profile p(t - t_sw). Then speed limits and a slew limit
+    from the torque limit through eq. (10).
+    """
+    p0 = P[I_P0]
+    x = y[0]
+    u = -y[1]
+    pci = y[2]
+    pp = y[3]
+    r = (pp - p0) / (P[I_PVOLN] - p0)
+    eta_vol = P[I_ETA0] - (P[I_ETA0] - P[I_ETAN]) * r * r
+    u_ref = u_prev
+    if ctrl_mode == 0:
+        # staircase over stroke: segment i applies while vp_x[i] >= x > vp_x[i+1]
+        target = vp_v[vp_v.size - 1]
+        for i in range(vp_x.size):
+            if x > vp_x[i]:
+                target = vp_v[max(i - 1, 0)]
+                break
+        du = C[C_AMAX] * Tc
+        if target > u_prev + du:
+            u_ref = u_prev + du
+        elif target < u_prev - du:
+            u_ref = u_prev - du
+        else:
+            u_ref = target
+        e = u_ref - u
+        n_ff = 2.0 * P[I_ACI] * u_ref / (P[I_VTH] * eta_vol)
+        n_cmd = n_ff + C[C_KPV] * e + integ
+        n_lim = C[C_KPLIM] * (C[C_PLIMF] + p0 - pci)
+        limited = n_lim < n_cmd
+        if limited:
+            n_cmd = n_lim
+        new_integ = integ
+        if not limited:
+            new_integ = integ + C[C_KIV] * e * Tc
+    else:
+        pref, _ = series_at(t - t_sw, pk_t, pk_p, pk_t.size)
+        pref += p0
+        e = pref - pci
+        n_cmd = C[C_KPP] * e + integ
+        new_integ = integ + C[C_KIP] * e * Tc
+    # speed limits (conditional integration: no wind-up while saturated)
+    if n_cmd > C[C_NMAX]:
+        n_cmd = C[C_NMAX]
+        new_integ = integ
+    elif n_cmd < C[C_NMIN]:
+        n_cmd = C[C_NMIN]
+        new_integ = integ
+    # torque limit through eq. (10): |2 pi J dn/dt + tau_hm + tau_fr| <= tau_max
+    dpp = pp - p0
+    eta_hm = hermite(ex, ey, em, dpp)
+    tau_load = P[I_VTH] / (2.0 * math.pi) * dpp / eta_hm + math.copysign(P[I_DCMOT], n_act) * (n_act != 0.0) + P[I_DVMOT] * n_act
+    a_up = (C[C_TAUMAX] - tau_load) / (2.0 * math.pi * P[I_JP])
+    a_dn = (C[C_TAUMAX] + tau_load) / (2.0 * math.pi * P[I_JP])
+    if a_up < 0.0:
+        a_up = 0.0
+    if a_dn < 0.0:
+        a_dn = 0.0
+    if n_cmd > n_prev + a_up * Tc:
+        n_cmd = n_prev + a_up * Tc
+        new_integ = integ
+    elif n_cmd < n_prev - a_dn * Tc:
+        n_cmd = n_prev - a_dn * Tc
+        new_integ = integ
+    return n_cmd, new_integ, u_ref
+
+
+@njit(cache=True)
+def _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d):
+    # the pressure PI starts from the current set point: integrator = n_d - Kp e
+    pref, _ = series_at(t - t_sw, pk_t, pk_p, pk_t.size)
+    return n_d - C[C_KPP] * (pref + P[I_P0] - y[2])
+
+
+@njit(cache=True)
+def simulate_kernel(
+    P, rx, ry, rm, ex, ey, em,
+    np_T, np_V, np_cnt, sv_T, sv_V,
+    C, vp_x, vp_v, pk_t, pk_p,
+    y0, t0, n_out, sub, h, at_stop0, out, out_t, ev_t, ev_tol, scale,
+):
+    """Integrate from t0 over n_out - 1 output intervals of `sub` steps of h each.
+
+    Returns (status, t_fail): status 0 ok, 1 non-finite state at t_fail.
+    np_T/np_V hold the pump speed input (delay already applied); in controller mode
+    (C[C_ON] = 1) the controller appends its set points there as it runs.
+    """
+    y = y0.copy()
+    ynew = np.empty(5)
+    ytry = np.empty(5)
+    g0 = np.empty(N_EV)
+    g1 = np.empty(N_EV)
+    gt = np.empty(N_EV)
+    tmp = np.empty(5)
+    work = np.empty((5, 5))
+    W = np.empty((5, 5))
+    perm = np.empty(5, dtype=np.int64)
+    ctrl_on = C[C_ON] > 0.0
+    tdt = P[I_TDT]
+    Tc = h * 1.0
+    at_stop = at_stop0
+    contact = P[I_MELT] > 0.0 and y[0] <= P[I_XSF0]
+    filled = False
+    t_fe = np.inf
+    r_fe = 0.0
+    ctrl_mode = 0
+    t_sw = np.inf
+    integ = 0.0
+    u_ref = 0.0
+    cnt = np_cnt
+    n_d = 0.0
+    for k in range(N_EV):
+        ev_t[k] = np.nan
+    if ctrl_on and C[C_SWKIND] == SW_NONE:
+        ctrl_mode = 1
+        t_sw = t0
+    t = t0
+    if ctrl_on:
+        # controller state at t0: set point history starts at the current speed (0)
+        np_T[0] = t0 - 1.0
+        np_V[0] = 0.0
+        cnt = 1
+    for io in range(n_out):
+        # record
+        n_p, dn = series_at(t, np_T, np_V, cnt)
+        xsv, _ = series_at(t, sv_T, sv_V, sv_T.size)
+        out_t[io] = t
+        out[io, O_X] = y[0]
+        out[io, O_V] = y[1]
+        out[io, O_PCI] = y[2]
+        out[io, O_PP] = y[3]
+        out[io, O_PAC] = y[4]
+        out[io, O_NP] = n_p
+        out[io, O_DNP] = dn
+        out[io, O_ND] = n_d
+        out[io, O_XSV] = xsv
+        out[io, O_STOP] = 1.0 if at_stop else 0.0
+        out[io, O_FILLED] = 1.0 if filled else 0.0
+        out[io, O_CTRLMODE] = ctrl_mode
+        if io == n_out - 1:
+            break
+        for js in range(sub):
+            t_target = t0 + (io * sub + js + 1) * h
+            if ctrl_on:
+                # controller tick at the start of each step; the inverter follows the
+                # set point interpolated between ticks, delayed by t_dt (Sec. 3.2.2)
+                n_act, _ = series_at(t, np_T, np_V, cnt)
+                n_d, integ, u_ref = _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_d, u_ref, Tc)
+                if cnt < np_T.size:
+                    tk = t + tdt
+                    if tk <= np_T[cnt - 1]:
+                        tk = np_T[cnt - 1] + 1e-12
+                    np_T[cnt] = tk
+                    np_V[cnt] = n_d
+                    cnt += 1
+            guard = 0
+            while t < t_target - 1e-13:
+                guard += 1
+                if guard > 50:
+                    return 1, t
+                hh = t_target - t
+                na, _ = series_at(t, np_T, np_V, cnt)
+                nb, _ = series_at(t + hh, np_T, np_V, cnt)
+                xa, _ = series_at(t, sv_T, sv_V, sv_T.size)
+                xb, _ = series_at(t + hh, sv_T, sv_V, sv_T.size)
+                ros2_step(t, y, hh, P, rx, ry, rm, na, nb, xa, xb, at_stop, filled, t_fe, r_fe, ynew, work, W, perm, scale)
+                for i in range(5):
+                    if not math.isfinite(ynew[i]):
+                        return 1, t
+                _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
+                _event_values(t + hh, ynew, P, rx, ry, rm, nb, xb, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g1, tmp)
+                # earliest crossing by a linear estimate
+                kev = -1
+                th_best = 2.0
+                for k in range(N_EV):
+                    if g0[k] == g0[k] and g1[k] == g1[k] and g0[k] > 0.0 and g1[k] <= 0.0:
+                        th = g0[k] / (g0[k] - g1[k])
+                        if th < th_best:
+                            th_best = th
+                            kev = k
+                if kev < 0:
+                    t = t + hh
+                    for i in range(5):
+                        y[i] = ynew[i]
+                    continue
+                # Illinois regula falsi on the step length
+                a = 0.0
+                ga = g0[kev]
+                b = 1.0
+                gb = g1[kev]
+                side = 0
+                thc = th_best
+                for it in range(40):
+                    thc = (a * gb - b * ga) / (gb - ga)
+                    tc = t + thc * hh
+                    nc, _ = series_at(tc, np_T, np_V, cnt)
+                    xc, _ = series_at(tc, sv_T, sv_V, sv_T.size)
+                    ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, filled, t_fe, r_fe, ytry, work, W, perm, scale)
+                    _event_values(tc, ytry, P, rx, ry, rm, nc, xc, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, gt, tmp)
+                    gc = gt[kev]
+                    if abs(gc) <= ev_tol[kev] or (b - a) * hh < 1e-12:
+                        break
+                    if gc > 0.0:
+                        a = thc
+                        ga = gc
+                        if side == 1:
+                            gb *= 0.5
+                        side = 1
+                    else:
+                        b = thc
+                        gb = gc
+                        if side == -1:
+                            ga *= 0.5
+                        side = -1
+                t = t + thc * hh
+                for i in range(5):
+                    y[i] = ytry[i]
+                if math.isnan(ev_t[kev]):
+                    ev_t[kev] = t
+                # event actions
+                if kev == EV_END_STOP:
+                    y[0] = P[I_XSTOP]
+                    y[1] = 0.0  # kinetic energy dissipated, eq. (5)
+                    at_stop = True
+                    if _force(t, y, P, rx, ry, rm, na, xa, filled, t_fe, r_fe, tmp) > 0.0:
+                        at_stop = False
+                    if ctrl_on and ctrl_mode == 0 and C[C_SWKIND] == SW_END_STOP:
+                        ctrl_mode = 1
+                        t_sw = t
+                        integ = _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d)
+                        ev_t[EV_SWITCH] = t
+                elif kev == EV_RELEASE:
+                    at_stop = False
+                elif kev == EV_MELT_CONTACT:
+                    contact = True
+                    y[4] = P[I_P0]
+                elif kev == EV_FILL_END:
+                    filled = True
+                    t_fe = t
+                    r_fe = hermite(rx, ry, rm, y[0])
+                elif kev == EV_SWITCH:
+                    ctrl_mode = 1
+                    t_sw = t
+                    integ = _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d)
+    return 0, t
