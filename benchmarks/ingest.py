@@ -80,17 +80,18 @@ def best_of(fn, arg, repeat: int) -> float:
 
 
 _MEM_CHILD = r"""
-import os, resource, sys
+import sys
 sys.path.insert(0, {bench_dir!r})
 import ingest  # noqa: E402
 import numpy, pandas, pyarrow, pyarrow.json, mcap.reader, imm_ident.logs, imm_ident.logs.mcap_reader, imm_ident.logs.csv_reader
-def rss():
-    with open('/proc/self/statm') as f:
-        return int(f.read().split()[1]) * os.sysconf('SC_PAGE_SIZE')
-base = rss()
+def status(key):  # VmHWM is this process's own peak (ru_maxrss survives exec on Linux)
+    with open('/proc/self/status') as f:
+        for line in f:
+            if line.startswith(key):
+                return int(line.split()[1]) * 1024
+base = status('VmRSS')
 out = getattr(ingest, {fn!r})(__import__('pathlib').Path({path!r}))
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-print(max(peak - base, 0))
+print(max(status('VmHWM') - base, 0))
 """
 
 

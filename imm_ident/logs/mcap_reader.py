@@ -522,7 +522,7 @@ def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path, first: 
             schema = pa.schema([(f, pa.float64()) for f in fields])
             table = pj.read_json(
                 pa.py_buffer(blob),
-                read_options=pj.ReadOptions(block_size=max(1 << 20, min(len(blob) + 1, 1 << 26))),
+                read_options=pj.ReadOptions(use_threads=False, block_size=max(1 << 20, min(len(blob) + 1, 1 << 26))),
                 parse_options=pj.ParseOptions(explicit_schema=schema, unexpected_field_behavior="ignore"),
             )
             if table.num_rows == len(data):
