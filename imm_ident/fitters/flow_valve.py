@@ -597,9 +597,9 @@ class FlowValveFitter:
         self.rest_level = rest_level
 
     def fit(self, logs: Sequence[Any], profile: dict) -> FitResult:
+        check_logs(logs, "flow_valve_sweep", self.channels, "fit flow-valve")
         import lmfit
 
-        check_logs(logs, "flow_valve_sweep", self.channels, "fit flow-valve")
         who = "fit flow-valve"
         p_sup = profile_value(profile, "constants", "supply_pressure", needed_by=who)
         V_l = profile_value(profile, "constants", "line_volume", needed_by=who)

@@ -216,11 +216,11 @@ class ReliefValveFitter:
         self.rest_level = rest_level
 
     def fit(self, logs: Sequence[Any], profile: dict) -> FitResult:
+        check_logs(logs, "relief_valve_steps", ("relief_valve_voltage",), "fit relief-valve")
         import lmfit
 
         from imm_ident.models.relief_valve import relief_calibration, second_order_step
 
-        check_logs(logs, "relief_valve_steps", ("relief_valve_voltage",), "fit relief-valve")
         for lg in logs:
             if "line_pressure" not in lg and "cylinder_pressure" not in lg:
                 lg.require("line_pressure", needed_by="fit relief-valve; record it in the relief_valve_steps log")

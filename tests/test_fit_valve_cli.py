@@ -1,0 +1,163 @@
+"""The valve fitters through the real command line: files in, profile section out.
+
+`imm-ident fit flow-valve` / `fit relief-valve` on MCAP logs written by the log writer,
+and on a vendor-style CSV export (other column names, mm and bar, semicolons and
+decimal commas) read through a channel map.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from test_fit_valve import BAR, ROOT, measured, truth
+
+EXAMPLE = ROOT / "examples" / "demo-valve-01.yaml"
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    """Through a real subprocess (slow to start: keep these few)."""
+    return subprocess.run([sys.executable, "-m", "imm_ident", *args], capture_output=True, text=True, timeout=120)
+
+
+def invoke(capsys, *args: str) -> tuple[int, str, str]:
+    """In this process, through the CLI's own entry point: (exit code, stdout, stderr)."""
+    from imm_ident.cli import main
+
+    capsys.readouterr()
+    try:
+        main(list(args))
+        code = 0
+    except SystemExit as exc:
+        code = int(exc.code or 0)
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    from imm_ident.logs import write_log
+
+    d = tmp_path_factory.mktemp("valve")
+    sweep = d / "sweep.mcap"
+    relief = d / "relief.mcap"
+    units = {"screw_position": "mm", "screw_velocity": "mm/s", "line_pressure": "bar", "cylinder_pressure": "bar"}
+    write_log(sweep, measured("flow_valve_sweep", 1000.0, "cylinder_pressure"), units=units)
+    write_log(relief, measured("relief_valve_steps", 1000.0, "none"), units=units)
+    return d, sweep, relief
+
+
+def fresh_profile(d: Path, name: str) -> Path:
+    p = d / name
+    shutil.copyfile(EXAMPLE, p)
+    return p
+
+
+def test_cli_flow_valve_writes_its_section(files):
+    d, sweep, _ = files
+    prof = fresh_profile(d, "p_flow.yaml")
+    r = run("fit", "flow-valve", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "plots"))
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["section"] == "flow_valve"
+    assert abs(out["params"]["dead_zone_voltage"]["value"] - 1.71) < 0.05
+    from imm_ident.profile import read_profile
+
+    p = read_profile(prof)
+    assert p["flow_valve"]["dead_zone_voltage"]["source"] == "fit/flow_valve"
+    assert p["flow_valve"]["flow_coefficient"]["source"] == "fit/flow_valve"
+    assert p["flow_valve"]["leakage_coefficient"]["stderr"] is None
+    assert p["relief_valve"]["calibration"]["source"] == "given"  # only its own section
+    assert any(f["subsystem"] == "flow_valve" for f in p["fits"])
+    assert list((d / "plots").glob("*.png"))
+
+
+def test_cli_relief_valve_text_report(files, capsys):
+    d, _, relief = files
+    prof = fresh_profile(d, "p_relief.yaml")
+    code, out, err = invoke(capsys, "fit", "relief-valve", str(relief), "-p", str(prof))
+    assert code == 0, err
+    assert "natural_frequency" in out and "[[Parameters]]" in out
+    from imm_ident.profile import read_profile
+
+    rv = read_profile(prof)["relief_valve"]
+    assert rv["calibration"]["source"] == "fit/relief_valve" and len(rv["calibration"]["x"]) == 3
+    assert rv["damping_ratio"]["value"] == pytest.approx(0.45, rel=0.05)
+
+
+def test_cli_wrong_log_is_exit_2(files):
+    d, sweep, _ = files
+    prof = fresh_profile(d, "p_bad.yaml")
+    before = prof.read_bytes()
+    r = run("fit", "relief-valve", str(sweep), "-p", str(prof))
+    assert r.returncode == 2
+    assert "relief_valve_steps" in r.stderr and "Traceback" not in r.stderr
+    assert prof.read_bytes() == before
+
+
+def write_vendor_csv(log, path: Path) -> Path:
+    """A controller's trace export: own column names, ms, mm, bar, ';' and decimal commas."""
+    cols = {
+        "Time_ms": ("time", 1e3),
+        "FV.rCmd": ("flow_valve_voltage", 1.0),
+        "RV.rCmd": ("relief_valve_voltage", 1.0),
+        "Inj1.rPos": ("screw_position", 1e3),
+        "Hyd.rLinePrs": ("line_pressure", 1 / BAR),
+        "Inj1.rActPrs": ("cylinder_pressure", 1 / BAR),
+    }
+    t = log["screw_position"].t
+    data = []
+    for name, (ch, k) in cols.items():
+        data.append(t * k if ch == "time" else log[ch].at(t) * k)
+    arr = np.vstack(data).T
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(";".join(cols) + "\n")
+        for row in arr:
+            fh.write(";".join(f"{v:.6f}".replace(".", ",") for v in row) + "\n")
+    mp = path.with_name("vendor-map.yaml")
+    mp.write_text(
+        "channels:\n"
+        '  flow_valve_voltage: {source: "FV.rCmd", unit: V}\n'
+        '  relief_valve_voltage: {source: "RV.rCmd", unit: V}\n'
+        '  screw_position: {source: "Inj1.rPos", unit: mm}\n'
+        '  line_pressure: {source: "Hyd.rLinePrs", unit: bar}\n'
+        '  cylinder_pressure: {source: "Inj1.rActPrs", unit: bar}\n'
+        'time: {source: "Time_ms", unit: ms}\n'
+        "metadata:\n"
+        "  experiment: flow_valve_sweep\n"
+        "  machine: demo-valve-01\n",
+        encoding="utf-8",
+    )
+    return mp
+
+
+def test_vendor_csv_through_a_map(tmp_path, capsys):
+    from imm_ident.fitters.flow_valve import FlowValveFitter
+    from imm_ident.fitters.friction_valve import ValveFrictionFitter
+    from imm_ident.logs import read_log
+
+    csv = tmp_path / "trace.csv"
+    mp = write_vendor_csv(measured("flow_valve_sweep", 200.0, "cylinder_pressure"), csv)
+    log = read_log(csv, channel_map=mp)
+    assert log.experiment == "flow_valve_sweep"
+    prof = truth()
+    fv = FlowValveFitter().fit([log], prof).params
+    assert abs(fv["dead_zone_voltage"].value - 1.71) < 0.05
+    assert abs(fv["saturation_voltage"].value - 9.1) < 0.1
+    assert abs(fv["delay"].value - 0.03) < 1 / 200
+    fr = ValveFrictionFitter().fit([log], prof).params
+    assert fr["coulomb_force"].value == pytest.approx(800.0, rel=0.05)
+    # and through the command line with --map
+    prof_path = tmp_path / "p.yaml"
+    shutil.copyfile(EXAMPLE, prof_path)
+    before = prof_path.read_bytes()
+    code, out, err = invoke(capsys, "fit", "flow-valve", str(csv), "-p", str(prof_path), "--map", str(mp), "--json", "--dry")
+    assert code == 0, err
+    assert abs(json.loads(out)["params"]["saturation_voltage"]["value"] - 9.1) < 0.1
+    assert prof_path.read_bytes() == before  # --dry
