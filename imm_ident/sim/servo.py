@@ -284,7 +284,7 @@ def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V
 
 
 # ---- the same model from imm_ident.models, for scipy (baseline and reference) -------------
-def python_rhs(t, y, m: ServoMachine, n_p, x_sv, at_stop, filled, t_fe, r_fe, dp_reg=DP_REG, v_reg=V_REG):
+def python_rhs(t, y, m: ServoMachine, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dp_reg=DP_REG, v_reg=V_REG):
     """(dy/dt, F_tot) of the state (x_s, v_s, p_ci, p_p, p_ac), written with `imm_ident.models`.
 
     The same equations and regularisations as the compiled kernel.
@@ -311,7 +311,8 @@ def python_rhs(t, y, m: ServoMachine, n_p, x_sv, at_stop, filled, t_fe, r_fe, dp
             else:
                 r = m.r_no_x_at(x)  # eq. (25)
             q = moldm.mold_flow(pac, m.p0, r, m.n, m.A_no)  # eq. (23)
-        dy[4] = antechamber.melt_pressure_derivative(pac, x, v, q, m.melt_bulk_modulus(pac), m.x_s0, m.r_s, m.A_ac, x_sf0=m.x_sf0)
+        if contact:  # eq. (22): held while the screw does not touch the melt
+            dy[4] = antechamber.melt_pressure_derivative(pac, x, v, q, m.melt_bulk_modulus(pac), m.x_s0, m.r_s, m.A_ac)
         # eqs. (3)-(4) with sgn(v)|v|^n regularised as v (v^2 + v_reg^2)^((n-1)/2)
         F_s = m.d_s_tilde * (m.l_0 - x) * m.A_ac * v * (v * v + v_reg * v_reg) ** (0.5 * (m.n - 1.0))
     F_fr = frictionm.cylinder_friction(v, m.d_v, m.d_q, m.d_c, m.v_t0) + F_s
@@ -519,13 +520,14 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
     out = np.zeros((n_out, k.N_OUT))
     out_t = np.zeros(n_out)
     ev_t = np.zeros(k.N_EV)
-    ev_tol = np.array([1e-10, 1e-6, 1e-10, 1e-3, 1e-3])
+    ev_tol = np.array([1e-10, 1e-6, 1e-10, 1e-3, 1e-3, 1e-3])
     # initial contact with the stop: held if the net force pushes into it
     at_stop0 = bool(y0[0] <= m.x_stop + 1e-12)
     if at_stop0:
         y0[0], y0[1] = m.x_stop, 0.0
         tmp = np.zeros(5)
-        if k.rhs(t0, y0, P, rx, ry, rm, 0.0, 1.0, True, False, np.inf, 0.0, tmp) > 0:
+        contact0 = m.melt_model != "none" and y0[0] <= m.x_sf0
+        if k.rhs(t0, y0, P, rx, ry, rm, 0.0, 1.0, True, contact0, False, np.inf, 0.0, tmp) > 0:
             at_stop0 = False
     status, t_fail = k.simulate_kernel(
         P, rx, ry, rm, ex, ey, em, np_T, np_V, np_cnt, sv_T, sv_V,
@@ -534,7 +536,7 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
     if status != 0:
         i = max(0, int(np.searchsorted(out_t, t_fail)) - 1)
         raise SimulationError(f"servo simulation failed at t = {t_fail:.6g} s, state (x_s, v_s, p_ci, p_p, p_ac) near {out[i, :5].tolist()}")
-    events = {name: float(ev_t[i]) for i, name in enumerate(("end_stop", "release", "melt_contact", "fill_end", "switch_over")) if np.isfinite(ev_t[i])}
+    events = {name: float(ev_t[i]) for i, name in enumerate(("end_stop", "release", "melt_contact", "fill_end", "switch_over", "separation")) if np.isfinite(ev_t[i])}
     return dict(t=out_t, out=out, events=events, h=hh)
 
 
@@ -552,6 +554,7 @@ def _run_scipy(m, replay, y0, t0, n_out, dt_out, method, rtol, atol, dp_reg, v_r
     xsv_of = lambda t: float(np.interp(t, tv, vv))
     at_stop = bool(y0[0] <= m.x_stop + 1e-12)
     contact = m.melt_model != "none" and y0[0] <= m.x_sf0
+    x_c = m.x_sf0
     filled = False
     t_fe, r_fe = math.inf, 0.0
     events: dict[str, float] = {}
@@ -561,10 +564,10 @@ def _run_scipy(m, replay, y0, t0, n_out, dt_out, method, rtol, atol, dp_reg, v_r
     t, y = t0, y0.copy()
     nfev = 0
     while t < t_end - 1e-12:
-        st, fl, tfe, rfe, ct = at_stop, filled, t_fe, r_fe, contact
+        st, fl, tfe, rfe, ct, xc = at_stop, filled, t_fe, r_fe, contact, x_c
 
         def f(tt, yy):
-            return python_rhs(tt, yy, m, n_of(tt), xsv_of(tt), st, fl, tfe, rfe, dp_reg, v_reg)[0]
+            return python_rhs(tt, yy, m, n_of(tt), xsv_of(tt), st, ct, fl, tfe, rfe, dp_reg, v_reg)[0]
 
         evs, names = [], []
 
@@ -572,10 +575,13 @@ def _run_scipy(m, replay, y0, t0, n_out, dt_out, method, rtol, atol, dp_reg, v_r
             return yy[0] - m.x_stop
 
         def ev_release(tt, yy):
-            return -python_rhs(tt, yy, m, n_of(tt), xsv_of(tt), True, fl, tfe, rfe, dp_reg, v_reg)[1]
+            return -python_rhs(tt, yy, m, n_of(tt), xsv_of(tt), True, ct, fl, tfe, rfe, dp_reg, v_reg)[1]
 
         def ev_contact(tt, yy):
-            return yy[0] - m.x_sf0
+            return yy[0] - xc
+
+        def ev_separation(tt, yy):
+            return yy[4] - m.p0
 
         def ev_fill(tt, yy):
             g = yy[0] - m.x_sfe
@@ -585,6 +591,7 @@ def _run_scipy(m, replay, y0, t0, n_out, dt_out, method, rtol, atol, dp_reg, v_r
             (ev_stop, "end_stop", not st),
             (ev_release, "release", st),
             (ev_contact, "melt_contact", m.melt_model != "none" and not ct),
+            (ev_separation, "separation", m.melt_model != "none" and ct),
             (ev_fill, "fill_end", m.mold is not None and ct and not fl),
         ):
             if active:
@@ -613,12 +620,17 @@ def _run_scipy(m, replay, y0, t0, n_out, dt_out, method, rtol, atol, dp_reg, v_r
             if name == "end_stop":
                 y[0], y[1] = m.x_stop, 0.0
                 at_stop = True
-                if python_rhs(t, y, m, n_of(t), xsv_of(t), True, filled, t_fe, r_fe, dp_reg, v_reg)[1] > 0:
+                if python_rhs(t, y, m, n_of(t), xsv_of(t), True, contact, filled, t_fe, r_fe, dp_reg, v_reg)[1] > 0:
                     at_stop = False
             elif name == "release":
                 at_stop = False
             elif name == "melt_contact":
                 contact = True
+                y[4] = m.p0
+            elif name == "separation":
+                contact = False
+                x_c = y[0]
+                y[4] = m.p0
             elif name == "fill_end":
                 filled = True
                 t_fe = t

@@ -41,8 +41,8 @@ N_CTRL = 13
 SW_POSITION, SW_PRESSURE, SW_END_STOP, SW_MELT_PRESSURE, SW_NONE = 0, 1, 2, 3, 4
 
 # ---- event codes ---------------------------------------------------------------------
-EV_END_STOP, EV_RELEASE, EV_MELT_CONTACT, EV_FILL_END, EV_SWITCH = range(5)
-N_EV = 5
+EV_END_STOP, EV_RELEASE, EV_MELT_CONTACT, EV_FILL_END, EV_SWITCH, EV_SEPARATION = range(6)
+N_EV = 6
 
 # ---- output columns ------------------------------------------------------------------
 O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRLMODE = range(12)
@@ -172,8 +172,11 @@ def mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm):
 
 
 @njit(cache=True)
-def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, filled, t_fe, r_fe, dy):
-    """dy/dt of the state (x_s, v_s, p_ci, p_p, p_ac); returns F_tot [N] of eq. (1)."""
+def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy):
+    """dy/dt of the state (x_s, v_s, p_ci, p_p, p_ac); returns F_tot [N] of eq. (1).
+
+    `contact`: the screw touches the melt (eq. (22): p_ac is held while it does not).
+    """
     pf = P[I_PFLOOR]
     x = y[0]
     v = y[1]
@@ -207,7 +210,7 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, filled, t_fe, r_fe, dy):
             rno = mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm)
             z = (pac - p0) / rno
             q = P[I_ANO] * math.copysign(abs(z) ** (1.0 / n), z)  # eq. (23)
-        if x <= P[I_XSF0]:
+        if contact:
             b = melt_beta(pac, P)
             dy[4] = b / (P[I_XS0] + x + P[I_RS] * (pac + b)) * (-v - q / P[I_AAC])  # eqs. (21)-(22)
         vr = P[I_VREG]
@@ -300,21 +303,21 @@ def _lusolve(LU, perm, b, out, n):
 
 
 @njit(cache=True)
-def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, filled, t_fe, r_fe, ynew, work, W, perm, scale):
+def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, W, perm, scale):
     """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h."""
     f0 = work[0]
     f1 = work[1]
     yp = work[2]
     k1 = work[3]
     k2 = work[4]
-    rhs(t, y, P, rx, ry, rm, n0, xsv0, at_stop, filled, t_fe, r_fe, f0)
+    rhs(t, y, P, rx, ry, rm, n0, xsv0, at_stop, contact, filled, t_fe, r_fe, f0)
     # finite-difference Jacobian, W = I - gamma h J
     for j in range(5):
         for i in range(5):
             yp[i] = y[i]
         d = 1.5e-8 * max(abs(y[j]), scale[j])
         yp[j] = y[j] + d
-        rhs(t, yp, P, rx, ry, rm, n0, xsv0, at_stop, filled, t_fe, r_fe, f1)
+        rhs(t, yp, P, rx, ry, rm, n0, xsv0, at_stop, contact, filled, t_fe, r_fe, f1)
         for i in range(5):
             W[i, j] = -GAMMA * h * (f1[i] - f0[i]) / d
         W[j, j] += 1.0
@@ -322,7 +325,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, filled, t_fe,
     _lusolve(W, perm, f0, k1, 5)
     for i in range(5):
         yp[i] = y[i] + h * k1[i]
-    rhs(t + h, yp, P, rx, ry, rm, n1, xsv1, at_stop, filled, t_fe, r_fe, f1)
+    rhs(t + h, yp, P, rx, ry, rm, n1, xsv1, at_stop, contact, filled, t_fe, r_fe, f1)
     for i in range(5):
         f1[i] -= 2.0 * k1[i]
     _lusolve(W, perm, f1, k2, 5)
@@ -337,12 +340,12 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, filled, t_fe,
 
 
 @njit(cache=True)
-def _force(t, y, P, rx, ry, rm, n_p, xsv, filled, t_fe, r_fe, tmp):
-    return rhs(t, y, P, rx, ry, rm, n_p, xsv, True, filled, t_fe, r_fe, tmp)
+def _force(t, y, P, rx, ry, rm, n_p, xsv, contact, filled, t_fe, r_fe, tmp):
+    return rhs(t, y, P, rx, ry, rm, n_p, xsv, True, contact, filled, t_fe, r_fe, tmp)
 
 
 @njit(cache=True)
-def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
+def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
     """Event functions; an event fires where its g goes from > 0 to <= 0 (nan: inactive)."""
     p0 = P[I_P0]
     for k in range(N_EV):
@@ -350,9 +353,13 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, filled, t_fe,
     if not at_stop:
         g[EV_END_STOP] = y[0] - P[I_XSTOP]
     else:
-        g[EV_RELEASE] = -_force(t, y, P, rx, ry, rm, n_p, xsv, filled, t_fe, r_fe, tmp)
-    if P[I_MELT] > 0.0 and not contact:
-        g[EV_MELT_CONTACT] = y[0] - P[I_XSF0]
+        g[EV_RELEASE] = -_force(t, y, P, rx, ry, rm, n_p, xsv, contact, filled, t_fe, r_fe, tmp)
+    if P[I_MELT] > 0.0:
+        if contact:
+            # the screw retracts from a decompressed melt: contact lost
+            g[EV_SEPARATION] = y[4] - p0
+        else:
+            g[EV_MELT_CONTACT] = y[0] - x_c
     if P[I_MOLD] > 0.0 and contact and not filled:
         ge = y[0] - P[I_XSFE]
         if P[I_PLIM] > 0.0:
@@ -477,6 +484,7 @@ def simulate_kernel(
     Tc = h * 1.0
     at_stop = at_stop0
     contact = P[I_MELT] > 0.0 and y[0] <= P[I_XSF0]
+    x_c = P[I_XSF0]
     filled = False
     t_fe = np.inf
     r_fe = 0.0
@@ -540,12 +548,12 @@ def simulate_kernel(
                 nb, _ = series_at(t + hh, np_T, np_V, cnt)
                 xa, _ = series_at(t, sv_T, sv_V, sv_T.size)
                 xb, _ = series_at(t + hh, sv_T, sv_V, sv_T.size)
-                ros2_step(t, y, hh, P, rx, ry, rm, na, nb, xa, xb, at_stop, filled, t_fe, r_fe, ynew, work, W, perm, scale)
+                ros2_step(t, y, hh, P, rx, ry, rm, na, nb, xa, xb, at_stop, contact, filled, t_fe, r_fe, ynew, work, W, perm, scale)
                 for i in range(5):
                     if not math.isfinite(ynew[i]):
                         return 1, t
-                _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
-                _event_values(t + hh, ynew, P, rx, ry, rm, nb, xb, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, g1, tmp)
+                _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
+                _event_values(t + hh, ynew, P, rx, ry, rm, nb, xb, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g1, tmp)
                 # earliest crossing by a linear estimate
                 kev = -1
                 th_best = 2.0
@@ -572,8 +580,8 @@ def simulate_kernel(
                     tc = t + thc * hh
                     nc, _ = series_at(tc, np_T, np_V, cnt)
                     xc, _ = series_at(tc, sv_T, sv_V, sv_T.size)
-                    ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, filled, t_fe, r_fe, ytry, work, W, perm, scale)
-                    _event_values(tc, ytry, P, rx, ry, rm, nc, xc, at_stop, contact, filled, t_fe, r_fe, C, ctrl_mode, gt, tmp)
+                    ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, contact, filled, t_fe, r_fe, ytry, work, W, perm, scale)
+                    _event_values(tc, ytry, P, rx, ry, rm, nc, xc, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, gt, tmp)
                     gc = gt[kev]
                     if abs(gc) <= ev_tol[kev] or (b - a) * hh < 1e-12:
                         break
@@ -599,7 +607,7 @@ def simulate_kernel(
                     y[0] = P[I_XSTOP]
                     y[1] = 0.0  # kinetic energy dissipated, eq. (5)
                     at_stop = True
-                    if _force(t, y, P, rx, ry, rm, na, xa, filled, t_fe, r_fe, tmp) > 0.0:
+                    if _force(t, y, P, rx, ry, rm, na, xa, contact, filled, t_fe, r_fe, tmp) > 0.0:
                         at_stop = False
                     if ctrl_on and ctrl_mode == 0 and C[C_SWKIND] == SW_END_STOP:
                         ctrl_mode = 1
@@ -610,6 +618,10 @@ def simulate_kernel(
                     at_stop = False
                 elif kev == EV_MELT_CONTACT:
                     contact = True
+                    y[4] = P[I_P0]
+                elif kev == EV_SEPARATION:
+                    contact = False
+                    x_c = y[0]
                     y[4] = P[I_P0]
                 elif kev == EV_FILL_END:
                     filled = True
