@@ -335,3 +335,39 @@ def test_wrong_kind_unit_in_channel_metadata(tmp_path):
     f.close()
     with pytest.raises(LogError, match=r"channel 'screw_position': unit 'bar' is a pressure unit"):
         read_log(p)
+
+
+@pytest.mark.parametrize(
+    "layout",
+    [
+        "no_summary",  # read linearly by the non-seeking reader
+        "unchunked",  # a summary but no chunk index: mcap's iter_messages with topics/window
+        "no_index",  # chunks without message or metadata indexes
+    ],
+)
+def test_files_without_indexes(tmp_path, layout):
+    from mcap.writer import IndexType, Writer
+
+    kw = {
+        "no_summary": dict(use_chunking=False, index_types=IndexType.NONE, repeat_channels=False,
+                           repeat_schemas=False, use_statistics=False, use_summary_offsets=False),
+        "unchunked": dict(use_chunking=False),
+        "no_index": dict(index_types=IndexType.NONE),
+    }[layout]
+    p = tmp_path / f"{layout}.mcap"
+    with open(p, "wb") as f:
+        w = Writer(f, **kw)
+        w.start()
+        a = _json_channel(w, "/pump", ["pump_speed"], {"unit.pump_speed": "rpm"})
+        b = _json_channel(w, "/melt", ["melt_temperature"], {"unit.melt_temperature": "degC"})
+        w.add_metadata("imm_ident.experiment", {"experiment": "melt_cushion", "machine": "m"})
+        for i, lt in enumerate(_times(100, 1_000_000)):
+            w.add_message(a, log_time=lt, publish_time=lt, data=json.dumps({"pump_speed": 60.0 * i}).encode())
+            w.add_message(b, log_time=lt, publish_time=lt, data=json.dumps({"melt_temperature": 200.0}).encode())
+        w.finish()
+    log = read_log(p, window=(0.010, 0.050))
+    assert log.metadata == {"experiment": "melt_cushion", "machine": "m"}
+    c = log["pump_speed"]
+    np.testing.assert_allclose(c.values, np.arange(10, 50), rtol=1e-14)
+    np.testing.assert_allclose(c.t, np.arange(10, 50) * 1e-3, atol=1e-12)
+    np.testing.assert_allclose(log["melt_temperature"].values, 473.15)

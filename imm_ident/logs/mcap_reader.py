@@ -149,6 +149,10 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
         for m in reader.iter_metadata():
             if m.name == EXPERIMENT_RECORD:
                 metadata.update({str(k): str(v) for k, v in m.metadata.items()})
+        if summary is not None and not summary.metadata_indexes and (
+            summary.statistics is None or summary.statistics.metadata_count
+        ):
+            metadata.update(_scan_metadata(f))  # written without a metadata index
     except LogError:
         raise
     except Exception as exc:
@@ -223,6 +227,19 @@ def _read(f, path, cmap, extra_meta, channels, window) -> Log:
         warnings=warnings,
         quality=quality,
     )
+
+
+def _scan_metadata(f) -> dict[str, str]:
+    """Metadata records found by walking the file (chunks are skipped, not decompressed)."""
+    from mcap.records import Metadata
+    from mcap.stream_reader import StreamReader
+
+    f.seek(0)
+    out: dict[str, str] = {}
+    for rec in StreamReader(f, emit_chunks=True).records:
+        if isinstance(rec, Metadata) and rec.name == EXPERIMENT_RECORD:
+            out.update({str(k): str(v) for k, v in rec.metadata.items()})
+    return out
 
 
 def _format_name(topics: dict[int, _Topic], need) -> str:
