@@ -174,33 +174,35 @@ def find_steps(
 def local_slope(t: np.ndarray, y: np.ndarray, window: float) -> np.ndarray:
     """Derivative of `y` by a least-squares line over a centred window of `window` [s].
 
-    Works on non-uniform time stamps (running sums over a window of samples); at the
-    ends the window shrinks to one side. Returns dy/dt at each sample [unit of y per s].
+    The line's slope is a fixed convolution kernel on a uniform grid (numerically exact,
+    no running sums); non-uniform time stamps are first interpolated onto a uniform grid
+    at their median step and the slope is interpolated back. At the ends the window
+    shrinks to the samples there are. Returns dy/dt at each sample [unit of y per s].
     """
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     n = t.size
     if n < 3:
         return np.zeros(n)
-    dt = float(np.median(np.diff(t)))
+    d = np.diff(t)
+    dt = float(np.median(d))
+    if np.max(np.abs(d - dt)) > 1e-6 * dt:
+        tu = t[0] + dt * np.arange(int(np.floor((t[-1] - t[0]) / dt)) + 1)
+        return np.interp(t, tu, local_slope(tu, np.interp(tu, t, y), window))
     h = max(1, int(round(0.5 * window / dt)))
-    tc = t - t[0]
-    c1 = np.concatenate([[0.0], np.cumsum(tc)])
-    c2 = np.concatenate([[0.0], np.cumsum(tc * tc)])
-    cy = np.concatenate([[0.0], np.cumsum(y)])
-    cty = np.concatenate([[0.0], np.cumsum(tc * y)])
-    i = np.arange(n)
-    lo = np.clip(i - h, 0, n)
-    hi = np.clip(i + h + 1, 0, n)
-    m = (hi - lo).astype(float)
-    st = c1[hi] - c1[lo]
-    stt = c2[hi] - c2[lo]
-    sy = cy[hi] - cy[lo]
-    sty = cty[hi] - cty[lo]
-    den = m * stt - st * st
-    with np.errstate(invalid="ignore", divide="ignore"):
-        slope = (m * sty - st * sy) / den
-    return np.where(den > 0, slope, 0.0)
+    if 2 * h + 1 > n:
+        h = (n - 1) // 2
+    k = np.arange(-h, h + 1, dtype=float)
+    kernel = k / (np.sum(k * k) * dt)
+    out = np.empty(n)
+    out[h : n - h] = np.convolve(y, kernel[::-1], mode="valid")
+    for i in list(range(h)) + list(range(n - h, n)):
+        lo, hi = max(0, i - h), min(n, i + h + 1)
+        tt = t[lo:hi] - t[i]
+        yy = y[lo:hi]
+        tm = tt.mean()
+        out[i] = float(np.sum((tt - tm) * (yy - yy.mean())) / np.sum((tt - tm) ** 2))
+    return out
 
 
 def find_strokes(
