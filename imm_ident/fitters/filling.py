@@ -1,0 +1,823 @@
+"""`imm-ident fit filling`: the mold model (23)-(25) of the servo-pump machine.
+
+[1] Froehlich, Kemmetmueller, Kugi: Control-oriented modeling of servo-pump driven
+    injection molding machines in the filling and packing phase (seeds/001).
+
+From one or more `injection` logs into one mold:
+
+1. the melt pressure p_ac (melt sensor, else force balance (1), see `melt`), with the
+   pressure before the melt contact taken as ambient (22), which removes a constant
+   sensor offset;
+2. the fill start x_s,f0: where the screw touches the melt; the first part of the rise
+   is pure compression (q_no is negligible at low pressure), so (21) with q_no = 0,
+   integrated back from each early sample to p0, gives x_s,f0 from every sample;
+3. the flow into the mold q_no from (21) solved for it, and the pointwise resistance
+   r_no = (p_ac - p0) / (q_no / A_no)^n from (23);
+4. the fill end x_s,fe: from the mold volume when given (x_s,fe = x_s,f0 - V_mo / A_ac),
+   from a given pressure limit (Remark 4), else where the resistance stops following the
+   screw position and starts to follow time, (25): a change-point fit of a smooth
+   ln r_no,x(x) before against (24) after, over a grid of candidate fill ends;
+5. r_no,x(x) over the filling stroke: robust medians of ln r_no in position bins of all
+   logs together, knots chosen adaptively (a knot is added where the pchip through the
+   knots so far misses the bins by more than their error), pchip, pointwise errors;
+6. r_fz, t_fz1, t_fz2 of (24) by lmfit on ln r_no(t) after the fill end, with
+   r_no,t(t_fe) = r_no,x(x_s,fe) (continuity of (25)).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from imm_ident.errors import BadInput, FitFailed, LogError
+from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
+from imm_ident.fitters.melt import (
+    MeltSignals,
+    ProcessConstants,
+    bulk_modulus,
+    melt_signals,
+    mold_inflow,
+    mold_inflow_sigma,
+    process_constants,
+)
+
+R_UNIT = "Pa s^n m^-n"
+
+
+# --------------------------------------------------------------------------------------
+# per-log preparation
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Prepared:
+    """One injection log after steps 1-3: signals, fill start, pointwise resistance."""
+
+    sig: MeltSignals
+    i_move: int  # first sample of the injection stroke
+    i_f0: int  # first sample after the melt contact
+    x_f0: float  # fill start estimate of this log [m]
+    x_f0_sd: float  # its spread [m]
+    t_f0: float
+    offset: float  # pressure offset removed [Pa]
+    q: np.ndarray  # flow into the mold [m^3/s]
+    ln_r: np.ndarray  # ln of the pointwise resistance (nan where undefined)
+    sd_ln_r: np.ndarray  # its 1-sigma noise
+    sd_q: np.ndarray | None = None  # 1-sigma noise of q [m^3/s]
+    t_fe: float = math.nan  # fill end time of this log [s]
+    i_fe: int = -1
+
+
+def _first(mask: np.ndarray, start: int = 0) -> int:
+    idx = np.flatnonzero(mask[start:])
+    return int(idx[0] + start) if idx.size else -1
+
+
+def compression_offset(p_gauge: np.ndarray, x_s: np.ndarray, c: ProcessConstants, steps: int = 24) -> np.ndarray:
+    """Screw travel [m] that compresses the melt from p0 to `p_gauge` with q_no = 0.
+
+    (21) of [1] with q_no = 0 is dp/dt = -K(p, x) v_s, i.e. dx/dp = -1/K with
+    1/K = (x_s0 + x_s + r_s (p + beta)) / beta; integrated from p_gauge down to 0
+    (trapezoidal in p, x updated on the way), it gives x_s,f0 - x_s.
+    """
+    p_gauge = np.asarray(p_gauge, dtype=float)
+    x = np.asarray(x_s, dtype=float).copy()
+    h = p_gauge / steps
+    for k in range(steps):
+        p = p_gauge - k * h
+        beta = bulk_modulus(p, c)
+        inv_k = (c.x_s0 + x + c.r_s * (p + c.p0 + beta)) / beta
+        x_mid = x + 0.5 * h * inv_k
+        pm = p - 0.5 * h
+        beta_m = bulk_modulus(pm, c)
+        x = x + h * (c.x_s0 + x_mid + c.r_s * (pm + c.p0 + beta_m)) / beta_m
+    return x - np.asarray(x_s, dtype=float)
+
+
+def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "filling") -> Prepared:
+    """Steps 1-3 of the module docstring for one log."""
+    from imm_ident.models.mold import filling_resistance_from_flow
+
+    sig = melt_signals(log, c, window=window, needed_by=needed_by)
+    v = sig.v_s
+    vmax = float(np.max(-v[sig.valid])) if sig.valid.any() else 0.0
+    if not vmax > 1e-3:
+        raise LogError("no injection stroke: the screw never moves forward faster than 1 mm/s", path=log.path)
+    i_move = _first((-v > 0.3 * vmax) & sig.valid)
+    p = sig.p_ac
+    pmax = float(np.max(p[i_move:][sig.valid[i_move:]]))
+    # rough rise: 5 % of the peak; the baseline before it is ambient by (22)
+    i_rise = _first((p > 0.05 * pmax) & sig.valid, i_move)
+    guard = max(2, int(round(0.5 * sig.window / sig.dt)))
+    base_end = i_rise - guard
+    if i_rise < 0 or base_end < 3:
+        raise LogError("melt contact not found: the melt pressure does not rise during the injection stroke", path=log.path)
+    # the stroke before the contact; the screw at rest before it when that is short
+    base_start = i_move if base_end - i_move >= 5 else 0
+    offset = float(np.median(sig.p_raw[base_start:base_end]))
+    sigma = max(sig.sigma_p, 1.0)
+    p_raw = sig.p_raw - offset
+    p_s = sig.p_ac - offset
+    sig = MeltSignals(**{**sig.__dict__, "p_raw": p_raw, "p_ac": p_s})
+    # early rise: above the noise, below the pressure where q_no starts to matter
+    p_lo = max(10.0 * sigma, 0.01 * pmax)
+    p_hi = max(4.0 * p_lo, 0.06 * pmax)
+    i_hi = _first(p_s > p_hi, i_move)
+    # last sample before i_hi that is still at the baseline
+    below = np.flatnonzero(p_raw[i_move:i_hi] < p_lo / 2.0)
+    i0 = i_move + (int(below[-1]) + 1 if below.size else 0)
+    sel = np.arange(i0, i_hi)
+    sel = sel[(p_raw[sel] >= p_lo) & (p_raw[sel] <= p_hi)]
+    if sel.size == 0:
+        sel = np.array([i0])
+    est = sig.x_s[sel] + compression_offset(p_raw[sel], sig.x_s[sel], c)
+    x_f0 = float(np.median(est))
+    x_f0_sd = float(1.2533 * np.std(est) / math.sqrt(sel.size)) if sel.size > 1 else float("nan")
+    i_f0 = _first(sig.x_s <= x_f0, i_move)
+    t_f0 = float(np.interp(-x_f0, -sig.x_s[i_move:], sig.t[i_move:])) if i_f0 > 0 else float(sig.t[i0])
+    q = mold_inflow(sig, c)
+    sd_q = mold_inflow_sigma(sig, c, sig.sigma_v, sig.sigma_dp)
+    n = c.n if c.n is not None else 1.0  # flow-index runs without n: ln_r unused there
+    r = filling_resistance_from_flow(q, p_s + c.p0, c.p0, n, c.A_no)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ln_r = np.log(r)
+        sd = np.hypot(sigma / np.maximum(p_s, 1.0), n * sd_q / np.maximum(q, 1e-30))
+    bad = ~np.isfinite(ln_r) | ~sig.valid | (q <= 0) | (p_s <= 3 * sigma)
+    # the contact transient: most of the stroke still compresses the melt, and the
+    # smoothed derivatives are biased within a window of the kink at the contact
+    bad |= (q < 0.3 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
+    bad[: max(i_f0, 0) + int(round(sig.window / sig.dt))] = True
+    ln_r[bad] = np.nan
+    sd[bad] = np.nan
+    return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q)
+
+
+# --------------------------------------------------------------------------------------
+# fill end
+# --------------------------------------------------------------------------------------
+
+
+def _crossing_time(pr: Prepared, x_fe: float) -> tuple[float, int]:
+    """First time after the fill start that the screw reaches x_fe (nan if never)."""
+    x = pr.sig.x_s
+    i = _first(x <= x_fe, max(pr.i_f0, 0))
+    if i <= 0:
+        return math.nan, -1
+    t0, t1, x0, x1 = pr.sig.t[i - 1], pr.sig.t[i], x[i - 1], x[i]
+    t = float(t0 + (t1 - t0) * (x0 - x_fe) / (x0 - x1)) if x0 != x1 else float(t1)
+    return t, i
+
+
+def _ln_r_packing(tau, ln_r_fe, ln_r_fz, t1, t2):
+    from imm_ident.models.mold import r_no_packing
+
+    return np.log(r_no_packing(tau, 0.0, math.exp(ln_r_fe), math.exp(ln_r_fz), t1, t2))
+
+
+@dataclass
+class _Window:
+    x: np.ndarray
+    tau: np.ndarray  # time since the (candidate) fill end, nan before
+    y: np.ndarray
+    w: np.ndarray
+    pre: np.ndarray
+    log: np.ndarray
+
+
+def _end_window(preps: Sequence[Prepared], x_fe: float, pre_len: float, post_len: float, max_sd: float):
+    xs, taus, ys, ws, pres, logs = [], [], [], [], [], []
+    for k, pr in enumerate(preps):
+        t_fe, _ = _crossing_time(pr, x_fe)
+        if not math.isfinite(t_fe):
+            return None
+        s = pr.sig
+        ok = np.isfinite(pr.ln_r) & (pr.sd_ln_r < max_sd)
+        pre = ok & (s.t < t_fe) & (s.x_s <= x_fe + pre_len) & (s.x_s > x_fe)
+        post = ok & (s.t >= t_fe) & (s.t <= t_fe + post_len)
+        m = pre | post
+        xs.append(s.x_s[m])
+        taus.append(np.where(pre[m], np.nan, s.t[m] - t_fe))
+        ys.append(pr.ln_r[m])
+        ws.append(1.0 / np.maximum(pr.sd_ln_r[m], 0.01))
+        pres.append(pre[m])
+        logs.append(np.full(int(m.sum()), k))
+    return _Window(*(np.concatenate(a) for a in (xs, taus, ys, ws, pres, logs)))
+
+
+def _changepoint_cost(win: _Window, x_fe: float, start: np.ndarray | None):
+    """Weighted fit of quadratic ln r_x(x) before and (24) after x_fe; returns (cost, params)."""
+    from scipy.optimize import least_squares
+
+    u = (win.x - x_fe) * 1e3  # [mm]
+    pre, post = win.pre, ~win.pre
+    if pre.sum() < 4 or post.sum() < 6:
+        return math.inf, start
+    # linear start for the polynomial
+    if start is None:
+        A = np.vstack([np.ones(pre.sum()), u[pre], u[pre] ** 2]).T
+        coef = np.linalg.lstsq(A * win.w[pre, None], win.y[pre] * win.w[pre], rcond=None)[0]
+        start = np.array([coef[0], coef[1], coef[2], coef[0], math.log(0.05), math.log(0.2)])
+
+    def resid(th):
+        a, b, c2, lrfz, lt1, lt2 = th
+        m = np.empty_like(win.y)
+        m[pre] = a + b * u[pre] + c2 * u[pre] ** 2
+        m[post] = _ln_r_packing(win.tau[post], a, lrfz, math.exp(lt1), math.exp(lt2))
+        return (win.y - m) * win.w
+
+    lo = [-np.inf, -np.inf, -np.inf, 0.0, math.log(1e-3), math.log(5e-3)]
+    hi = [np.inf, np.inf, np.inf, 40.0, math.log(5.0), math.log(50.0)]
+    th0 = np.clip(start, np.array(lo) + 1e-9, np.array(hi) - 1e-9)
+    sol = least_squares(resid, th0, bounds=(lo, hi), loss="soft_l1", f_scale=3.0, max_nfev=100)
+    return float(np.sum(sol.fun**2)) / max(sol.fun.size - 6, 1), sol.x
+
+
+def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_len=1.0e-3, post_len=0.06, max_sd=0.2):
+    """Fill end by the change point between r_no,x(x) and r_no,t(t), eq. (25) of [1].
+
+    Scans candidate fill ends from x_hi down to x_lo (every 0.25 mm, refined to 0.05 and
+    then 0.01 mm around the best); at each, fits a quadratic ln r_no,x in position on the last
+    `pre_len` [m] before it and (24) in time on the `post_len` [s] after it, all logs
+    together. Returns (x_fe, stderr, cost profile).
+    """
+    profile_x: list[float] = []
+    profile_c: list[float] = []
+
+    def scan(cands):
+        start = None
+        best = (math.inf, math.nan)
+        for xc in cands:
+            win = _end_window(preps, xc, pre_len, post_len, max_sd)
+            if win is None:
+                continue
+            cost, start = _changepoint_cost(win, xc, start)
+            profile_x.append(float(xc))
+            profile_c.append(cost)
+            if cost < best[0]:
+                best = (cost, float(xc))
+        return best[1]
+
+    x_best = scan(np.arange(x_hi, x_lo, -2.5e-4))
+    if not math.isfinite(x_best):
+        return math.nan, math.nan, (np.array(profile_x), np.array(profile_c))
+    x_best = scan(np.arange(x_best + 2.5e-4, x_best - 2.5e-4 - 1e-12, -5e-5))
+    x_fe = scan(np.arange(x_best + 5e-5, x_best - 5e-5 - 1e-12, -1e-5))
+    # error bar: where the reduced cost rises by 1/N_eff over its minimum
+    win = _end_window(preps, x_fe, pre_len, post_len, max_sd)
+    npts = win.y.size if win is not None else 1
+    allc = np.array(profile_x)
+    allk = np.array(profile_c)
+    okc = np.isfinite(allk)
+    near = allc[okc][allk[okc] <= allk[okc].min() * (1.0 + 1.0 / max(npts, 1))]
+    sd = float(max(np.ptp(near) / 2.0, 1e-5)) if near.size else math.nan
+    return x_fe, sd, (allc, allk)
+
+
+# --------------------------------------------------------------------------------------
+# r_no,x curve
+# --------------------------------------------------------------------------------------
+
+
+def position_bins(x, y, sd, *, min_count: int, min_width: float):
+    """Consecutive samples (sorted by x) grouped into bins of >= min_count samples and
+    >= min_width [m]; returns centre x, median y, its stderr and the count per bin."""
+    order = np.argsort(x)
+    x, y, sd = x[order], y[order], sd[order]
+    cx, cy, cs, cn = [], [], [], []
+    i = 0
+    n = x.size
+    while i < n:
+        j = i + min_count
+        while j < n and x[j - 1] - x[i] < min_width:
+            j += 1
+        j = min(j, n)
+        if n - j < min_count:  # fold a short tail into the last bin
+            j = n
+        xb, yb, sb = x[i:j], y[i:j], sd[i:j]
+        med = float(np.median(yb))
+        mad = 1.4826 * float(np.median(np.abs(yb - med)))
+        prop = float(np.sqrt(np.mean(sb**2)))
+        spread = max(mad, prop) if yb.size >= 5 else prop
+        cx.append(float(np.median(xb)))
+        cy.append(med)
+        cs.append(1.2533 * spread / math.sqrt(yb.size))
+        cn.append(yb.size)
+        i = j
+    return np.array(cx), np.array(cy), np.array(cs), np.array(cn)
+
+
+def select_knots(bx, by, bs, *, tol: float, max_knots: int = 40) -> np.ndarray:
+    """Indices of bins to use as pchip knots: greedy insertion where the curve misses.
+
+    Starts with the two end bins; adds the bin of the largest miss |y - pchip| measured
+    in units of max(tol, 2.5 stderr) while that exceeds 1.
+    """
+    from scipy.interpolate import PchipInterpolator
+
+    if bx.size <= 3:
+        return np.arange(bx.size)
+    knots = [0, bx.size - 1]
+    scale = np.maximum(tol, 2.5 * bs)
+    while len(knots) < max_knots:
+        k = np.array(sorted(knots))
+        f = PchipInterpolator(bx[k], by[k]) if k.size > 2 else (lambda z, k=k: np.interp(z, bx[k], by[k]))
+        miss = np.abs(by - f(bx)) / scale
+        miss[k] = 0.0
+        i = int(np.argmax(miss))
+        if miss[i] <= 1.0:
+            break
+        knots.append(i)
+    return np.array(sorted(knots))
+
+
+def build_curve(preps: Sequence[Prepared], x_fe: float, x_f0: float, *, tol: float):
+    """r_no,x(x) between fill end and fill start from all logs: bins, knots, pchip.
+
+    Returns the profile-shaped curve mapping (x, y, interpolation) and the working data
+    (knots in ln r with stderr, bins, samples).
+    """
+    xs, ys, ss = [], [], []
+    for pr in preps:
+        s = pr.sig
+        m = np.isfinite(pr.ln_r) & (s.t < pr.t_fe) & (s.x_s > x_fe) & (s.x_s <= x_f0) & (pr.sd_ln_r < 0.3)
+        xs.append(s.x_s[m])
+        ys.append(pr.ln_r[m])
+        ss.append(pr.sd_ln_r[m])
+    xa, ya, sa = (np.concatenate(a) for a in (xs, ys, ss))
+    if xa.size < 10:
+        raise FitFailed(f"only {xa.size} usable samples on the filling stroke {x_fe * 1e3:.2f}..{x_f0 * 1e3:.2f} mm")
+    bx, by, bs, _ = position_bins(xa, ya, sa, min_count=3, min_width=5e-5)
+    kn = select_knots(bx, by, bs, tol=tol)
+    # end knots at the fill end and the fill start, extended linearly in ln r
+    kx, ky, ks = _extend_ends(bx[kn], by[kn], bs[kn], bx, by, bs, x_fe, x_f0)
+    curve = {"x": [float(v) for v in kx], "y": [float(v) for v in np.exp(ky)], "interpolation": "pchip"}
+    return curve, {"knots": (kx, ky, ks), "bins": (bx, by, bs), "samples": (xa, ya)}
+
+
+# --------------------------------------------------------------------------------------
+# the fitter
+# --------------------------------------------------------------------------------------
+
+
+class FillingFitter:
+    """Mold model of (23)-(25): fill start and end, r_no,x(x), r_fz, t_fz1, t_fz2.
+
+    Parameters
+    ----------
+    polymer : polymer id; default from the logs' metadata (or the mold's section)
+    mold : mold id; default from the logs' metadata
+    mold_volume : V_mo [m^3]; when given, x_s,fe = x_s,f0 - V_mo / A_ac (Sec. 3.3.2)
+    pressure_limit : gauge melt pressure [Pa] of Remark 4; when given (or when the mold's
+        section has `pressure_limit`), x_s,fe is where p_ac first exceeds it
+    window : smoothing window [s] of the derivatives
+    tol : relative accuracy [1] the r_no,x knots are chosen for
+    """
+
+    subsystem = "filling"
+    experiments = ("injection",)
+
+    def __init__(
+        self,
+        polymer: str | None = None,
+        mold: str | None = None,
+        mold_volume: float | None = None,
+        pressure_limit: float | None = None,
+        window: float = 0.008,
+        tol: float = 0.01,
+    ) -> None:
+        self.polymer = polymer
+        self.mold = mold
+        self.mold_volume = mold_volume
+        self.pressure_limit = pressure_limit
+        self.window = window
+        self.tol = tol
+
+    # ----------------------------------------------------------------------------------
+    def _ids(self, logs: Sequence[Any], profile: dict[str, Any]) -> tuple[str, str]:
+        for lg in logs:
+            lg.require_experiment(*self.experiments)
+        molds = {lg.mold for lg in logs}
+        mold = self.mold
+        if mold is None:
+            if None in molds:
+                bad = next(lg for lg in logs if lg.mold is None)
+                raise LogError("injection log has no 'mold' metadata (give --mold)", path=bad.path)
+            if len(molds) > 1:
+                raise BadInput(f"logs are of different molds ({', '.join(sorted(molds))}); fit filling takes one mold at a time")
+            mold = molds.pop()
+        polymer = self.polymer
+        if polymer is None:
+            pols = {lg.polymer for lg in logs} - {None}
+            if len(pols) > 1:
+                raise BadInput(f"logs are of different polymers ({', '.join(sorted(pols))})")
+            polymer = pols.pop() if pols else profile.get("molds", {}).get(mold, {}).get("polymer")
+            if polymer is None:
+                raise LogError("injection log has no 'polymer' metadata (give --polymer)", path=logs[0].path)
+        return mold, polymer
+
+    def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
+        from imm_ident.models.curves import evaluate_curve
+        from imm_ident.models.mold import fill_end_position
+
+        if not logs:
+            raise BadInput("fit filling needs at least one injection log")
+        mold, polymer = self._ids(logs, profile)
+        force_balance = any("melt_pressure" not in lg for lg in logs)
+        c = process_constants(profile, polymer, force_balance=force_balance, need_flow_index=True, needed_by="filling")
+        warnings = list(c.warnings)
+        preps = [prepare(lg, c, window=self.window) for lg in logs]
+        uses = list(c.uses) + sorted({ch for pr in preps for ch in pr.sig.channels})
+        for lg, pr in zip(logs, preps):
+            if abs(pr.offset) > 10 * max(pr.sig.sigma_p, 1.0) and abs(pr.offset) > 2e5:
+                warnings.append(f"{lg.name}: melt pressure {pr.offset / 1e5:+.2f} bar before the melt contact taken as a sensor offset and removed")
+        x_f0s = np.array([pr.x_f0 for pr in preps])
+        x_f0 = float(np.median(x_f0s))
+        sd_f0 = float(np.std(x_f0s, ddof=1) / math.sqrt(len(preps))) if len(preps) > 1 else preps[0].x_f0_sd
+        if len(preps) > 1 and np.ptp(x_f0s) > 1e-3:
+            warnings.append(f"fill start differs by {np.ptp(x_f0s) * 1e3:.2f} mm between the logs (different shot sizes?)")
+        # ---- fill end -------------------------------------------------------------------
+        mold_sec = profile.get("molds", {}).get(mold, {})
+        p_limit = self.pressure_limit
+        if p_limit is None and isinstance(mold_sec.get("pressure_limit"), dict):
+            p_limit = float(mold_sec["pressure_limit"]["value"])
+        x_min = max(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
+        method_fe = ""
+        sd_fe: float | None
+        note_fe = None
+        if self.mold_volume is not None:
+            x_fe = float(fill_end_position(x_f0, self.mold_volume, c.A_ac))
+            sd_fe = sd_f0
+            method_fe = "mold volume"
+            if x_fe < x_min:
+                raise FitFailed(f"fill end by the mold volume, {x_fe * 1e3:.2f} mm, is beyond the smallest screw position reached, {x_min * 1e3:.2f} mm")
+        elif p_limit is not None:
+            xs = []
+            for lg, pr in zip(logs, preps):
+                i = _first(pr.sig.p_ac > p_limit, max(pr.i_f0, 0))
+                if i <= 0:
+                    raise FitFailed(f"{lg.name}: melt pressure never exceeds the pressure limit {p_limit / 1e5:.1f} bar (Remark 4)")
+                xs.append(float(np.interp(p_limit, pr.sig.p_ac[i - 1 : i + 1], pr.sig.x_s[i - 1 : i + 1])))
+            x_fe = float(np.mean(xs))
+            sd_fe = float(np.std(xs, ddof=1) / math.sqrt(len(xs))) if len(xs) > 1 else None
+            note_fe = None if sd_fe is not None else "one log: no spread to estimate from"
+            method_fe = "pressure limit (Remark 4)"
+        else:
+            x_fe, sd_fe, _ = find_fill_end(preps, x_min + 1e-4, min(x_f0 - 2e-3, x_min + 4e-3))
+            method_fe = "change point r_no,x(x) -> r_no,t(t)"
+            if not math.isfinite(x_fe):
+                raise FitFailed("fill end not found: too few usable samples after the filling stroke (is there a packing phase in the logs?)")
+        for pr in preps:
+            pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+        # ---- r_no,x curve, then (24) with the fill end refined, then the curve again ----------
+        curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
+        refine = method_fe.startswith("change point")
+        pack = fit_packing(preps, curve_dict, c, x_fe, free_fill_end=refine)
+        if refine and pack.get("x_fe") is not None:
+            x_fe = pack["x_fe"]
+            sd_fe = pack.get("x_fe_stderr")
+            note_fe = None if sd_fe is not None else "singular covariance of the packing fit"
+            for pr in preps:
+                pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+            curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
+        warnings.extend(pack["warnings"])
+        kx, ky, ks = cdata["knots"]
+        bx, by, bs = cdata["bins"]
+        xa, ya = cdata["samples"]
+        curve = CurveEstimate(
+            x=tuple(kx),
+            y=tuple(np.exp(ky)),
+            x_unit="m",
+            y_unit=R_UNIT,
+            y_stderr=tuple(np.exp(ky) * ks),
+            interpolation="pchip",
+        )
+        # ---- metrics ------------------------------------------------------------------------
+        from imm_ident.models.curves import evaluate_curve
+
+        ln_model = np.log(evaluate_curve(curve_dict, xa))
+        res = ya - ln_model
+        ss_tot = float(np.sum((ya - ya.mean()) ** 2))
+        metrics = {
+            "rmse": float(np.sqrt(np.mean(res**2))),
+            "nrmse": float(np.sqrt(np.mean(res**2)) / max(np.ptp(ya), 1e-12)),
+            "r2": float(1.0 - np.sum(res**2) / ss_tot) if ss_tot > 0 else float("nan"),
+            "n_samples": int(xa.size + pack["n"]),
+            "n_knots": int(kx.size),
+            "packing_rmse_x": pack["rmse"],
+        }
+        params = {
+            "fill_start": Estimate(x_f0, "m", sd_f0 if sd_f0 is not None and math.isfinite(sd_f0) else None,
+                                   None if sd_f0 is not None and math.isfinite(sd_f0) else "one early-rise sample only"),
+            "fill_end": Estimate(x_fe, "m", sd_fe if sd_fe is not None and math.isfinite(sd_fe) else None, note_fe if note_fe else (None if sd_fe is not None and math.isfinite(sd_fe) else "no error bar from the change-point scan")),
+            **pack["params"],
+        }
+        if p_limit is not None and self.mold_volume is None:
+            params["pressure_limit"] = Estimate(float(p_limit), "Pa", None, "given (Remark 4)")
+        segments = []
+        for lg, pr in zip(logs, preps):
+            s = pr.sig
+            segments.append(Segment(lg.name, pr.t_f0, pr.t_fe, "filling"))
+            segments.append(Segment(lg.name, pr.t_fe, min(pr.t_fe + pack["post_len"], float(s.t[-1])), "packing"))
+        method = (
+            f"p_ac from {', '.join(sorted({pr.sig.source for pr in preps}))}; q_no from (21); r_no from (23); "
+            f"fill end by {method_fe}; r_no,x pchip on {kx.size} adaptive knots; (24) by lmfit on ln r_no(t)"
+        )
+        ok = bool(pack["ok"])
+        plot_data = {
+            "preps": preps,
+            "logs": [lg.name for lg in logs],
+            "curve": curve_dict,
+            "bins": (bx, by, bs),
+            "x_fe": x_fe,
+            "x_f0": x_f0,
+            "pack": pack,
+            "n": c.n,
+        }
+        return FitResult(
+            subsystem="filling",
+            section=("molds", mold),
+            params=params,
+            curves={"r_no_x": curve},
+            extra={"polymer": polymer},
+            method=method,
+            metrics=metrics,
+            correlations=pack["correlations"],
+            warnings=tuple(warnings),
+            segments=tuple(segments),
+            uses=tuple(dict.fromkeys(uses)),
+            ok=ok,
+            plot_data=plot_data,
+        )
+
+    # ----------------------------------------------------------------------------------
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]:
+        """filling.png: r_no,x with bins, knots and residuals; the packing fit; p_ac(t)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from imm_ident.models.curves import evaluate_curve
+
+        d = result.plot_data
+        if d is None:
+            return []
+        outdir = Path(outdir)
+        outdir.mkdir(parents=True, exist_ok=True)
+        fig, axes = plt.subplots(4, 1, figsize=(8, 13), height_ratios=[2.2, 1, 1.8, 1.8])
+        bx, by, bs = d["bins"]
+        curve = d["curve"]
+        ax = axes[0]
+        for k, pr in enumerate(d["preps"]):
+            s = pr.sig
+            m = np.isfinite(pr.ln_r) & (s.t < pr.t_fe)
+            ax.semilogy(s.x_s[m] * 1e3, np.exp(pr.ln_r[m]), ".", ms=1.5, color=f"C{k}", alpha=0.5, label=f"{d['logs'][k]}: (23) pointwise")
+        ax.errorbar(bx * 1e3, np.exp(by), yerr=np.exp(by) * bs, fmt="o", ms=2.5, color="0.3", lw=0.8, label="position bins (median)")
+        xg = np.linspace(d["x_fe"], d["x_f0"], 600)
+        ax.semilogy(xg * 1e3, evaluate_curve(curve, xg), "k", lw=1.5, label="r_no,x fitted (pchip)")
+        ax.semilogy(np.array(curve["x"]) * 1e3, curve["y"], "s", ms=4, mfc="none", color="k", label="knots")
+        for x, lab in ((d["x_fe"], "fill end"), (d["x_f0"], "fill start")):
+            ax.axvline(x * 1e3, color="C3", lw=0.8, ls="--")
+            ax.text(x * 1e3, ax.get_ylim()[1], lab, fontsize=7, color="C3", va="top")
+        ax.set_xlabel("screw position x_s [mm]")
+        ax.set_ylabel("r_no [Pa s^n m^-n]")
+        ax.invert_xaxis()
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3, which="both")
+        ax = axes[1]
+        ax.plot(bx * 1e3, by - np.log(evaluate_curve(curve, bx)), "o", ms=2.5, color="0.3")
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set_xlabel("screw position x_s [mm]")
+        ax.set_ylabel("ln r residual")
+        ax.invert_xaxis()
+        ax.grid(alpha=0.3)
+        ax = axes[2]
+        pack = d["pack"]
+        for k, (dat, mod) in enumerate(zip(pack.get("data", []), pack.get("model", []))):
+            t, x = dat[0], dat[1]
+            ax.plot(t - t[0], x * 1e3, ".", ms=1.5, color=f"C{k}", label="x_s measured" if k == 0 else None)
+            ax.plot(t - t[0], mod * 1e3, "k", lw=1, label="(21), (23), (24) fitted" if k == 0 else None)
+        vals = pack.get("values", {})
+        if vals:
+            ax.set_title("packing: r_fz={r_fz:.3g}, t_fz1={t_fz1:.3g} s, t_fz2={t_fz2:.3g} s".format(**vals), fontsize=9)
+        ax.set_xlabel("time from the packing window start [s]")
+        ax.set_ylabel("x_s [mm]")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        ax = axes[3]
+        for k, pr in enumerate(d["preps"]):
+            s = pr.sig
+            ax.plot(s.t, s.p_ac / 1e5, lw=0.8, color=f"C{k}", label=f"{d['logs'][k]} ({s.source})")
+        for seg in result.segments:
+            ax.axvspan(seg.t_start, seg.t_end, color="C2" if seg.label == "filling" else "C1", alpha=0.08)
+        ax.set_xlabel("time [s]  (shaded: filling, packing segments)")
+        ax.set_ylabel("p_ac [bar]")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        path = outdir / "filling.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        return [path]
+
+
+def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
+    """Put knots at the fill end and the fill start: ln r extended by a weighted line
+    through the bins within `span` [m] of that end (held when there are fewer than 3)."""
+
+    def line_at(sel, x_at):
+        if sel.sum() < 3:
+            return None
+        w = 1.0 / np.maximum(bs[sel], 1e-3) ** 2
+        A = np.vstack([np.ones(sel.sum()), bx[sel] - x_at]).T
+        coef, *_ = np.linalg.lstsq(A * np.sqrt(w)[:, None], by[sel] * np.sqrt(w), rcond=None)
+        return float(coef[0])
+
+    kx, ky, ks = list(kx), list(ky), list(ks)
+    if kx[0] > x_fe + 1e-9:
+        if len(kx) >= 2 and kx[0] - x_fe < 0.25 * span:
+            # a short way to the fill end, where the curve is steepest: the end secant
+            y0 = ky[0] + (ky[1] - ky[0]) / (kx[1] - kx[0]) * (x_fe - kx[0])
+        else:
+            y0 = line_at(bx <= bx[0] + span, x_fe)
+        kx.insert(0, x_fe)
+        ky.insert(0, ky[0] if y0 is None else y0)
+        ks.insert(0, ks[0] * 1.5)
+    if kx[-1] < x_f0 - 1e-9:
+        y1 = line_at(bx >= bx[-1] - span, x_f0)
+        kx.append(x_f0)
+        ky.append(ky[-1] if y1 is None else y1)
+        ks.append(ks[-1] * 1.5)
+    return np.array(kx), np.array(ky), np.array(ks)
+
+
+def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_fe0: float, *, free_fill_end: bool = False, span: float = 1.5e-4) -> dict[str, Any]:
+    """r_fz, t_fz1, t_fz2 of (24) by lmfit on the screw position after the fill end.
+
+    In packing the flow into the mold is small and a differentiated position would be
+    mostly noise, so the fit is on the position itself (output error): from the fill
+    end on, x_s(t) = x_s,fe - int (q_no / A_ac + dp_ac/dt / K) dt, which is (21) solved for
+    v_s and integrated, with q_no = A_no ((p_ac - p0) / r_no,t)^(1/n) from (23), (24), the
+    measured melt pressure, and r_no,t(t_fe) = r_no,x(x_s,fe) (continuity of (25)).
+    All logs together, several starts for the two time constants.
+
+    The position moves little in packing (a few tenths of a mm), so the fit is sensitive
+    to where it starts: with `free_fill_end` the fill end x_s,fe is a parameter too,
+    within `span` [m] of `x_fe0` (t_fe of each log follows from its position), and the
+    samples before each log's t_fe carry zero residual.
+    """
+    import lmfit
+    from scipy.integrate import cumulative_trapezoid
+
+    from imm_ident.models.mold import mold_flow, r_no_packing
+
+    from imm_ident.models.curves import curve_knots, hermite_eval
+
+    knots = curve_knots(curve)
+
+    def evaluate_curve(_curve, x):  # the same curve many times: knot slopes once
+        return hermite_eval(*knots, x)
+
+    lo_fe = x_fe0 - (span if free_fill_end else 0.0)
+    hi_fe = x_fe0 + (span if free_fill_end else 0.0)
+    data = []
+    for pr in preps:
+        s = pr.sig
+        i0 = _first(s.x_s <= hi_fe, max(pr.i_f0, 0))
+        if i0 <= 0:
+            continue
+        i0 = max(i0 - 1, 1)
+        p_fe = float(s.p_ac[i0])
+        m = np.zeros(s.t.size, dtype=bool)
+        m[i0:] = True
+        # packing lasts while the pressure is held; stop where it is released
+        drop = _first(s.p_ac < 0.3 * p_fe, i0)
+        if drop > 0:
+            m[drop:] = False
+        m &= s.valid
+        idx = np.flatnonzero(m)
+        gaps = np.flatnonzero(np.diff(idx) != 1)
+        if gaps.size:  # the first contiguous stretch only
+            idx = idx[: gaps[0] + 1]
+        if idx.size < 8:
+            continue
+        t, x = s.t[idx], s.x_s[idx]
+        pg, dp = s.p_ac[idx], s.dp_dt[idx]
+        beta = bulk_modulus(pg, c)
+        compliance = (c.x_s0 + x + c.r_s * (pg + c.p0 + beta)) / beta
+        x_comp = cumulative_trapezoid(dp * compliance, t, initial=0.0)
+        data.append((t, x, pg, x_comp))
+    n_pts = sum(d[0].size for d in data)
+    out: dict[str, Any] = {"warnings": [], "correlations": {}, "n": int(n_pts), "rmse": float("nan"), "ok": True, "data": data}
+    names = ("r_fz", "t_fz1", "t_fz2")
+    if n_pts < 10:
+        out["ok"] = False
+        out["warnings"].append(f"packing phase: only {n_pts} usable samples after the fill end; r_fz, t_fz1, t_fz2 not determined")
+        out["params"] = {}
+        out["post_len"] = 0.0
+        return out
+    sig_x = max(max(pr.sig.sigma_v * pr.sig.window for pr in preps), 1e-7)
+
+    def model(v, d):
+        """Modelled position on the samples of `d`: measured before t_fe, (21)+(23)+(24) after."""
+        t, x, pg, x_comp = d
+        x_fe = v["x_fe"]
+        k = _first(x <= x_fe, 0)
+        if k <= 0:
+            return x.copy(), math.nan
+        t_fe = float(t[k - 1] + (t[k] - t[k - 1]) * (x[k - 1] - x_fe) / (x[k - 1] - x[k])) if x[k - 1] != x[k] else float(t[k])
+        r_fe = float(evaluate_curve(curve, x_fe))
+        tp = np.concatenate([[t_fe], t[k:]])
+        pp = np.concatenate([[np.interp(t_fe, t, pg)], pg[k:]])
+        xc = np.concatenate([[np.interp(t_fe, t, x_comp)], x_comp[k:]])
+        r = r_no_packing(tp, t_fe, r_fe, math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
+        q = mold_flow(pp + c.p0, c.p0, r, c.n, c.A_no)
+        xm = x_fe - (xc - xc[0]) - cumulative_trapezoid(q, tp, initial=0.0) / c.A_ac
+        out_x = x.copy()
+        out_x[k:] = xm[1:]
+        return out_x, t_fe
+
+    def resid(p):
+        v = p.valuesdict()
+        return np.concatenate([(d[1] - model(v, d)[0]) / sig_x for d in data])
+
+    r_fe0 = float(evaluate_curve(curve, x_fe0))
+    ln_fe = math.log(r_fe0)
+
+    def params(x_fe, ln_r_fz, t1, t2, vary_fe):
+        pars = lmfit.Parameters()
+        if vary_fe:
+            pars.add("x_fe", value=x_fe, min=lo_fe, max=hi_fe)
+        else:
+            pars.add("x_fe", value=x_fe, vary=False)
+        pars.add("ln_r_fz", value=ln_r_fz, min=ln_fe - 10, max=ln_fe + 10)
+        # time constants of freezing: milliseconds to seconds (Fig. 6b of [1]: solid after ~0.3 s)
+        pars.add("t_fz1", value=t1, min=1e-3, max=1.0)
+        pars.add("t_fz2", value=t2, min=5e-3, max=5.0)
+        return pars
+
+    # several starts of the time constants with the fill end held, then all free; once
+    # more from the fill end found, as the time constants move a lot with it
+    def multistart(x_fe):
+        best = None
+        for t1, t2 in ((0.03, 0.1), (0.1, 0.5), (0.01, 0.03)):
+            r = lmfit.minimize(resid, params(x_fe, ln_fe, t1, t2, False), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=200)
+            if best is None or r.chisqr < best.chisqr:
+                best = r
+        return best
+
+    best = multistart(x_fe0)
+    if free_fill_end:
+        b = best.params
+        free = lmfit.minimize(
+            resid, params(b["x_fe"].value, b["ln_r_fz"].value, b["t_fz1"].value, b["t_fz2"].value, True), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=400
+        )
+        if free.chisqr <= best.chisqr:
+            best = free
+    assert best is not None
+    p = best.params
+    r_fz = math.exp(p["ln_r_fz"].value)
+    params: dict[str, Estimate] = {}
+    lm_names = {"r_fz": "ln_r_fz", "t_fz1": "t_fz1", "t_fz2": "t_fz2"}
+    for k in names:
+        par = p[lm_names[k]]
+        val = r_fz if k == "r_fz" else par.value
+        se = par.stderr
+        if k == "r_fz" and se is not None:
+            se = r_fz * se  # lmfit gives the stderr of ln r_fz: chain rule
+        width = par.max - par.min
+        note = None
+        if min(par.value - par.min, par.max - par.value) < 1e-6 * width:
+            se, note = None, "at a bound"
+            out["warnings"].append(f"{k} at a bound of its range: the packing phase does not determine it")
+        elif se is None or not math.isfinite(se):
+            se, note = None, "singular covariance"
+        params[k] = Estimate(float(val), R_UNIT if k == "r_fz" else "s", None if se is None else float(se), note)
+    lm = ("ln_r_fz", "t_fz1", "t_fz2")
+    for i, a in enumerate(lm):
+        for b in lm[i + 1 :]:
+            cc = (p[a].correl or {}).get(b)
+            if cc is not None:
+                na, nb = ("r_fz" if a == "ln_r_fz" else a), ("r_fz" if b == "ln_r_fz" else b)
+                out["correlations"][(na, nb)] = float(cc)
+                if abs(cc) > 0.95:
+                    out["warnings"].append(f"{na} and {nb} correlated ({cc:+.3f}): the packing phase does not separate them well")
+    v = p.valuesdict()
+    res = np.concatenate([d[1] - model(v, d)[0] for d in data])
+    out["rmse"] = float(np.sqrt(np.mean(res**2)))
+    out["params"] = params
+    out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
+    out["model"] = [model(v, d)[0] for d in data]
+    out["post_len"] = float(max(d[0][-1] - model(v, d)[1] for d in data))
+    if free_fill_end:
+        xp = p["x_fe"]
+        out["x_fe"] = float(xp.value)
+        at_bound = min(xp.value - lo_fe, hi_fe - xp.value) < 1e-3 * span
+        out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr)
+        if at_bound:
+            out["warnings"].append("fill end from the packing fit at the edge of its search range around the change point")
+    return out
