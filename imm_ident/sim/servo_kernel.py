@@ -304,28 +304,41 @@ def _lusolve(LU, perm, b, out, n):
 
 @njit(cache=True)
 def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, W, perm, scale):
-    """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h."""
+    """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
+
+    The seven right-hand side evaluations (f, five finite-difference columns, stage 2)
+    go through one call site, which keeps the compiled code small.
+    """
     f0 = work[0]
     f1 = work[1]
     yp = work[2]
     k1 = work[3]
     k2 = work[4]
-    rhs(t, y, P, rx, ry, rm, n0, xsv0, at_stop, contact, filled, t_fe, r_fe, f0)
-    # finite-difference Jacobian, W = I - gamma h J
-    for j in range(5):
+    for e in range(7):
         for i in range(5):
             yp[i] = y[i]
-        d = 1.5e-8 * max(abs(y[j]), scale[j])
-        yp[j] = y[j] + d
-        rhs(t, yp, P, rx, ry, rm, n0, xsv0, at_stop, contact, filled, t_fe, r_fe, f1)
-        for i in range(5):
-            W[i, j] = -GAMMA * h * (f1[i] - f0[i]) / d
-        W[j, j] += 1.0
-    _lu(W, 5, perm)
-    _lusolve(W, perm, f0, k1, 5)
-    for i in range(5):
-        yp[i] = y[i] + h * k1[i]
-    rhs(t + h, yp, P, rx, ry, rm, n1, xsv1, at_stop, contact, filled, t_fe, r_fe, f1)
+        te = t
+        ne = n0
+        xe = xsv0
+        d = 0.0
+        if e >= 1 and e <= 5:
+            d = 1.5e-8 * max(abs(y[e - 1]), scale[e - 1])
+            yp[e - 1] = y[e - 1] + d
+        elif e == 6:
+            # stage 2: W k2 = f(t + h, y + h k1) - 2 k1
+            _lu(W, 5, perm)
+            _lusolve(W, perm, f0, k1, 5)
+            for i in range(5):
+                yp[i] = y[i] + h * k1[i]
+            te = t + h
+            ne = n1
+            xe = xsv1
+        rhs(te, yp, P, rx, ry, rm, ne, xe, at_stop, contact, filled, t_fe, r_fe, f0 if e == 0 else f1)
+        if e >= 1 and e <= 5:
+            j = e - 1
+            for i in range(5):
+                W[i, j] = -GAMMA * h * (f1[i] - f0[i]) / d
+            W[j, j] += 1.0
     for i in range(5):
         f1[i] -= 2.0 * k1[i]
     _lusolve(W, perm, f1, k2, 5)
@@ -470,10 +483,9 @@ def simulate_kernel(
     (C[C_ON] = 1) the controller appends its set points there as it runs.
     """
     y = y0.copy()
-    ynew = np.empty(5)
     ytry = np.empty(5)
     g0 = np.empty(N_EV)
-    g1 = np.empty(N_EV)
+    g_valid = False
     gt = np.empty(N_EV)
     tmp = np.empty(5)
     work = np.empty((5, 5))
@@ -541,47 +553,53 @@ def simulate_kernel(
             guard = 0
             while t < t_target - 1e-13:
                 guard += 1
-                if guard > 50:
+                if guard > 60:
                     return 1, t
                 hh = t_target - t
                 na, _ = series_at(t, np_T, np_V, cnt)
-                nb, _ = series_at(t + hh, np_T, np_V, cnt)
                 xa, _ = series_at(t, sv_T, sv_V, sv_T.size)
-                xb, _ = series_at(t + hh, sv_T, sv_V, sv_T.size)
-                ros2_step(t, y, hh, P, rx, ry, rm, na, nb, xa, xb, at_stop, contact, filled, t_fe, r_fe, ynew, work, W, perm, scale)
-                for i in range(5):
-                    if not math.isfinite(ynew[i]):
-                        return 1, t
-                _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
-                _event_values(t + hh, ynew, P, rx, ry, rm, nb, xb, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g1, tmp)
-                # earliest crossing by a linear estimate
+                if not g_valid:
+                    for rep in range(2):
+                        _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
+                        # held at the stop only while the net force pushes into it, eq. (5)
+                        if at_stop and g0[EV_RELEASE] < 0.0:
+                            at_stop = False
+                        else:
+                            break
+                    g_valid = True
+                # a full step, then (if an event function crosses zero) Illinois regula
+                # falsi on the step length, each trial re-taking the step from (t, y)
                 kev = -1
-                th_best = 2.0
-                for k in range(N_EV):
-                    if g0[k] == g0[k] and g1[k] == g1[k] and g0[k] > 0.0 and g1[k] <= 0.0:
-                        th = g0[k] / (g0[k] - g1[k])
-                        if th < th_best:
-                            th_best = th
-                            kev = k
-                if kev < 0:
-                    t = t + hh
-                    for i in range(5):
-                        y[i] = ynew[i]
-                    continue
-                # Illinois regula falsi on the step length
+                thc = 1.0
                 a = 0.0
-                ga = g0[kev]
                 b = 1.0
-                gb = g1[kev]
+                ga = 0.0
+                gb = 0.0
                 side = 0
-                thc = th_best
-                for it in range(40):
-                    thc = (a * gb - b * ga) / (gb - ga)
+                tc = t + hh
+                for it in range(45):
                     tc = t + thc * hh
                     nc, _ = series_at(tc, np_T, np_V, cnt)
                     xc, _ = series_at(tc, sv_T, sv_V, sv_T.size)
                     ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, contact, filled, t_fe, r_fe, ytry, work, W, perm, scale)
+                    for i in range(5):
+                        if not math.isfinite(ytry[i]):
+                            return 1, t
                     _event_values(tc, ytry, P, rx, ry, rm, nc, xc, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, gt, tmp)
+                    if kev < 0:
+                        th_best = 2.0
+                        for k in range(N_EV):
+                            if g0[k] == g0[k] and gt[k] == gt[k] and g0[k] > 0.0 and gt[k] <= 0.0:
+                                th = g0[k] / (g0[k] - gt[k])
+                                if th < th_best:
+                                    th_best = th
+                                    kev = k
+                        if kev < 0:
+                            break
+                        ga = g0[kev]
+                        gb = gt[kev]
+                        thc = ga / (ga - gb)
+                        continue
                     gc = gt[kev]
                     if abs(gc) <= ev_tol[kev] or (b - a) * hh < 1e-12:
                         break
@@ -597,9 +615,15 @@ def simulate_kernel(
                         if side == -1:
                             ga *= 0.5
                         side = -1
-                t = t + thc * hh
+                    thc = (a * gb - b * ga) / (gb - ga)
+                t = tc
                 for i in range(5):
                     y[i] = ytry[i]
+                for k in range(N_EV):
+                    g0[k] = gt[k]
+                if kev < 0:
+                    continue
+                g_valid = False
                 if math.isnan(ev_t[kev]):
                     ev_t[kev] = t
                 # event actions
@@ -607,8 +631,6 @@ def simulate_kernel(
                     y[0] = P[I_XSTOP]
                     y[1] = 0.0  # kinetic energy dissipated, eq. (5)
                     at_stop = True
-                    if _force(t, y, P, rx, ry, rm, na, xa, contact, filled, t_fe, r_fe, tmp) > 0.0:
-                        at_stop = False
                     if ctrl_on and ctrl_mode == 0 and C[C_SWKIND] == SW_END_STOP:
                         ctrl_mode = 1
                         t_sw = t
