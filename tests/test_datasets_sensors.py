@@ -130,3 +130,13 @@ def test_time_stamps_on_a_microsecond_tick_print_short():
     assert np.all(np.diff(t) > 0)
     assert all(len(repr(v).split(".")[-1]) <= 6 for v in t[:500].tolist())
     assert np.all(np.rint(t * 1e6) / 1e6 == t)
+
+
+def test_hold_samples_a_step_command_without_intermediate_values():
+    t = np.linspace(0.0, 1.0, 5001)
+    cmd = 5.0 * (np.floor(t * 20.0 + 0.5) % 2)  # a square wave: 20 steps
+    log = Log(None, "memory", {}, {"flow_valve_voltage": Channel("flow_valve_voltage", t, cmd)})
+    held = measure(log, SensorLayer(sensors={"flow_valve_voltage": Sensor(hold=True)}, jitter=50e-6), seed=2)
+    assert set(np.unique(held["flow_valve_voltage"].values)) == {0.0, 5.0}
+    lerp = measure(log, SensorLayer(sensors={}, jitter=50e-6), seed=2)
+    assert len(np.unique(lerp["flow_valve_voltage"].values)) > 2  # why commands need hold

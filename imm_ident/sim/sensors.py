@@ -41,6 +41,8 @@ class Sensor:
         applied after noise, None for none
     rate : own sample rate [Hz]; None samples on the log's base clock
     phase : delay of this channel's clock against the base clock [s]
+    hold : sample and hold (the last clean value at or before each stamp) instead of
+        interpolating: for digital commands, which change in steps
     """
 
     noise: float = 0.0
@@ -50,6 +52,7 @@ class Sensor:
     resolution: float | None = None
     rate: float | None = None
     phase: float = 0.0
+    hold: bool = False
 
     def __post_init__(self) -> None:
         if self.noise < 0:
@@ -151,7 +154,11 @@ def quantize(values: np.ndarray, step: float, origin: float = 0.0) -> np.ndarray
 
 def measure_channel(ch: Channel, sensor: Sensor, t: np.ndarray, rng: np.random.Generator) -> Channel:
     """One channel as its sensor reports it at the time stamps `t` [s]."""
-    v = np.interp(t, ch.t, ch.values)
+    if sensor.hold:
+        i = np.searchsorted(ch.t, t, side="right") - 1
+        v = ch.values[np.clip(i, 0, ch.t.size - 1)]
+    else:
+        v = np.interp(t, ch.t, ch.values)
     v = v + sensor.offset
     if sensor.noise > 0:
         v = v + rng.normal(0.0, sensor.noise, v.size)
