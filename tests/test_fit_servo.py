@@ -123,6 +123,63 @@ def dry_run(prof, speeds=(-0.005, -0.01, -0.02, -0.04, -0.08, -0.12, -0.16), *, 
     return _log(t, chans, {"experiment": "dry_run", "machine": "demo-servo-01"}), {"t_stop": ts}
 
 
+def melt_cushion(prof, cushion=0.03, *, approach=0.01, stroke=0.003, polymer="PP"):
+    """Clean melt cushion log: rest, approach, compression of the melt (21) with q_no = 0
+    by a decelerating screw, hold, decompression by pulling back (paper, Fig. 9)."""
+    c = prof["constants"]
+    pol = prof["polymers"][polymer]
+    p0 = val(prof, "constants", "ambient_pressure")
+    A = c["cylinder_area"]["value"]
+    m = c["moving_mass"]["value"]
+    A_ac = np.pi / 4 * c["screw_diameter"]["value"] ** 2
+    x_s0 = c["screw_dead_length"]["value"]
+    r_s = pol["screw_stiffness"]["value"]
+    b = [pol["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    fr = prof["friction"]
+    L = x_s0 + cushion
+    t_dec = 0.6 * L / 0.038
+    t_rest, t_app = 0.3, 0.3
+    T = t_rest + t_app + t_dec + 0.5 + 1.2 + 0.3
+    t = np.arange(0, T, 1 / FS)
+    dt = 1 / FS
+    # velocity: approach, decelerate while compressing, hold, pull back
+    tc = t_rest + t_app
+    v = _smooth_steps(t, [t_rest, tc, tc + t_dec + 0.5], [0.0, -approach, 0.0, 0.004], 1e-3)
+    s1 = np.clip((t - t_rest) / 0.05, 0, 1)
+    v = np.where(t < tc, -approach * 0.5 * (1 - np.cos(np.pi * s1)), v)
+    s2 = np.clip((t - tc) / t_dec, 0, 1)
+    v = np.where((t >= tc) & (t < tc + t_dec), -approach * 0.5 * (1 + np.cos(np.pi * s2)), v)
+    s3 = np.clip((t - tc - t_dec - 0.5) / 0.1, 0, 1)
+    v = np.where(t >= tc + t_dec + 0.5, 0.004 * 0.5 * (1 - np.cos(np.pi * s3)), v)
+    k = int(0.03 * FS)
+    v = np.convolve(np.pad(v, k, mode="edge"), np.ones(k) / k, mode="same")[k:-k]  # no jerk at contact
+    x0 = cushion + approach * (t_app - 0.025)
+    x = x0 + np.cumsum(v) * dt
+    # melt pressure from (21) with q_no = 0, after contact at x = cushion (22)
+    p = np.full_like(t, p0)
+    ic = int(np.argmax(x <= cushion))
+    for i in range(ic, t.size - 1):
+        beta = b[0] + b[1] * p[i] + b[2] * p[i] ** 2  # eq. (20)
+        dp = beta / (x_s0 + x[i] + r_s * (p[i] + beta)) * (-v[i])  # eq. (21)
+        p[i + 1] = max(p0, p[i] + dp * dt)
+    a = np.gradient(v, dt)
+    F = mfr.cylinder_friction(v, fr["d_v"]["value"], fr["d_q"]["value"], fr["d_c"]["value"], fr["v_t0"]["value"])
+    F += mfr.screw_friction(v, x, pol["screw_friction"]["value"], c["wetted_length"]["value"], A_ac, pol["flow_index"]["value"])
+    p_ac_g = p - p0
+    p_ci = (A_ac * p_ac_g - F - m * a) / (2 * A)  # eqs. (1), (5)
+    p_p, n, tau = hydraulics(prof, t, x, v, p_ci)
+    chans = {
+        "screw_position": x,
+        "screw_velocity": v,
+        "cylinder_pressure": p_ci,
+        "pump_pressure": p_p,
+        "pump_speed": n,
+        "motor_torque": tau,
+        "melt_pressure": p_ac_g,
+    }
+    return _log(t, chans, {"experiment": "melt_cushion", "machine": "demo-servo-01", "polymer": polymer}), {"peak": float(p_ac_g.max())}
+
+
 def _log(t, chans, meta):
     return Log(path=None, format="memory", metadata=meta, channels={k: Channel(k, t, np.asarray(v, float)) for k, v in chans.items()})
 
@@ -134,14 +191,18 @@ def setpoint(log, t_dt):
     return log
 
 
-def sensors(rate=1000.0, noise=1.0, p_offset=0.0, drop=()):
+def sensors(rate=1000.0, noise=1.0, p_offset=0.0, drop=(), p_noise=0.05e5):
+    """Sensor layer like the bundled datasets' (imm_ident.datasets), but with a quieter
+    cylinder pressure transducer (`p_noise`, default 0.05 bar): the friction tolerances
+    of issue 7 (d_v within 3 %) are below what 0.25 bar noise allows from one stroke
+    (see test_friction_error_bars_at_dataset_noise)."""
     bar = 1e5
     return SensorLayer(
         sensors={
             "screw_position": Sensor(noise=2e-6 * noise, resolution=1e-6),
             "screw_velocity": Sensor(noise=5e-4 * noise),
-            "cylinder_pressure": Sensor(noise=0.03 * bar * noise, offset=p_offset, span=(0, 250 * bar), bits=16),
-            "pump_pressure": Sensor(noise=0.03 * bar * noise, span=(0, 250 * bar), bits=16),
+            "cylinder_pressure": Sensor(noise=p_noise * noise, offset=p_offset, span=(-5 * bar, 250 * bar), bits=16),
+            "pump_pressure": Sensor(noise=0.1 * bar * noise, offset=0.6 * bar, span=(-5 * bar, 250 * bar), bits=14),
             "pump_speed": Sensor(noise=0.02 * noise, resolution=1 / 600),
             "motor_torque": Sensor(noise=0.1 * noise, resolution=0.01),
             "melt_pressure": Sensor(noise=0.5 * bar * noise, span=(0, 2500 * bar), bits=16),

@@ -133,9 +133,15 @@ class Signals:
     window: int  # samples of the smoothing window of v
     window_a: int  # samples of the smoothing window of a and of the pressures
     velocity_derived: bool
+    experiment: str = ""
 
     def smooth(self, name: str, wide: bool = True, deriv: int = 0) -> np.ndarray:
-        return smooth(self.raw[name], self.window_a if wide else self.window, deriv, self.dt)
+        """Channel `name` smoothed; deriv=1 differentiates the smoothed signal, so that
+        every term of a balance passes the same linear filter and the balance holds."""
+        y = smooth(self.raw[name], self.window_a if wide else self.window, 0, self.dt)
+        for _ in range(deriv):
+            y = np.gradient(y, self.dt)
+        return y
 
 
 def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_by: str, *, t_v: float = 0.025, t_a: float = 0.05) -> Signals:
@@ -160,30 +166,38 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     w = odd_window(1.0 / dt, t_v)
     wa = odd_window(1.0 / dt, t_a)
     x = smooth(raw["screw_position"], w, 0, dt) if "screw_position" in raw else None
+    # the acceleration is the derivative of the velocity smoothed like the pressures
+    # (window t_a), so that the force balance holds for the smoothed signals
     if "screw_velocity" in raw:
         v = smooth(raw["screw_velocity"], w, 0, dt)
-        a = smooth(raw["screw_velocity"], wa, 1, dt)
+        a = np.gradient(smooth(raw["screw_velocity"], wa, 0, dt), dt)
         derived = False
     elif "screw_position" in raw:
         v = smooth(raw["screw_position"], w, 1, dt)
-        a = smooth(raw["screw_position"], wa, 2, dt)
+        a = np.gradient(np.gradient(smooth(raw["screw_position"], wa, 0, dt), dt), dt)
         derived = True
     else:
         v = a = None
         derived = False
-    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived)
+    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment))
 
 
 def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2, min_time: float = 0.1) -> tuple[float | None, list[tuple[float, float]]]:
     """Offset [Pa] of a pressure sensor from zero-flow stretches, and the stretches used.
 
-    A zero-flow stretch: the screw at rest away from the end stop and, when the log has
-    it, the pump standing. The injection chamber is then at tank pressure, so the median
-    reading is the sensor's zero error. None when the log has no such stretch.
+    A zero-flow stretch of a dry run: the screw at rest away from the end stop and, when
+    the log has it, the pump standing. With the barrel empty nothing else holds the screw,
+    so the injection chamber is at tank pressure and the median reading is the sensor's
+    zero error (a zero error is small: readings beyond 5 bar are not taken for one).
+    None when the log has no such stretch (melt cushion and injection logs never have:
+    the melt may hold the screw).
     """
+    if sig.experiment != "dry_run":
+        return None, []
     # velocity over 0.1 s windows: rest is told from motion whatever the sensor noise
     v_slow = smooth(sig.raw["screw_position"], odd_window(1.0 / sig.dt, 0.1), 1, sig.dt)
     still = (np.abs(v_slow) < v_still) & (np.abs(sig.v) < 5 * v_still) & (sig.x > x_stop + 2e-3)
+    still &= np.abs(sig.raw[channel]) < 5e5
     if "pump_speed" in sig.raw:
         still &= np.abs(sig.smooth("pump_speed", wide=False)) < n_still
     # leave the edges: the pressure settles after the screw stops
@@ -196,17 +210,22 @@ def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: floa
 
 
 def effective_samples_factor(resid: np.ndarray, max_lag: int = 200) -> float:
-    """1 + 2 sum rho_k of the residuals: how many samples make one independent one."""
-    r = resid - resid.mean()
-    den = float(np.dot(r, r))
-    if den <= 0 or r.size < 10:
+    """1 + 2 sum rho_k of the residuals: how many samples make one independent one.
+
+    Smoothing makes neighbouring residuals correlated; the standard errors of a fit to
+    such samples are scaled by the square root of this factor.
+    """
+    r = np.asarray(resid, float) - float(np.mean(resid))
+    if r.size < 10:
         return 1.0
-    s = 0.0
-    for k in range(1, min(max_lag, r.size // 4)):
-        rho = float(np.dot(r[:-k], r[k:])) / den
-        if rho < 0.05:
-            break
-        s += rho
+    nfft = 1 << int(np.ceil(np.log2(2 * r.size)))
+    f = np.fft.rfft(r, nfft)
+    acf = np.fft.irfft(f * np.conj(f), nfft)[: min(max_lag, r.size // 4)]
+    if acf[0] <= 0:
+        return 1.0
+    rho = acf[1:] / acf[0]
+    below = np.flatnonzero(rho < 0.05)
+    s = float(np.sum(rho[: below[0]])) if below.size else float(np.sum(rho))
     return max(1.0, 1.0 + 2.0 * s)
 
 

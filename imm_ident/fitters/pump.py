@@ -1,0 +1,664 @@
+"""`imm-ident fit pump`: the servo pump's dead time, efficiencies, inertia and friction.
+
+[1] Fröhlich, Kemmetmüller, Kugi: Control-oriented modeling of servo-pump driven
+    injection molding machines in the filling and packing phase (the paper, seeds/001).
+
+From dry runs (and melt cushion tests, which reach high pressure at low flow):
+
+1. Dead time t_dt of the speed loop (Sec. 3.2.2 of [1]): the loop is ideal but delayed,
+   n_p(t) = n_p^d(t - t_dt). The delay is the one that minimises the squared difference
+   of measured speed and delayed setpoint; a cross-correlation of the derivatives gives
+   the start, a bounded scalar search on the interpolated setpoint the sub-sample value.
+2. Volumetric efficiency (8). The oil the pump delivers, eq. (7) at the tank density,
+   goes into the screw motion and the compression of the cylinder chamber (12) and of
+   the supply line (14). Written for the volume flow at the cylinder's density:
+
+       rho0/rho_ci V_th n_p eta_vol(p_p) = -2 A_ci v_s + 2 (V_ci0 - A_ci x_s)/beta_ci dp_ci/dt
+                                            + rho_p/rho_ci V_p/beta_p dp_p/dt
+
+   Low-pressure strokes give eta_vol0; the end-stop compression and melt cushion tests,
+   at high pressure, give eta_voln. The bulk moduli come from the profile's `oil`
+   section; without one, linear bulk moduli are fitted jointly (not written: that is
+   `imm-ident fit bulk-modulus`). Eq. (8) has two free parameters: with p_voln not
+   given, p_voln is put at the highest pump pressure reached and eta_voln fitted there.
+3. Drive torque (10) with (9) and (11):
+       tau_el = 2 pi J_p dn_p/dt + V_th (p_p - p_t) / (2 pi eta_hm(p_p - p_t)) + sgn(n_p) d_c_mot + n_p d_v_mot
+   gives J_p, d_c_mot, d_v_mot and the eta_hm curve (knots over the pressures reached).
+
+Writes the section `pump`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from imm_ident.errors import FitFailed
+from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
+from imm_ident.fitters.friction import (
+    ambient,
+    check_logs,
+    constant,
+    correlation_warnings,
+    effective_samples_factor,
+    estimate,
+    fit_metrics,
+    grow,
+    has_parameter,
+    lmfit_report,
+    odd_window,
+    prepare,
+    runs,
+    savefig,
+    smooth,
+    zero_flow_offset,
+)
+
+KINDS = ("dry_run", "melt_cushion")
+
+
+# --------------------------------------------------------------------------------------
+# oil compliance helpers (shared with bulk_modulus)
+# --------------------------------------------------------------------------------------
+
+
+def oil_poly(profile: dict[str, Any], cavity: str) -> tuple[float, float, float] | None:
+    """beta0, beta1, beta2 of `oil.<cavity>` in the profile, or None when absent."""
+    try:
+        node = profile["oil"][cavity]
+        return tuple(float(node[k]["value"]) for k in ("beta0", "beta1", "beta2"))  # type: ignore[return-value]
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def density_ratio(p_abs: np.ndarray, beta: Sequence[float], p0: float) -> np.ndarray:
+    """rho(p)/rho(p0) of the liquid oil, eq. (6) of [1] integrated."""
+    from imm_ident.models.oil import compressibility_integral
+
+    return np.exp(compressibility_integral(np.maximum(p_abs, 1.0), *beta, p0))
+
+
+@dataclass
+class FlowSamples:
+    """Samples of the volume balance of pump, supply line and cylinder (one log).
+
+    `block` numbers consecutive stretches of `t_block` seconds inside the runs where the
+    pump delivers; the fit compares the balance summed over each block, which turns the
+    pressure derivatives into pressure differences over the block (their noise no longer
+    grows with the sample rate).
+    """
+
+    log: str
+    t: np.ndarray
+    n: np.ndarray  # pump speed [rev/s]
+    p_p: np.ndarray  # pump pressure [Pa abs], offset removed
+    p_ci: np.ndarray  # cylinder pressure [Pa abs], offset removed
+    dp_p: np.ndarray  # [Pa/s]
+    dp_ci: np.ndarray  # [Pa/s]
+    q_screw: np.ndarray  # -2 A_ci v_s [m^3/s]
+    V_ci: np.ndarray  # 2 (V_ci0 - A_ci x_s) [m^3]
+    block: np.ndarray  # block number of each sample
+    dt: float
+    sigma_p: tuple[float, float]  # white noise of cylinder, pump pressure [Pa]
+    kind: str
+    offsets: dict[str, float | None]
+
+    @property
+    def starts(self) -> np.ndarray:
+        return np.flatnonzero(np.diff(self.block, prepend=-1))
+
+
+def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: float = 1.0, offsets: dict[str, float] | None = None, t_block: float = 0.1) -> FlowSamples:
+    """The volume-balance samples of one dry run or melt cushion log (pump delivering)."""
+    from imm_ident.fitters.segments import noise_sigma
+
+    A = constant(profile, "cylinder_area", needed_by)
+    V0 = constant(profile, "cylinder_volume_at_zero", needed_by)
+    constant(profile, "supply_line_volume", needed_by)
+    constant(profile, "pump_displacement", needed_by)
+    x_stop = constant(profile, "end_stop_position", needed_by) if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+    p0 = ambient(profile)
+    sig = prepare(log, ["screw_position", "cylinder_pressure", "pump_pressure", "pump_speed"], ["screw_velocity"], needed_by, t_a=0.005)
+    offs: dict[str, float | None] = {}
+    for ch in ("cylinder_pressure", "pump_pressure"):
+        found, _ = zero_flow_offset(sig, ch, x_stop)
+        offs[ch] = found if found is not None else (offsets or {}).get(ch)
+    # light smoothing only: the block sums below do the averaging
+    p_ci = sig.smooth("cylinder_pressure") - (offs["cylinder_pressure"] or 0.0) + p0
+    p_p = sig.smooth("pump_pressure") - (offs["pump_pressure"] or 0.0) + p0
+    dp_ci = sig.smooth("cylinder_pressure", deriv=1)
+    dp_p = sig.smooth("pump_pressure", deriv=1)
+    n = sig.smooth("pump_speed")
+    # the screw volume from the position (an encoder): summed over a block it is a
+    # position difference, with less noise than a summed velocity signal
+    v = sig.smooth("screw_position", deriv=1)
+    x = sig.smooth("screw_position")
+    # the pump delivers, the screw does not move back, no cavitation
+    v_slow = smooth(v, odd_window(1.0 / sig.dt, 0.05), 0, sig.dt)
+    n_slow = smooth(n, odd_window(1.0 / sig.dt, 0.05), 0, sig.dt)
+    ok = (n_slow > n_min) & (v_slow < 5e-4) & (p_ci > p0 - 0.5e5) & (p_p > p0 - 0.5e5) & ~grow(v_slow > 1e-3, odd_window(1.0 / sig.dt, 0.05))
+    h = sig.window_a
+    ok[:h] = False
+    ok[-h:] = False
+    nb = max(2, int(round(t_block / sig.dt)))
+    block = np.full(sig.t.size, -1)
+    k = 0
+    for i0, i1 in runs(ok):
+        if i1 - i0 < nb // 2:
+            ok[i0:i1] = False
+            continue
+        idx = np.arange(i0, i1)
+        nblk = max(1, (i1 - i0) // nb)
+        block[i0:i1] = k + np.minimum((idx - i0) // nb, nblk - 1)
+        k += nblk
+    return FlowSamples(
+        log.name,
+        sig.t[ok],
+        n[ok],
+        p_p[ok],
+        p_ci[ok],
+        dp_p[ok],
+        dp_ci[ok],
+        -2.0 * A * v[ok],
+        2.0 * (V0 - A * x[ok]),
+        block[ok],
+        sig.dt,
+        (noise_sigma(sig.raw["cylinder_pressure"]), noise_sigma(sig.raw["pump_pressure"])),
+        str(log.experiment),
+        offs,
+    )
+
+
+def flow_model(fs: FlowSamples, V_p: float, V_th: float, p0: float, eta: tuple[float, float, float], beta_ci: Sequence[float], beta_p: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """(pump side, consumer side) volume flows [m^3/s] at the cylinder density, per sample."""
+    from imm_ident.models.oil import bulk_modulus
+    from imm_ident.models.pump import volumetric_efficiency
+
+    eta_vol = volumetric_efficiency(fs.p_p, p0, *eta)  # eq. (8)
+    r_ci = density_ratio(fs.p_ci, beta_ci, p0)
+    r_p = density_ratio(fs.p_p, beta_p, p0)
+    pump = V_th * fs.n * eta_vol / r_ci  # eq. (7) at the tank density, as volume at rho_ci
+    cons = fs.q_screw + fs.V_ci / bulk_modulus(fs.p_ci, *beta_ci) * fs.dp_ci  # eq. (12)
+    cons = cons + (r_p / r_ci) * V_p / bulk_modulus(fs.p_p, *beta_p) * fs.dp_p  # eq. (14)
+    return pump, cons
+
+
+def block_sums(fs: FlowSamples, y: np.ndarray) -> np.ndarray:
+    return np.add.reduceat(y, fs.starts) * fs.dt
+
+
+def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str):
+    """lmfit of the block-summed volume balance for eta_vol0, eta_voln and/or the oil bulk moduli.
+
+    Each block's residual, (pumped - consumed volume) / pumped volume, is weighted by its
+    expected noise: the pressure noise at the block ends times the compliance, and a
+    floor of the speed noise.
+    """
+    import lmfit
+
+    V_p = constant(profile, "supply_line_volume", needed_by)
+    V_th = constant(profile, "pump_displacement", needed_by)
+    p0 = ambient(profile)
+    pars = lmfit.Parameters()
+    e0, en = eta if eta is not None else (0.97, 0.92)
+    pars.add("eta_vol0", value=e0, min=0.5, max=1.0, vary=vary_eta)
+    pars.add("eta_voln", value=en, min=0.3, max=1.0, vary=vary_eta)
+    oil = oil or {}
+    for cav, start in (("cylinder", (1.2e9, 5.0, 0.0)), ("supply_line", (7e8, 3.0, 0.0))):
+        b = oil.get(cav, start)
+        pars.add(f"{cav}_beta0", value=b[0], min=5e7, max=5e9, vary=vary_oil)
+        pars.add(f"{cav}_beta1", value=b[1], min=-20.0, max=50.0, vary=vary_oil)
+        pars.add(f"{cav}_beta2", value=b[2], min=-1e-6, max=1e-6, vary=False)
+
+    def model(p, s):
+        return flow_model(
+            s, V_p, V_th, p0, (p["eta_vol0"], p["eta_voln"], p_voln),
+            (p["cylinder_beta0"], p["cylinder_beta1"], p["cylinder_beta2"]),
+            (p["supply_line_beta0"], p["supply_line_beta1"], p["supply_line_beta2"]),
+        )
+
+    # expected noise of each block's relative residual (fixed, from the start values)
+    from imm_ident.models.oil import bulk_modulus
+
+    p_start = pars.valuesdict()
+    sig_blocks = []
+    for s in samples:
+        pump, _ = model(p_start, s)
+        Q = block_sums(s, pump)
+        Cc = s.V_ci[s.starts] / bulk_modulus(s.p_ci[s.starts], p_start["cylinder_beta0"], p_start["cylinder_beta1"], 0.0)
+        Cp = V_p / bulk_modulus(s.p_p[s.starts], p_start["supply_line_beta0"], p_start["supply_line_beta1"], 0.0)
+        sv = np.sqrt(2.0) * np.hypot(Cc * s.sigma_p[0], Cp * s.sigma_p[1])
+        sig_blocks.append(np.hypot(sv / np.maximum(Q, 1e-12), 2e-4))
+    sig_all = np.concatenate(sig_blocks)
+
+    def residual(pars, keep=None):
+        p = pars.valuesdict()
+        out = []
+        for s in samples:
+            pump, cons = model(p, s)
+            Q = block_sums(s, pump)
+            out.append((Q - block_sums(s, cons)) / np.maximum(Q, 1e-12))
+        r = np.concatenate(out) / sig_all
+        return r if keep is None else r[keep]
+
+    starts = [pars]
+    if vary_oil:
+        for f in (0.5, 2.0):
+            alt = pars.copy()
+            for cav in ("cylinder", "supply_line"):
+                alt[f"{cav}_beta0"].set(value=min(alt[f"{cav}_beta0"].value * f, 4.9e9))
+            starts.append(alt)
+    best, best_c = None, np.inf
+    for st in starts:
+        r = lmfit.minimize(residual, st, method="least_squares", loss="soft_l1", f_scale=2.0)
+        c = float(np.sum(np.sqrt(1.0 + residual(r.params) ** 2 / 4.0)))
+        if c < best_c:
+            best, best_c = r, c
+    z = residual(best.params)
+    keep = np.abs(z - np.median(z)) < 5.0 * max(1.0, 1.4826 * float(np.median(np.abs(z - np.median(z)))))
+    final = lmfit.minimize(residual, best.params, kws={"keep": keep}, method="leastsq")
+    resid = residual(final.params, keep)
+    return final, keep, resid, model
+
+
+# --------------------------------------------------------------------------------------
+# dead time
+# --------------------------------------------------------------------------------------
+
+
+def dead_time(log: Any, *, max_delay: float = 0.1) -> tuple[float, float, float, dict[str, Any]]:
+    """t_dt [s], its stderr and the rms speed error [rev/s] of one log (speed vs setpoint)."""
+    from scipy.optimize import minimize_scalar
+
+    n = log["pump_speed"]
+    nd = log["pump_speed_setpoint"]
+    t = n.t
+    y = n.values
+    dt = float(np.median(np.diff(t)))
+    # coarse: cross-correlation of the derivatives on a uniform grid
+    tg = np.arange(max(t[0], nd.t[0]), min(t[-1], nd.t[-1]), dt)
+    if tg.size < 100:
+        raise FitFailed("pump: too few samples of pump_speed and pump_speed_setpoint overlap for the dead time", path=log.path)
+    ya = np.gradient(smooth(np.interp(tg, t, y), 5, 0, dt), dt)
+    yb = np.gradient(np.interp(tg, nd.t, nd.values), dt)
+    k = int(round(max_delay / dt))
+    lags = np.arange(0, k + 1)
+    cc = np.array([np.dot(ya[L:], yb[: yb.size - L]) for L in lags])
+    lag0 = float(lags[int(np.argmax(cc))]) * dt
+
+    def sse(tau, mask=None):
+        r = y - np.interp(t - tau, nd.t, nd.values)
+        if mask is not None:
+            r = r[mask]
+        return float(np.dot(r, r))
+
+    inside = (t - max_delay > nd.t[0]) & (t < nd.t[-1])
+    mask = inside
+    tau = lag0
+    for _ in range(2):
+        sol = minimize_scalar(lambda s: sse(s, mask), bounds=(max(0.0, tau - 2 * dt), tau + 2 * dt), method="bounded", options={"xatol": 1e-7})
+        tau = float(sol.x)
+        r = y - np.interp(t - tau, nd.t, nd.values)
+        sig = 1.4826 * float(np.median(np.abs(r[inside] - np.median(r[inside])))) or 1e-9
+        mask = inside & (np.abs(r) < 6 * sig)  # speed or torque limits: the loop does not track there
+    r = (y - np.interp(t - tau, nd.t, nd.values))[mask]
+    slope = np.interp(t - tau, nd.t, np.gradient(nd.values, nd.t))[mask]
+    s2 = float(np.dot(r, r)) / max(1, r.size - 1)
+    info = effective_samples_factor(r)
+    den = float(np.dot(slope, slope))
+    err = math.sqrt(s2 / den * info) if den > 0 else float("nan")
+    return tau, err, math.sqrt(s2), {"t": t, "n": y, "t_sp": nd.t, "n_sp": nd.values, "excitation": float(np.max(np.abs(slope))) if slope.size else 0.0}
+
+
+# --------------------------------------------------------------------------------------
+# torque
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class TorqueSamples:
+    log: str
+    t: np.ndarray
+    tau: np.ndarray
+    n: np.ndarray
+    dn: np.ndarray
+    dp: np.ndarray  # p_p - p_t [Pa]
+
+
+def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float | None], *, t_s: float = 0.02) -> TorqueSamples:
+    """Drive torque with speed, acceleration and pressure rise on the torque's clock.
+
+    The torque often comes slower (over a fieldbus) than the speed. Everything is put on a
+    uniform grid at the torque's rate and passes the same smoothing filter (`t_s` [s]);
+    the acceleration is the derivative of the smoothed speed, so that (10) holds for the
+    smoothed signals as it does for the raw ones.
+    """
+    log.require("pump_speed", "pump_pressure", "motor_torque", needed_by="`imm-ident fit pump`")
+    tq = log["motor_torque"]
+    n_ch, p_ch = log["pump_speed"], log["pump_pressure"]
+    rate = tq.rate
+    t0 = max(tq.t[0], n_ch.t[0], p_ch.t[0])
+    t1 = min(tq.t[-1], n_ch.t[-1], p_ch.t[-1])
+    tt = t0 + np.arange(int((t1 - t0) * rate)) / rate
+    if tt.size < 50:
+        raise FitFailed("pump: too few samples of motor_torque overlap pump_speed and pump_pressure", path=log.path)
+    dt = 1.0 / rate
+    w = odd_window(rate, t_s)
+    tau = smooth(np.interp(tt, tq.t, tq.values), w, 0, dt)
+    n = smooth(np.interp(tt, n_ch.t, n_ch.values), w, 0, dt)
+    dn = np.gradient(n, dt)
+    dp = smooth(np.interp(tt, p_ch.t, p_ch.values), w, 0, dt) - (offsets.get("pump_pressure") or 0.0)
+    h = w
+    sl = slice(h, tt.size - h)
+    return TorqueSamples(log.name, tt[sl], tau[sl], n[sl], dn[sl], dp[sl])
+
+
+def _knots(p_max: float) -> np.ndarray:
+    return np.array([0.0, 0.1, 0.25, 0.5, 0.75, 1.0]) * p_max
+
+
+class PumpFitter:
+    """Dead time, volumetric efficiency (8), inertia and friction (10)-(11), eta_hm (9)."""
+
+    subsystem = "pump"
+    experiments = KINDS
+
+    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, **options: Any) -> None:
+        self.n_min = n_min
+        self.n_still = n_still
+        self.options = options
+
+    def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
+        import lmfit
+
+        check_logs(logs, KINDS, "pump")
+        p0 = ambient(profile)
+        V_th = constant(profile, "pump_displacement", "pump")
+        warnings: list[str] = []
+        params: dict[str, Estimate] = {}
+        curves: dict[str, CurveEstimate] = {}
+        corr: dict[tuple[str, str], float] = {}
+        metrics: dict[str, float] = {}
+        segments: list[Segment] = []
+        plot: dict[str, Any] = {}
+        uses = ["constants.pump_displacement", "constants.cylinder_area", "constants.cylinder_volume_at_zero", "constants.supply_line_volume"]
+
+        # 1. dead time ------------------------------------------------------------------
+        with_sp = [lg for lg in logs if "pump_speed_setpoint" in lg and "pump_speed" in lg]
+        if with_sp:
+            est = [dead_time(lg) for lg in with_sp]
+            w = np.array([1.0 / e[1] ** 2 if np.isfinite(e[1]) and e[1] > 0 else 0.0 for e in est])
+            taus = np.array([e[0] for e in est])
+            tau = float(np.sum(w * taus) / np.sum(w)) if w.sum() > 0 else float(np.mean(taus))
+            err = float(1.0 / math.sqrt(w.sum())) if w.sum() > 0 else None
+            if len(est) > 1 and err is not None:
+                # logs that disagree beyond their error bars: take the scatter instead
+                err = max(err, float(np.std(taus, ddof=1) / math.sqrt(len(taus))))
+            params["dead_time"] = estimate(tau, "s", err, False)
+            metrics["dead_time_rms_speed_error"] = float(np.mean([e[2] for e in est]))
+            plot["dead_time"] = (tau, est[0][3])
+            uses += ["pump_speed", "pump_speed_setpoint"]
+        else:
+            warnings.append("no log has pump_speed_setpoint and pump_speed: dead_time not fitted")
+
+        # 2. volumetric efficiency ------------------------------------------------------
+        samples = []
+        offsets: dict[str, list[float]] = {"cylinder_pressure": [], "pump_pressure": []}
+        # dry runs first: only they show the sensors' zero errors; the others take them
+        logs = sorted(logs, key=lambda lg: lg.experiment != "dry_run")
+        for lg in logs:
+            fs = flow_samples(lg, profile, "pump", n_min=self.n_min)
+            samples.append(fs)
+            for k, v in fs.offsets.items():
+                if v is not None:
+                    offsets[k].append(v)
+        mean_off = {k: float(np.mean(v)) for k, v in offsets.items() if v}
+        # logs without a zero-flow stretch take the sensors' offsets from the others
+        for i, (lg, fs) in enumerate(zip(logs, samples)):
+            if any(fs.offsets[k] is None and k in mean_off for k in fs.offsets):
+                samples[i] = flow_samples(lg, profile, "pump", n_min=self.n_min, offsets=mean_off)
+        for k, v in mean_off.items():
+            metrics[f"{k}_offset"] = v
+        for k in ("cylinder_pressure", "pump_pressure"):
+            if k not in mean_off:
+                warnings.append(f"no zero-flow stretch to take the {k} offset from; assumed zero")
+        samples = [s for s in samples if s.t.size > 10]
+        if not samples:
+            raise FitFailed("pump: no samples with the pump delivering (pump_speed > 1 rev/s) in the logs")
+        oil = {c: oil_poly(profile, c) for c in ("cylinder", "supply_line")}
+        vary_oil = any(v is None for v in oil.values())
+        if vary_oil:
+            warnings.append("profile has no oil.cylinder / oil.supply_line bulk moduli: fitted jointly with linear bulk moduli (not written; `imm-ident fit bulk-modulus` writes them)")
+        else:
+            uses += ["oil.cylinder", "oil.supply_line"]
+        p_max = max(float(np.max(s.p_p)) for s in samples)
+        if has_parameter(profile, ("pump", "p_voln")):
+            p_voln = float(profile["pump"]["p_voln"]["value"])
+            p_voln_given = True
+            uses.append("pump.p_voln")
+        else:
+            p_voln = p_max
+            p_voln_given = False
+        final, keep, resid, model = fit_volume_balance(
+            samples, profile, vary_eta=True, vary_oil=vary_oil, p_voln=p_voln, eta=None, oil={k: v for k, v in oil.items() if v is not None}, needed_by="pump"
+        )
+        names = [n for n, p in final.params.items() if p.vary]
+        infl = effective_samples_factor(resid)
+        errs, c2, atb = lmfit_report(final, names, infl)
+        corr.update({k: v for k, v in c2.items() if k[0].startswith("eta") and k[1].startswith("eta")} if not vary_oil else c2)
+        for nme in ("eta_vol0", "eta_voln"):
+            params[nme] = estimate(final.params[nme].value, "1", errs[nme], nme in atb)
+        params["p_voln"] = Estimate(p_voln, "Pa", None, "given" if p_voln_given else "put at the highest pump pressure reached; eq. (8) has only two free parameters")
+        if (p_max - p0) < 0.3 * (p_voln - p0):
+            warnings.append(f"too little excitation for eta_voln: the pump pressure reaches only {(p_max - p0) / 1e5:.3g} bar of p_voln = {(p_voln - p0) / 1e5:.3g} bar")
+        hi = sum(int(np.sum(s.p_p - p0 > 0.5 * (p_max - p0))) for s in samples)
+        if hi < 50:
+            warnings.append("few samples with flow at high pressure: eta_voln is poorly determined (add melt_cushion logs)")
+        for nme in atb:
+            warnings.append(f"{nme} is at a bound of the fit ({final.params[nme].value:.4g})")
+        metrics["flow_blocks"] = int(resid.size)
+        metrics["flow_chi2_reduced"] = float(np.sum(resid**2) / max(1, resid.size - len(names)))
+        plot["flow"] = (samples, final.params.valuesdict(), p_voln, model)
+        for s in samples:
+            for i0, i1 in runs(np.diff(s.t, prepend=s.t[0]) < 0.01):
+                if i1 - i0 > 20:
+                    segments.append(Segment(s.log, float(s.t[i0]), float(s.t[i1 - 1]), "pump delivering (volume balance)"))
+
+        # 3. torque ---------------------------------------------------------------------
+        with_tq = [lg for lg in logs if "motor_torque" in lg]
+        if with_tq:
+            ts = [torque_samples(lg, profile, {"pump_pressure": mean_off.get("pump_pressure")}) for lg in with_tq]
+            uses.append("motor_torque")
+            tq = self._fit_torque(ts, V_th, params, curves, corr, metrics, warnings)
+            plot["torque"] = tq
+        else:
+            warnings.append("no log has motor_torque: inertia, d_c_mot, d_v_mot and eta_hm not fitted")
+
+        warnings.extend(correlation_warnings(corr))
+        if "torque_r2" in metrics:
+            metrics.setdefault("r2", metrics["torque_r2"])
+        metrics.setdefault("rmse", metrics.get("torque_rmse", metrics.get("flow_rmse", float("nan"))))
+        metrics.setdefault("nrmse", metrics.get("torque_nrmse", float("nan")))
+        metrics.setdefault("r2", float("nan"))
+        metrics["n_samples"] = int(sum(s.t.size for s in samples))
+        return FitResult(
+            subsystem="pump",
+            section=("pump",),
+            params=params,
+            curves=curves,
+            method="dead time: least squares of n_p(t) - n_p^d(t - t_dt); eta_vol (8): volume balance (7), (12), (14); J_p, d_c_mot, d_v_mot, eta_hm: drive torque (9)-(11); lmfit",
+            metrics=metrics,
+            correlations=corr,
+            warnings=tuple(warnings),
+            segments=tuple(segments),
+            uses=tuple(dict.fromkeys(uses)),
+            ok=bool(params),
+            plot_data=plot,
+        )
+
+    def _fit_torque(self, ts: list[TorqueSamples], V_th, params, curves, corr, metrics, warnings):
+        """Eq. (10) rearranged is linear in J_p, d_c_mot, d_v_mot and in 1/eta_hm at the
+        knots (1/eta_hm interpolated linearly between them): a linear lmfit model."""
+        import lmfit
+
+        dp_max = max(float(np.percentile(s.dp, 99.5)) for s in ts)
+        knots = _knots(max(dp_max, 1e5))
+        tau = np.concatenate([s.tau for s in ts])
+        n = np.concatenate([s.n for s in ts])
+        dn = np.concatenate([s.dn for s in ts])
+        dp = np.concatenate([s.dp for s in ts])
+        # at standstill the Coulomb term sgn(n_p) d_c_mot (11) is undefined (static
+        # friction) and the sign of a noisy speed is random: leave those samples out
+        ok = np.isfinite(tau) & np.isfinite(n) & np.isfinite(dp) & (np.abs(n) > self.n_still)
+        # hat functions of the knots: V_th dp / (2 pi eta_hm(dp)) = sum_k w_k phi_k(dp) V_th dp / (2 pi)
+        phi = np.empty((dp.size, knots.size))
+        dpc = np.clip(dp, knots[0], knots[-1])
+        for k in range(knots.size):
+            e = np.zeros(knots.size)
+            e[k] = 1.0
+            phi[:, k] = np.interp(dpc, knots, e)
+        X = np.column_stack([2 * math.pi * dn, np.sign(n), n, phi * (V_th * dp / (2 * math.pi))[:, None]])  # eqs. (9)-(11)
+        names = ["inertia", "d_c_mot", "d_v_mot"] + [f"inv_eta_{k}" for k in range(knots.size)]
+        pars = lmfit.Parameters()
+        pars.add("inertia", value=0.01, min=1e-6, max=10.0)
+        pars.add("d_c_mot", value=1.0, min=0.0, max=200.0)
+        pars.add("d_v_mot", value=0.01, min=0.0, max=10.0)
+        for k in range(knots.size):
+            pars.add(f"inv_eta_{k}", value=1.0 / 0.85, min=1.0, max=5.0)
+
+        # robust start: iteratively reweighted least squares (Huber), then the outlier cut
+        Xo, yo = X[ok], tau[ok]
+        wts = np.ones(yo.size)
+        for _ in range(8):
+            Xw = Xo * (wts * wts)[:, None]
+            th0 = np.linalg.solve(Xo.T @ Xw + 1e-12 * np.eye(Xo.shape[1]), Xw.T @ yo)
+            r = yo - Xo @ th0
+            s_ = 1.4826 * float(np.median(np.abs(r - np.median(r)))) or 1e-3
+            z = np.abs(r) / (1.345 * s_)
+            wts = np.sqrt(np.where(z <= 1.0, 1.0, 1.0 / np.maximum(z, 1e-12)))
+        sigma = s_
+        keep = ok.copy()
+        keep[ok] = np.abs(r) < 5 * sigma
+        Xk, yk = X[keep], tau[keep]
+        for nm, v in zip(names, th0):
+            pars[nm].set(value=float(np.clip(v, pars[nm].min + 1e-12, pars[nm].max - 1e-12)))
+
+        def residual(pars):
+            th = np.array([pars[nm].value for nm in names])
+            return yk - Xk @ th
+
+        def jac(pars):
+            return -Xk
+
+        final = lmfit.minimize(residual, pars, method="leastsq", Dfun=jac)
+        resid = residual(final.params)
+        infl = effective_samples_factor(resid)
+        errs, c2, atb = lmfit_report(final, names, infl)
+        for nme, unit in (("inertia", "kg m^2"), ("d_c_mot", "N m"), ("d_v_mot", "N m s")):
+            params[nme] = estimate(final.params[nme].value, unit, errs[nme], nme in atb)
+            if nme in atb:
+                warnings.append(f"{nme} is at a bound of the fit ({final.params[nme].value:.4g})")
+        # eta_hm = 1 / w at the knots; knots the pressures reached do not support are left out
+        w = np.array([final.params[f"inv_eta_{k}"].value for k in range(knots.size)])
+        we = [errs[f"inv_eta_{k}"] for k in range(knots.size)]
+        y = 1.0 / w
+        ye = [None if e is None else e / wk**2 for e, wk in zip(we, w)]
+        support = phi[keep].sum(axis=0) * 0  # weight of the data at each knot, in samples
+        support = np.array([float(np.sum(phi[keep, k] * (dp[keep] > 0.02 * knots[-1]))) for k in range(knots.size)])
+        good = [k for k in range(knots.size) if ye[k] is not None and ye[k] < 0.05 and support[k] > 20 and f"inv_eta_{k}" not in atb]
+        if len(good) < knots.size:
+            warnings.append(f"eta_hm: {knots.size - len(good)} of {knots.size} knots not determined by these logs (too few samples near them, or at a bound); left out")
+        if len(good) >= 2:
+            curves["eta_hm"] = CurveEstimate(
+                tuple(float(knots[k]) for k in good), tuple(float(y[k]) for k in good), "Pa", "1",
+                tuple(float(ye[k]) for k in good), "pchip",
+            )
+        else:
+            warnings.append("eta_hm not determined: the pump pressure hardly varies in these logs")
+        corr.update({k: v for k, v in c2.items() if not (k[0].startswith("inv_eta") and k[1].startswith("inv_eta"))})
+        m = fit_metrics(tau[keep], tau[keep] - resid, len(names))
+        metrics.update({f"torque_{k}": v for k, v in m.items() if k in ("rmse", "nrmse", "r2")})
+        if float(np.max(np.abs(dn[keep]))) * 2 * math.pi * final.params["inertia"].value < 3 * sigma:
+            warnings.append("too little excitation for the inertia: the pump speed hardly accelerates")
+        th = np.array([final.params[nm].value for nm in names])
+
+        def model(_p, n_, dn_, dp_):
+            ph = np.column_stack([np.interp(np.clip(dp_, knots[0], knots[-1]), knots, np.eye(knots.size)[k]) for k in range(knots.size)])
+            Xm = np.column_stack([2 * math.pi * dn_, np.sign(n_), n_, ph * (V_th * dp_ / (2 * math.pi))[:, None]])
+            return Xm @ th
+
+        return {"ts": ts, "params": None, "knots": knots, "keep": keep, "model": model, "tau": tau, "n": n, "dn": dn, "dp": dp}
+
+    # ----------------------------------------------------------------------------------
+    def plot(self, result: FitResult, outdir: Path) -> list[Path]:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        pdata = result.plot_data or {}
+        out: list[Path] = []
+        outdir = Path(outdir)
+        if "dead_time" in pdata:
+            tau, d = pdata["dead_time"]
+            fig, (ax, axr) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, height_ratios=[3, 1])
+            ax.plot(d["t_sp"], d["n_sp"], color="0.6", lw=1, label="setpoint n_p^d")
+            ax.plot(d["t_sp"] + tau, d["n_sp"], "C1", lw=1, label=f"setpoint delayed by t_dt = {1e3 * tau:.3f} ms")
+            ax.plot(d["t"], d["n"], "C0.", ms=1, label="measured n_p")
+            ax.set_ylabel("pump speed [rev/s]")
+            ax.legend(fontsize=8)
+            axr.plot(d["t"], d["n"] - np.interp(d["t"] - tau, d["t_sp"], d["n_sp"]), "C0.", ms=1)
+            axr.set_ylabel("residual [rev/s]")
+            axr.set_xlabel("time [s]")
+            fig.tight_layout()
+            out.append(savefig(fig, outdir / "pump_dead_time.png"))
+        if "flow" in pdata:
+            samples, p, p_voln, model = pdata["flow"]
+            fig, (ax, axr) = plt.subplots(2, 1, figsize=(9, 6), height_ratios=[3, 1])
+            p0 = 101325.0
+            from imm_ident.models.pump import volumetric_efficiency
+
+            for s in samples:
+                pump, cons = model(p, s)
+                eta_meas = cons / pump * volumetric_efficiency(s.p_p, p0, p["eta_vol0"], p["eta_voln"], p_voln)
+                step = max(1, s.t.size // 5000)
+                ax.plot((s.p_p[::step] - p0) / 1e5, eta_meas[::step], ".", ms=1.5, label=f"{s.log} ({s.kind})")
+                axr.plot(s.t, (pump - cons) / np.maximum(pump, 1e-9), ".", ms=1)
+            pg = np.linspace(p0, max(float(np.max(s.p_p)) for s in samples), 200)
+            ax.plot((pg - p0) / 1e5, volumetric_efficiency(pg, p0, p["eta_vol0"], p["eta_voln"], p_voln), "k", lw=2, label="eq. (8) fitted")
+            ax.set_xlabel("pump pressure [bar gauge]")
+            ax.set_ylabel("volumetric efficiency [1]")
+            ax.set_ylim(0.8, 1.02)
+            ax.legend(fontsize=7)
+            axr.set_xlabel("time [s]")
+            axr.set_ylabel("rel. flow residual")
+            fig.tight_layout()
+            out.append(savefig(fig, outdir / "pump_volumetric_efficiency.png"))
+        if "torque" in pdata:
+            tq = pdata["torque"]
+            fig, (ax, axr) = plt.subplots(2, 1, figsize=(9, 6), height_ratios=[3, 1])
+            ts = tq["ts"][0]
+            mod = tq["model"](tq["params"], ts.n, ts.dn, ts.dp)
+            ax.plot(ts.t, ts.tau, "C0.", ms=1, label=f"measured motor_torque ({ts.log})")
+            ax.plot(ts.t, mod, "C1", lw=1, label="eq. (10) with (9), (11) fitted")
+            ax.set_ylabel("torque [N m]")
+            ax.legend(fontsize=8)
+            axr.plot(ts.t, ts.tau - mod, "C0.", ms=1)
+            axr.set_ylabel("residual [N m]")
+            axr.set_xlabel("time [s]")
+            fig.tight_layout()
+            out.append(savefig(fig, outdir / "pump_torque.png"))
+            if "eta_hm" in result.curves:
+                c = result.curves["eta_hm"]
+                fig, ax = plt.subplots(figsize=(7, 4))
+                ax.errorbar(np.array(c.x) / 1e5, c.y, yerr=c.y_stderr, fmt="o-", capsize=3, label="eta_hm knots fitted")
+                ax.set_xlabel("pressure rise p_p - p_t [bar]")
+                ax.set_ylabel("hydromechanic efficiency [1]")
+                ax.legend(fontsize=8)
+                fig.tight_layout()
+                out.append(savefig(fig, outdir / "pump_eta_hm.png"))
+        return out
