@@ -432,7 +432,7 @@ class FillingFitter:
         preps = [prepare(lg, c, window=self.window) for lg in logs]
         uses = list(c.uses) + sorted({ch for pr in preps for ch in pr.sig.channels})
         for lg, pr in zip(logs, preps):
-            if abs(pr.offset) > 10 * max(pr.sig.sigma_p, 1.0) and abs(pr.offset) > 2e5:
+            if abs(pr.offset) > max(3.0 * pr.sig.sigma_p, 1e5):
                 warnings.append(f"{lg.name}: melt pressure {pr.offset / 1e5:+.2f} bar before the melt contact taken as a sensor offset and removed")
         x_f0s = np.array([pr.x_f0 for pr in preps])
         x_f0 = float(np.median(x_f0s))
