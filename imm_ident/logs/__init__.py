@@ -75,10 +75,15 @@ def read_log(
     if log_format(path) == "mcap":
         from imm_ident.logs.mcap_reader import read_mcap
 
-        return read_mcap(path, cmap=cmap, extra_meta=meta, channels=wanted, window=window)
-    from imm_ident.logs.csv_reader import read_csv
+        log = read_mcap(path, cmap=cmap, extra_meta=meta, channels=wanted, window=window)
+    else:
+        from imm_ident.logs.csv_reader import read_csv
 
-    return read_csv(path, cmap=cmap, extra_meta=meta, channels=wanted, window=window)
+        log = read_csv(path, cmap=cmap, extra_meta=meta, channels=wanted, window=window)
+    exp = log.metadata.get("experiment")
+    if exp is not None and exp not in EXPERIMENTS:
+        log.warnings.append(f"metadata: unknown experiment '{exp}' (one of: {', '.join(EXPERIMENTS)})")
+    return log
 
 
 def read_logs(
