@@ -38,12 +38,12 @@ def test_short_stretches_are_not_plateaus():
     assert 9.0 not in [round(p.level) for p in pls]
 
 
-def test_steps_take_effect_at_the_first_new_sample():
+def test_steps_are_timed_halfway_between_the_samples():
     t, u = staircase()
     steps = seg.find_steps(t, u)
-    assert [s.t_step for s in steps] == pytest.approx([1.0, 2.5, 4.0])
+    assert [s.t_step for s in steps] == pytest.approx([1.0 - 5e-4, 2.5 - 5e-4, 4.0 - 5e-4])
     assert [s.height for s in steps] == pytest.approx([3.0, 2.0, -4.0])
-    # a linearly resampled step reaches the new level one sample later
+    # linearly resampled at 200 Hz: still within one (new) sample period
     t2 = np.arange(0, 6.0, 1 / 200) + 0.0021
     u2 = np.interp(t2, t, u)
     s2 = seg.find_steps(t2, u2)

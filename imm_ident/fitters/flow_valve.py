@@ -239,13 +239,11 @@ def load_sweep(log: Any, *, p_limit: float, rest_level: float = 0.5, min_plateau
     return SweepData(log.name, t, V, x, p_l, p_a, v, pls, steps, offsets, notes, d.get("screw_velocity"))
 
 
-def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: float, beta: float, C_1: float, delay: float, rest_level: float = 0.5) -> list[PlateauFlow]:
-    """Flow balance of line and actuator (6.5, 6.14) integrated over each plateau.
+def delivered_volume(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: float, beta: float, C_1: float):
+    """(W, W2, S): oil delivered by the valve and into the actuator [m^3], int sqrt(dp) dt.
 
-    W(t) = -A_a x + int V_l/beta dP_line + int V_a/beta dP_a + C_1 int P_a dt is the
-    oil volume delivered by the valve, and dW/dt = K_v sqrt(P_sup - P_line) (6.2): K_v is
-    the slope of W against S(t) = int sqrt(P_sup - P_line) dt over the plateau's window,
-    which stays exact while the pressures still move.
+    W2 = -A_a x + int V_a/beta dP_a + C_1 int P_a dt (6.14), W = W2 + V_l/beta P_line (6.5),
+    S = int sqrt(P_sup - P_line) dt (6.2), all from the log's start.
     """
     from imm_ident.models.actuator import actuator_volume
 
@@ -258,10 +256,22 @@ def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: 
 
     comp_l = np.concatenate([[0.0], np.cumsum(V_l / beta * np.diff(p_l))])  # 6.5
     comp_a = np.concatenate([[0.0], np.cumsum(0.5 * (V_a[1:] + V_a[:-1]) / beta * np.diff(p_a))])  # 6.14
-    leak = C_1 * cumint(p_a)  # 6.14
-    W2 = -A_a * x + comp_a + leak  # into the actuator (orifice flow Q_2)
+    W2 = -A_a * x + comp_a + C_1 * cumint(p_a)  # into the actuator: orifice flow Q_2, 6.14
     W = W2 + comp_l  # out of the valve
     S = cumint(np.sqrt(np.maximum(p_sup - p_l, 0.0)))  # 6.2
+    return W, W2, S
+
+
+def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: float, beta: float, C_1: float, delay: float, rest_level: float = 0.5) -> list[PlateauFlow]:
+    """Flow balance of line and actuator (6.5, 6.14) integrated over each plateau.
+
+    W(t) = -A_a x + int V_l/beta dP_line + int V_a/beta dP_a + C_1 int P_a dt is the
+    oil volume delivered by the valve, and dW/dt = K_v sqrt(P_sup - P_line) (6.2): K_v is
+    the slope of W against S(t) = int sqrt(P_sup - P_line) dt over the plateau's window,
+    which stays exact while the pressures still move.
+    """
+    t, x, p_l, p_a = sw.t, sw.x, sw.p_l, sw.p_a
+    W, W2, S = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1)
     sx = seg.noise_sigma(x)
     out = []
     for p in sw.plateaus:
@@ -346,8 +356,14 @@ def hinge_onset(t: np.ndarray, y: np.ndarray, t_lo: float, t_hi: float, resoluti
     return scan(np.arange(t0 - coarse, t0 + coarse + resolution, resolution))
 
 
-def step_delays(sw: SweepData, *, rest_level: float, min_rise_voltage: float, max_delay: float = 0.5) -> list[tuple[float, float]]:
-    """(t_step, delay) of every step out of rest onto a plateau that moves the ram."""
+def step_delays(sw: SweepData, W: np.ndarray, *, rest_level: float, min_rise_voltage: float, max_delay: float = 0.5) -> list[tuple[float, float]]:
+    """(t_step, delay) of every step out of rest onto a plateau that moves the ram (6.3).
+
+    The delivered volume W (`delivered_volume`) is flat before the flow starts and grows
+    at the valve's flow Q right after: W = b + Q (t - t0)_+ (+ a small curvature as the
+    line pressure builds), whatever the pressures do meanwhile. The line pressure's rise
+    above 10 noise sigmas bounds the search; t0 is the onset (`hinge_onset`).
+    """
     t, p = sw.t, sw.p_l
     dt = float(np.median(np.diff(t)))
     sigma = max(seg.noise_sigma(p), 1.0)
@@ -356,7 +372,7 @@ def step_delays(sw: SweepData, *, rest_level: float, min_rise_voltage: float, ma
         if not (st.level_from <= rest_level and st.level_to >= min_rise_voltage):
             continue
         ts = st.t_step
-        pre = (t >= ts - 0.15) & (t < ts)
+        pre = (t >= ts - 0.05) & (t < ts)
         if pre.sum() < 3:
             continue
         base = float(np.median(p[pre]))
@@ -366,9 +382,9 @@ def step_delays(sw: SweepData, *, rest_level: float, min_rise_voltage: float, ma
         if rise.size == 0:
             continue
         t_cross = float(t[ia[rise[0]]])
-        t_hi = t_cross + max(0.5 * (t_cross - ts), 3 * dt)
-        w = (t >= ts - 0.1) & (t <= t_hi)
-        t0, _ = hinge_onset(t[w], p[w], ts - 2 * dt, t_cross, dt / 20)
+        t_hi = min(t_cross + max(t_cross - ts, 0.05), st.after.t_end)
+        w = (t >= ts - 0.05) & (t <= t_hi)
+        t0, _ = hinge_onset(t[w], W[w], ts - 2 * dt, t_cross, dt / 20)
         if np.isfinite(t0):
             out.append((ts, max(t0 - ts, 0.0)))
     return out
@@ -430,7 +446,7 @@ def isotonic(y: np.ndarray, w: np.ndarray) -> np.ndarray:
     return np.repeat(vals, cnt)
 
 
-def fit_curve(V: np.ndarray, K: np.ndarray, sK: np.ndarray, *, interpolation: str = "auto", rel_floor: float = 2e-3) -> CurveFit:
+def fit_curve(V: np.ndarray, K: np.ndarray, sK: np.ndarray, *, interpolation: str = "auto", rel_floor: float = 5e-4) -> CurveFit:
     """Dead zone, saturation and the monotone curve between them, from plateau K_v (6.1-6.2).
 
     - Plateaus without flow (K_v within 3 errors of zero) lie in the dead zone.
@@ -519,9 +535,9 @@ def fit_curve(V: np.ndarray, K: np.ndarray, sK: np.ndarray, *, interpolation: st
             dk = np.array([kl, kp, k_sat])
             sd = np.array([s[rising[-1]], s[rising[-2]], k_sat_se])
 
-            def vs(a):
+            def vs(a):  # unclipped, so that a value at the first saturated plateau keeps an error
                 sp = (a[0] - a[1]) / (vl - vp)
-                return min(vl + max(a[2] - a[0], 0.0) / max(0.5 * sp, 1e-12), v_first)
+                return vl + max(a[2] - a[0], 0.0) / max(0.5 * sp, 1e-12)
 
             grad = []
             for q in range(3):
@@ -627,7 +643,8 @@ class FlowValveFitter:
         v_strong = min([pf.voltage for pf in first_pass if pf.K_v > 0.2 * kmax] or [max(moving_v)])
         delays = []
         for sw in sweeps:
-            delays += [(sw.name, ts, d) for ts, d in step_delays(sw, rest_level=self.rest_level, min_rise_voltage=v_strong)]
+            W, _, _ = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1_prof or 0.0)
+            delays += [(sw.name, ts, d) for ts, d in step_delays(sw, W, rest_level=self.rest_level, min_rise_voltage=v_strong)]
         if delays:
             dd = np.array([d for *_, d in delays])
             tau = float(np.median(dd))
@@ -739,8 +756,9 @@ class FlowValveFitter:
         }
         method = (
             "per plateau K_v = slope of the delivered volume (6.5, 6.14) against int sqrt(P_sup - P_line) dt (6.2); "
-            f"dead zone + {curve.interpolation} knots + saturation by lmfit leastsq, split chosen by BIC; "
-            "delay by hinge fit of the line-pressure onset after each step (6.3); "
+            f"dead zone where the lowest rising plateaus' line (lmfit) meets zero, {curve.interpolation} monotone knots, "
+            "saturation from the largest flat top group (chi-square); "
+            "delay by hinge fit of the delivered volume's onset after each step from rest (6.3); "
             "C_v by robust fit of P_line - P_a = Q|Q|/C_v^2 + offset (6.13)"
         )
         plot_data = {

@@ -172,14 +172,14 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
         section=("friction",),
         params={"coulomb_force": Estimate(Fc, "N", Fc_se), "breakaway_velocity": Dv_est},
         method="F_c = P_a A_a + m dv/dt over the steady part of each stroke (6.17-6.19), median over strokes; "
-        "D_v between the fastest stick-slip and the slowest steady stroke (6.18)",
+        "D_v = median speed at which the ram sticks in stick-slip plateaus (6.18)",
         metrics=metrics,
         warnings=tuple(dict.fromkeys(warnings)),
         segments=segs,
         uses=("constants.actuator_area", "constants.moving_mass", "constants.supply_pressure", "constants.line_volume",
               "constants.actuator_volume_at_zero", "oil.bulk_modulus", "flow_valve.delay (optional)", *CHANNELS),
         ok=True,
-        plot_data={"rows": rows, "Fc": Fc, "Fc_se": Fc_se, "sweeps": sweeps},
+        plot_data={"valve": True, "rows": rows, "Fc": Fc, "Fc_se": Fc_se, "sweeps": sweeps},
     )
 
 

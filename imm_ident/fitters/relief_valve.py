@@ -57,6 +57,7 @@ class ReliefLog:
     steps: list[seg.Step]
     offset: float
     note: str | None
+    Vf: np.ndarray | None = None  # flow-valve voltage on the same grid, when logged
 
 
 def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit: float) -> ReliefLog:
@@ -80,7 +81,7 @@ def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit:
         pls = [q for q in pls if q.t_end > t_open + 0.2]
         pls = [q if q.t_start >= t_open else seg.Plateau(t_open + 0.2, q.t_end, q.level, int(np.searchsorted(t, t_open + 0.2)), q.i_end, q.spread) for q in pls]
         steps = [s for s in steps if s.t_step > t_open]
-    return ReliefLog(log.name, t, Vr, p, channel, pls, steps, off, note)
+    return ReliefLog(log.name, t, Vr, p, channel, pls, steps, off, note, d.get("flow_valve_voltage"))
 
 
 def steady_pressures(rl: ReliefLog, settle_fraction: float = 0.4) -> list[ReliefPlateau]:
@@ -139,9 +140,9 @@ def fit_calibration(V: np.ndarray, p: np.ndarray, sp: np.ndarray):
     cands = []
     for free_lo in (False, True):
         for free_hi in (False, True):
-            g0 = np.linspace(lo, lo + 0.4 * span, 12) if free_lo else [lo]
-            g1 = np.linspace(hi - 0.4 * span, hi, 12) if free_hi else [hi]
-            gb = np.linspace(best_b - 0.1 * span, best_b + 0.1 * span, 9)
+            g0 = np.linspace(lo, lo + 0.4 * span, 9) if free_lo else [lo]
+            g1 = np.linspace(hi - 0.4 * span, hi, 9) if free_hi else [hi]
+            gb = np.linspace(best_b - 0.1 * span, best_b + 0.1 * span, 5)
             best = None
             for x0 in g0:
                 for x1 in g1:
@@ -195,6 +196,43 @@ def _windows(rls: Sequence[ReliefLog], steady: dict[tuple[str, float], float], h
                 continue
             wins.append((rl.t[m], rl.p[m], st.t_step, a, b, rl.name))
     return wins
+
+
+def max_unit_rate(wn: float, zeta: float) -> float:
+    """Largest slope [1/s] of the unit second-order step response (6.1.4.1), numerically."""
+    from imm_ident.models.relief_valve import second_order_step
+
+    T = np.linspace(0.0, 20.0 / max(wn * min(zeta, 1.0), 1e-6), 4001)
+    g = second_order_step(T, 0.0, 0.0, 1.0, wn, zeta, 0.0)
+    return float(np.max(np.diff(g) / np.diff(T)))
+
+
+def fill_rate_fn(rl: ReliefLog, profile: dict):
+    """p -> fastest line-pressure rise the flow valve can feed [Pa/s] (6.2, 6.5), or None.
+
+    Needs the flow valve's curve and the constants in the profile and the flow-valve
+    voltage in the log (its median over the steps); the ram is fixed, so all the flow
+    compresses the line: dP/dt = K_v(V) sqrt(P_sup - p) beta / V_l.
+    """
+    from imm_ident.fitters.flow_valve import profile_value
+
+    fv = profile.get("flow_valve") or {}
+    curve = fv.get("flow_coefficient")
+    try:
+        dz = profile_value(profile, "flow_valve", "dead_zone_voltage", needed_by="", required=False)
+        sat = profile_value(profile, "flow_valve", "saturation_voltage", needed_by="", required=False)
+        p_sup = profile_value(profile, "constants", "supply_pressure", needed_by="", required=False)
+        V_l = profile_value(profile, "constants", "line_volume", needed_by="", required=False)
+        beta = profile_value(profile, "oil", "bulk_modulus", needed_by="", required=False)
+    except (TypeError, ValueError):
+        return None
+    if rl.Vf is None or not isinstance(curve, dict) or None in (dz, sat, p_sup, V_l, beta):
+        return None
+    from imm_ident.models.flow_valve import flow_coefficient, valve_flow
+
+    V = float(np.median(rl.Vf[rl.t > rl.t[-1] * 0.1]))
+    K = float(flow_coefficient(V, curve["x"], curve["y"], dz, sat, curve.get("interpolation", "linear")))
+    return lambda p: float(valve_flow(K, p_sup, p)) * beta / V_l
 
 
 class ReliefValveFitter:
@@ -283,7 +321,41 @@ class ReliefValveFitter:
             wn, z, d = pp["natural_frequency"].value, pp["damping_ratio"].value, pp["delay"].value
             return np.concatenate([second_order_step(t, ts, a, b, wn, z, d) - p for t, p, ts, a, b, _ in wins])
 
-        tfit = lmfit.minimize(tres, tp, method="least_squares", loss="soft_l1", f_scale=3 * max(seg.noise_sigma(rls[0].p), 1.0))
+        sigma_p = max(float(np.median([seg.noise_sigma(rl.p) for rl in rls])), 1.0)
+        fill = {rl.name: fill_rate_fn(rl, profile) for rl in rls}
+        # a rise the flow cannot follow (a small flow fills the line slower than the relief
+        # valve would let the pressure rise, thesis 6.1.4.1: 2 V cannot build 3.4e6 Pa fast)
+        # is no second-order response: such up-steps are left out, and so are steps whose
+        # rms is far above the others'; then the joint fit is repeated
+        n_all = len(wins)
+        limited = 0
+        for _ in range(4):
+            tfit = lmfit.minimize(tres, tp, method="least_squares", loss="soft_l1", f_scale=3 * sigma_p)
+            wn, z, d = (tfit.params[k].value for k in ("natural_frequency", "damping_ratio", "delay"))
+            rms = np.array([np.sqrt(np.mean((second_order_step(t, ts, a, b, wn, z, d) - p) ** 2)) for t, p, ts, a, b, _ in wins])
+            bad = rms > np.maximum(3 * np.median(rms), 2 * sigma_p)
+            g = max_unit_rate(wn, z)
+            for i, (t, p, ts, a, b, nm) in enumerate(wins):
+                f = fill[nm]
+                if f is not None and b > a and (b - a) * g > 0.7 * f(a):
+                    bad[i] = True
+            if not bad.any():
+                break
+            keep = [w for w, bb in zip(wins, bad) if not bb]
+            if len(keep) < 2:
+                wins = keep
+                break
+            limited += int(bad.sum())
+            wins = keep
+            tp = tfit.params
+        if len(wins) < n_all:
+            warnings.append(
+                f"{n_all - len(wins)} step(s) do not follow a free second-order response (the flow cannot fill the "
+                "line as fast) and are left out of the transient fit"
+            )
+        if len(wins) < 2:
+            raise BadInput(f"{logs[0].name}: no relief-voltage step rises freely (the flow valve feeds too little); "
+                           "record relief_valve_steps at a larger flow (the thesis used 5 V)")
         c2, w2 = correlation_warnings(tfit)
         corr.update(c2)
         warnings.extend(w2)
@@ -357,8 +429,8 @@ class ReliefValveFitter:
             wsum += (b - a) ** 2
         g = acc / wsum
         wmax = min(math.pi / dt, 2000.0)
-        grid = [(wn, z, d) for wn in np.geomspace(3.0, wmax, 30) for z in (0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5)
-                for d in np.linspace(0.0, min(0.2, T[-1] / 3), 21)]
+        grid = [(wn, z, d) for wn in np.geomspace(3.0, wmax, 18) for z in (0.15, 0.3, 0.5, 0.75, 1.2)
+                for d in np.linspace(0.0, min(0.2, T[-1] / 3), 11)]
         sse = [float(np.sum((second_order_step(T, 0.0, 0.0, 1.0, wn, z, d) - g) ** 2)) for wn, z, d in grid]
         order = np.argsort(sse)
         best = None

@@ -14,8 +14,8 @@ use them:
   valid for non-uniform sampling;
 - `noise_sigma(y)`: a robust estimate of white sensor noise from the sample differences.
 
-Conventions: a command log is taken as zero-order hold, a sample value holds from its
-time stamp on, so a step "takes effect" at the first sample that shows the new level.
+Conventions: a step of a command is timed where the command crosses halfway between
+its two levels, interpolated between samples (`find_steps`).
 All indices are into the arrays passed in; `i_end` is exclusive.
 """
 
@@ -46,7 +46,7 @@ class Plateau:
 class Step:
     """A jump of a command from one plateau to the next."""
 
-    t_step: float  # time the new level took effect [s]
+    t_step: float  # time of the jump: halfway crossing between the samples [s]
     level_from: float
     level_to: float
     before: Plateau
@@ -152,9 +152,11 @@ def find_steps(
 ) -> list[Step]:
     """Jumps between consecutive plateaus of `u` of at least `min_height`.
 
-    `t_step` is the first sample after the earlier plateau that has reached the new
-    level within 10 % of the jump (zero-order hold: the new value holds from that
-    sample's time stamp on; a linearly resampled step reaches it at the next sample).
+    `t_step` is where `u`, linearly interpolated between its samples, crosses halfway
+    from the earlier level to the new one. For a jump between two samples that is the
+    middle between their stamps: the unbiased time of a step that may have happened
+    anywhere between them (a command log holds each value from its stamp on, and the
+    stamps jitter against the controller's own cycle).
     """
     t = np.asarray(t, dtype=float)
     u = np.asarray(u, dtype=float)
@@ -164,10 +166,17 @@ def find_steps(
         h = q.level - p.level
         if abs(h) <= min_height or h == 0:
             continue
-        seg = u[p.i_end - 1 : q.i_start + 1]
-        reached = np.nonzero(np.abs(seg - q.level) <= 0.1 * abs(h))[0]
-        k = p.i_end - 1 + (int(reached[0]) if reached.size else seg.size - 1)
-        steps.append(Step(float(t[k]), p.level, q.level, p, q))
+        a = p.i_end - 1
+        seg_u = (u[a : q.i_start + 1] - p.level) / h  # 0 at the old level, 1 at the new
+        above = np.nonzero(seg_u >= 0.5)[0]
+        k = a + (int(above[0]) if above.size else seg_u.size - 1)
+        if k > a:
+            f0, f1 = (u[k - 1] - p.level) / h, (u[k] - p.level) / h
+            frac = (0.5 - f0) / (f1 - f0) if f1 != f0 else 1.0
+            t_step = float(t[k - 1] + frac * (t[k] - t[k - 1]))
+        else:
+            t_step = float(t[k])
+        steps.append(Step(t_step, p.level, q.level, p, q))
     return steps
 
 
