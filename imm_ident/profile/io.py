@@ -15,6 +15,7 @@ are quoted. The text is written beside the profile, fsynced and renamed over it.
 from __future__ import annotations
 
 import datetime as _dt
+from decimal import Decimal
 import difflib
 import hashlib
 import io
@@ -31,6 +32,7 @@ from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from ruamel.yaml.events import AliasEvent, CollectionStartEvent, DocumentStartEvent, ScalarEvent
+from ruamel.yaml.constructor import RoundTripConstructor
 from ruamel.yaml.representer import RoundTripRepresenter
 from ruamel.yaml.scalarfloat import ScalarFloat
 from ruamel.yaml.scalarstring import DoubleQuotedScalarString
@@ -113,6 +115,8 @@ _PYYAML_NOT_STR = [
                r"|[0-9][0-9][0-9][0-9]-[0-9][0-9]?-[0-9][0-9]?(?:[Tt]|[ \t]+)[0-9][0-9]?:[0-9][0-9]:[0-9][0-9]"
                r"(?:\.[0-9]*)?(?:[ \t]*(?:Z|[-+][0-9][0-9]?(?::[0-9][0-9])?))?)$"),
 ]
+# text left plain: ASCII letters, digits and _ . / ( ) ^ + - = and inner spaces
+_PLAIN_SAFE = re.compile(r"^[A-Za-z0-9_./(](?:[A-Za-z0-9_./()^+=\- ]*[A-Za-z0-9_./()^+=\-])?$")
 _NUMBER_TEXT = re.compile(r"^([-+]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([-+]?)([0-9]+))?$")
 
 
@@ -122,15 +126,23 @@ def float_text(x: float) -> str:
         return ".nan"
     if math.isinf(x):
         return ".inf" if x > 0 else "-.inf"
-    r = repr(float(x))
-    if "e" not in r:
-        return r  # repr always has a dot here: '0.04', '120.0'
-    mant, exp = r.split("e")
-    if "." not in mant:
-        mant += ".0"
-    sign = exp[0] if exp[0] in "+-" else "+"
-    digits = exp.lstrip("+-").lstrip("0") or "0"
-    return f"{mant}e{sign}{digits}"
+    if x == 0.0:
+        return "-0.0" if math.copysign(1.0, x) < 0 else "0.0"
+    # repr's digits are the shortest that give x back; spell them positionally or with an
+    # exponent, whichever is shorter (1.2e+9, 101325.0, 0.008, 1.0e-12)
+    sign, digits, exp = Decimal(repr(float(x))).normalize().as_tuple()
+    ds = "".join(map(str, digits))
+    point = len(ds) + exp  # digits before the decimal point
+    if point <= 0:
+        positional = "0." + "0" * -point + ds
+    elif point >= len(ds):
+        positional = ds + "0" * (point - len(ds)) + ".0"
+    else:
+        positional = ds[:point] + "." + ds[point:]
+    e = point - 1
+    scientific = f"{ds[0]}.{ds[1:] or '0'}e{'+' if e >= 0 else '-'}{abs(e)}"
+    text = positional if len(positional) <= len(scientific) else scientific
+    return ("-" if sign else "") + text
 
 
 def _pyyaml_safe_float_text(text: str, value: float) -> str:
@@ -164,6 +176,19 @@ def _same_float(a: float, b: float) -> bool:
     return a == b or (math.isnan(a) and math.isnan(b))
 
 
+class _Constructor(RoundTripConstructor):
+    """Round-trip constructor that remembers how each float was spelled in the file."""
+
+    def construct_yaml_float(self, node: Any) -> Any:
+        value = super().construct_yaml_float(node)
+        if isinstance(value, ScalarFloat):
+            value._imm_text = node.value  # written back as it was, if the value is unchanged
+        return value
+
+
+_Constructor.add_constructor("tag:yaml.org,2002:float", _Constructor.construct_yaml_float)
+
+
 class _Representer(RoundTripRepresenter):
     """Round-trip representer with PyYAML-proof floats and strings, and `null` for None."""
 
@@ -174,13 +199,16 @@ class _Representer(RoundTripRepresenter):
         return self.represent_scalar("tag:yaml.org,2002:float", float_text(data))
 
     def represent_scalar_float(self, data: Any) -> Any:
-        node = super().represent_scalar_float(data)
-        node.value = _pyyaml_safe_float_text(node.value, float(data))
-        return node
+        text = getattr(data, "_imm_text", None)
+        if text is None or not _same_float(_parse_float(text), float(data)):
+            text = super().represent_scalar_float(data).value
+        return self.represent_scalar("tag:yaml.org,2002:float", _pyyaml_safe_float_text(text, float(data)))
 
     def represent_str(self, data: Any) -> Any:
-        if any(rx.match(data) for rx in _PYYAML_NOT_STR):
-            return self.represent_scalar("tag:yaml.org,2002:str", data, style="'")
+        # plain only for words, units, ids and paths that both YAML 1.1 and 1.2 read alike
+        if not _PLAIN_SAFE.match(data) or any(rx.match(data) for rx in _PYYAML_NOT_STR):
+            style = "'" if all(" " <= c <= "~" for c in data) else '"'  # escapes for the rest
+            return self.represent_scalar("tag:yaml.org,2002:str", data, style=style)
         return super().represent_str(data)
 
 
@@ -193,6 +221,7 @@ _Representer.add_representer(str, _Representer.represent_str)
 def _yaml() -> YAML:
     y = YAML(typ="rt")
     y.Representer = _Representer
+    y.Constructor = _Constructor
     y.preserve_quotes = True
     y.width = 100_000  # never fold a long curve list
     y.indent(mapping=2, sequence=4, offset=2)
@@ -250,7 +279,9 @@ def _parse(text: str, path: str | Path | None) -> CommentedMap:
     """The round-trip tree of one profile document, or ProfileInvalid with the line."""
     y = _yaml()
     try:
-        issues = _scan_events(y, text)
+        # a tag, anchor, alias or directive needs one of these characters; without them
+        # the (slow) event pass can be skipped
+        issues = _scan_events(y, text) if any(c in text for c in "!&*%") else []
         if issues:
             raise ProfileInvalid(issues, path=path)
         tree = y.load(text)
@@ -278,7 +309,7 @@ def to_plain(node: Any, *, _in_fits: bool = False, _loc: tuple = ()) -> Any:
         out: dict[str, Any] = {}
         for k, v in node.items():
             if not isinstance(k, str):
-                raise _TypeIssue(_loc + (str(k),), f"key {k!r} must be text")
+                raise _TypeIssue(_loc + (str(k),), f"key {k!r} must be text", raw=_loc + (k,))
             out[str(k)] = to_plain(v, _in_fits=_in_fits or (not _loc and k == "fits"), _loc=_loc + (str(k),))
         return out
     if isinstance(node, (list, tuple)):
@@ -297,8 +328,8 @@ def to_plain(node: Any, *, _in_fits: bool = False, _loc: tuple = ()) -> Any:
 
 
 class _TypeIssue(Exception):
-    def __init__(self, loc: tuple, message: str) -> None:
-        self.loc, self.message = loc, message
+    def __init__(self, loc: tuple, message: str, raw: tuple | None = None) -> None:
+        self.loc, self.message, self.raw = loc, message, loc if raw is None else raw
 
 
 def _iso(t: _dt.date) -> str:
@@ -435,7 +466,7 @@ def _plain_of(tree: Any, path: str | Path | None) -> Any:
     try:
         return to_plain(tree)
     except _TypeIssue as exc:
-        raise ProfileInvalid([ProfileIssue(_dotted(exc.loc), _line_of(tree, exc.loc), exc.message)], path=path) from None
+        raise ProfileInvalid([ProfileIssue(_dotted(exc.loc), _line_of(tree, exc.raw), exc.message)], path=path) from None
 
 
 def check_text(text: str, *, path: str | Path | None = None) -> tuple[CommentedMap, dict[str, Any], BaseModel]:
@@ -615,9 +646,20 @@ def _finish(path: Path, tree: CommentedMap, expect: dict[str, Any] | None = None
     text = dump_text(tree)
     # what is written must read back as a valid profile, equal to what was meant
     _, plain, _ = check_text(text, path=path)
-    if expect is not None and plain != expect:
+    if expect is not None and not _equal(plain, expect):
         raise ProfileError("internal: the written text does not read back as the data given", path=path)
     atomic_write(path, text)
+
+
+def _equal(a: Any, b: Any) -> bool:
+    """Equal data, NaN equal to NaN, floats only equal to floats."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return list(a) == list(b) and all(_equal(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_equal(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return _same_float(a, b)
+    return _kind(a) == _kind(b) and a == b
 
 
 def write_profile(path: str | Path, data: Mapping[str, Any] | BaseModel) -> None:
