@@ -230,3 +230,11 @@ def test_curves_linear_and_errors():
         curves.evaluate_curve({"x": [0, 1], "y": [1, 3], "interpolation": "spline"}, 0.5)
     with pytest.raises(ValueError, match="increasing"):
         curves.evaluate_curve({"x": [0, 0], "y": [1, 3]}, 0.5)
+
+
+@pytest.mark.parametrize("b", [(1.2e9, 6.0, -2e-8), (6e8, 4.0, 0.0), (1e9, 0.0, 0.0), (1e9, 10.0, 2.5e-8)])
+def test_pressure_from_density_inverts_all_three_regions(b):
+    p = np.array([0.0, 1.0, 500.0, 2.0e3, 2.001e3, 5.0e3, 1.0e4, 1.9999e4, 2.0e4, 1.0e5, 1.0e6, 2.0e7, 5.0e7])
+    rho, _ = oil.oil_properties(p, 870.0, *b, P0, **CAV)
+    back = oil.pressure_from_density(rho, 870.0, *b, P0, **CAV)
+    np.testing.assert_allclose(back, p, rtol=1e-10, atol=1e-9)

@@ -150,3 +150,79 @@ def oil_properties(p, rho0, beta0, beta1, beta2, p0, p_vap_u, p_vap_l, rho_gas_l
         beta = np.where(p > 0.0, rho / drho, 0.0)
     beta = np.where(s <= 0.0, beta_L, np.where(s >= 1.0, kappa * p, beta))
     return rho, beta
+
+
+def liquid_pressure_from_density(rho, rho0, beta0, beta1, beta2, p0):
+    r"""Inverse of `density`: the pressure at which the liquid has density rho.
+
+    Closed form of eq. (6) integrated (see `compressibility_integral`) solved for p;
+    e.g. for beta2 = 0: :math:`p = p_0 + (\beta_0 + \beta_1 p_0)(e^{\beta_1 F} - 1)/\beta_1`
+    with :math:`F = \ln(\varrho/\varrho_0)`.
+
+    Parameters
+    ----------
+    rho : density [kg/m^3]
+    rho0, beta0, beta1, beta2, p0 : as `density`
+
+    Returns
+    -------
+    p : pressure [Pa, absolute]
+    """
+    F = np.log(np.asarray(rho, dtype=float) / rho0)
+    a, b, c = float(beta0), float(beta1), float(beta2)
+    if c == 0.0:
+        if b == 0.0:
+            return p0 + a * F
+        return p0 + (a + b * p0) * np.expm1(b * F) / b
+    disc = b * b - 4.0 * a * c
+    if disc > 0.0:
+        s = np.sqrt(disc) if b >= 0.0 else -np.sqrt(disc)
+        r1 = 2.0 * a / (b + s)
+        A1 = p0 + r1
+        D0 = b + s - 2.0 * c * r1
+        Em1 = np.expm1(s * F)
+        return (Em1 * A1 * (b + s) + p0 * D0) / (D0 - 2.0 * c * Em1 * A1)
+    if disc < 0.0:
+        q = np.sqrt(-disc)
+        return (q * np.tan(0.5 * q * F + np.arctan((2.0 * c * p0 + b) / q)) - b) / (2.0 * c)
+    return (2.0 / (2.0 / (2.0 * c * p0 + b) - F) - b) / (2.0 * c)
+
+
+def pressure_from_density(rho, rho0, beta0, beta1, beta2, p0, p_vap_u, p_vap_l, rho_gas_l, kappa=1.0):
+    """Inverse of `oil_properties`' density over the three regions [Pa, absolute].
+
+    Liquid and gas in closed form, the mixture by safeguarded Newton iteration (rho(p)
+    increases strictly there). Used by the simulator, whose states are the oil masses
+    in the chamber and the supply line (so that mass is conserved exactly and the
+    pressure can never become negative).
+
+    Parameters
+    ----------
+    rho : density [kg/m^3], >= 0
+    others : as `oil_properties`
+
+    Returns
+    -------
+    p : pressure [Pa, absolute], >= 0
+    """
+    rho = np.maximum(np.asarray(rho, dtype=float), 0.0)
+    rho_u = float(density(p_vap_u, rho0, beta0, beta1, beta2, p0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = np.where(rho >= rho_u, liquid_pressure_from_density(np.maximum(rho, rho_u), rho0, beta0, beta1, beta2, p0), p_vap_l * (np.minimum(rho, rho_gas_l) / rho_gas_l) ** kappa)
+    mix = (rho < rho_u) & (rho > rho_gas_l)
+    if np.any(mix):
+        target = rho[mix]
+        lo = np.full(target.shape, float(p_vap_l))
+        hi = np.full(target.shape, float(p_vap_u))
+        x = p_vap_l + (target - rho_gas_l) / (rho_u - rho_gas_l) * (p_vap_u - p_vap_l)
+        for _ in range(60):
+            r, beta = oil_properties(x, rho0, beta0, beta1, beta2, p0, p_vap_u, p_vap_l, rho_gas_l, kappa)
+            lo = np.where(r < target, x, lo)
+            hi = np.where(r >= target, x, hi)
+            xn = x - (r - target) * beta / r
+            x = np.where((xn > lo) & (xn < hi), xn, 0.5 * (lo + hi))
+            if np.all(hi - lo < 1e-9 * hi) or np.all(np.abs(r - target) <= 1e-14 * target):
+                break
+        p = p.copy()
+        p[mix] = x
+    return p

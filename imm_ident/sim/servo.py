@@ -275,6 +275,8 @@ def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V
     P[k.I_PLIM] = m.pressure_limit
     P[k.I_RFZ], P[k.I_TFZ1], P[k.I_TFZ2] = m.r_fz, m.t_fz1, m.t_fz2
     P[k.I_DPREG], P[k.I_VREG], P[k.I_PFLOOR] = dp_reg, v_reg, P_FLOOR
+    P[k.I_RHOU_C] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_ci, m.p0))
+    P[k.I_RHOU_P] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_p, m.p0))
     if m.r_no_x is not None:
         rx, ry, rm = curves.curve_knots(m.r_no_x)
     else:
@@ -495,7 +497,7 @@ def _valve_arrays(replay: ReplayInputs | None) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(replay.t_valve, dtype=float), np.clip(v, 0.0, 1.0)
 
 
-_SCALE = np.array([1.0e-3, 1.0e-3, 1.0e5, 1.0e5, 1.0e5])
+_SCALE = np.array([1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e5])  # x [m], v [m/s], masses [kg], p_ac [Pa]
 
 
 def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
@@ -521,14 +523,14 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
     out_t = np.zeros(n_out)
     ev_t = np.zeros(k.N_EV)
     ev_tol = np.array([1e-10, 1e-6, 1e-10, 1e-3, 1e-3, 1e-3])
-    # initial contact with the stop: held if the net force pushes into it
+    # at the stop from the start (released at once if the net force pulls it off)
     at_stop0 = bool(y0[0] <= m.x_stop + 1e-12)
     if at_stop0:
         y0[0], y0[1] = m.x_stop, 0.0
-        tmp = np.zeros(5)
-        contact0 = m.melt_model != "none" and y0[0] <= m.x_sf0
-        if k.rhs(t0, y0, P, rx, ry, rm, 0.0, 1.0, True, contact0, False, np.inf, 0.0, tmp) > 0:
-            at_stop0 = False
+    # the kernel integrates the oil masses (see servo_kernel.rhs)
+    y0 = y0.copy()
+    y0[2] = float(m.oil_ci(y0[2])[0]) * 2.0 * (m.V_ci0 - m.A_ci * y0[0])
+    y0[3] = float(m.oil_p(y0[3])[0]) * m.V_p
     status, t_fail = k.simulate_kernel(
         P, rx, ry, rm, ex, ey, em, np_T, np_V, np_cnt, sv_T, sv_V,
         C, vp_x, vp_v, pk_t, pk_p, y0, t0, n_out, sub, hh, at_stop0, out, out_t, ev_t, ev_tol, _SCALE,

@@ -32,8 +32,8 @@ I_MELT, I_N, I_BA0, I_BA1, I_BA2, I_RS, I_DST, I_TAC = range(36, 44)
 I_TB1 = 44  # b1..b9 at 44..52, c1 at 53
 I_TC1 = 53
 I_MOLD, I_XSF0, I_XSFE, I_PLIM, I_RFZ, I_TFZ1, I_TFZ2 = range(54, 61)
-I_DPREG, I_VREG, I_PFLOOR = range(61, 64)
-N_PAR = 64
+I_DPREG, I_VREG, I_PFLOOR, I_RHOU_C, I_RHOU_P = range(61, 66)
+N_PAR = 66
 
 # ---- controller vector layout (imm_ident.sim.controller.ServoController.pack) ---------
 C_ON, C_KPV, C_KIV, C_KPP, C_KIP, C_NMAX, C_NMIN, C_TAUMAX, C_SWKIND, C_SWVAL, C_PLIMF, C_AMAX, C_KPLIM = range(13)
@@ -45,8 +45,8 @@ EV_END_STOP, EV_RELEASE, EV_MELT_CONTACT, EV_FILL_END, EV_SWITCH, EV_SEPARATION 
 N_EV = 6
 
 # ---- output columns ------------------------------------------------------------------
-O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRLMODE = range(12)
-N_OUT = 12
+O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRLMODE, O_MCI, O_MP = range(14)
+N_OUT = 14
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
 
@@ -86,6 +86,59 @@ def oil_rho_beta(p, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa):
     rho = (1.0 - a) * rho_L + a * rho_G
     drho = (1.0 - a) * rho_L / beta_L + a * rho_G / (kappa * p) + da * (rho_G - rho_L)
     return rho, rho / drho
+
+
+@njit(cache=True)
+def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u):
+    """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density."""
+    if rho >= rho_u:
+        F = math.log(rho / rho0)
+        if b2 == 0.0:
+            if b1 == 0.0:
+                return p0 + b0 * F
+            return p0 + (b0 + b1 * p0) * math.expm1(b1 * F) / b1
+        disc = b1 * b1 - 4.0 * b0 * b2
+        if disc > 0.0:
+            s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
+            r1 = 2.0 * b0 / (b1 + s)
+            A1 = p0 + r1
+            D0 = b1 + s - 2.0 * b2 * r1
+            Em1 = math.expm1(s * F)
+            return (Em1 * A1 * (b1 + s) + p0 * D0) / (D0 - 2.0 * b2 * Em1 * A1)
+        if disc < 0.0:
+            q = math.sqrt(-disc)
+            return (q * math.tan(0.5 * q * F + math.atan((2.0 * b2 * p0 + b1) / q)) - b1) / (2.0 * b2)
+        return (2.0 / (2.0 / (2.0 * b2 * p0 + b1) - F) - b1) / (2.0 * b2)
+    if rho <= rhogl:
+        return pvl * (rho / rhogl) ** kappa
+    lo = pvl
+    hi = pvu
+    x = pvl + (rho - rhogl) / (rho_u - rhogl) * (pvu - pvl)
+    for _ in range(60):
+        r, beta = oil_rho_beta(x, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa)
+        if r < rho:
+            lo = x
+        else:
+            hi = x
+        if abs(r - rho) <= 1e-14 * rho or hi - lo < 1e-9 * hi:
+            break
+        xn = x - (r - rho) * beta / r
+        if xn > lo and xn < hi:
+            x = xn
+        else:
+            x = 0.5 * (lo + hi)
+    return x
+
+
+@njit(cache=True)
+def oil_pressures(y, P):
+    """(p_ci, p_p) [Pa] from the oil masses y[2], y[3] and the chamber volume at y[0]."""
+    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
+    p0 = P[I_P0]
+    pf = P[I_PFLOOR]
+    pci = oil_pressure(max(y[2], 0.0) / Vc, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_C])
+    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_P])
+    return max(pci, pf), max(pp, pf)
 
 
 @njit(cache=True)
@@ -173,19 +226,23 @@ def mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm):
 
 @njit(cache=True)
 def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy):
-    """dy/dt of the state (x_s, v_s, p_ci, p_p, p_ac); returns F_tot [N] of eq. (1).
+    """dy/dt of the state (x_s, v_s, m_ci, m_p, p_ac); returns F_tot [N] of eq. (1).
+
+    m_ci, m_p are the oil masses in the chamber and the supply line [kg]: eqs. (12) and
+    (14) are their mass balances divided by d(rho V)/dp, so integrating the masses is the
+    same model, conserves oil exactly and cannot give a negative pressure.
 
     `contact`: the screw touches the melt (eq. (22): p_ac is held while it does not).
     """
     pf = P[I_PFLOOR]
     x = y[0]
     v = y[1]
-    pci = max(y[2], pf)
-    pp = max(y[3], pf)
     pac = max(y[4], pf)
     p0 = P[I_P0]
-    rho_ci, beta_ci = oil_rho_beta(pci, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA])
-    rho_p, beta_p = oil_rho_beta(pp, P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA])
+    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * x)
+    rho_ci = max(y[2], 0.0) / Vc
+    rho_p = max(y[3], 0.0) / P[I_VP]
+    pci, pp = oil_pressures(y, P)
     # pump, eqs. (7)-(8), upstream density: tank when delivering
     r = (pp - p0) / (P[I_PVOLN] - p0)
     eta_vol = P[I_ETA0] - (P[I_ETA0] - P[I_ETAN]) * r * r
@@ -197,9 +254,8 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     dpr = P[I_DPREG]
     sq = dp / (dp * dp + dpr * dpr) ** 0.25 if dpr > 0.0 else math.copysign(math.sqrt(abs(dp)), dp)
     m_sv = P[I_ALPHA] * math.sqrt(2.0 * rho_v) * x_sv * P[I_ASV] * sq
-    dy[3] = beta_p / (P[I_VP] * rho_p) * (m_p - m_sv)  # eq. (14)
-    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * x)
-    dy[2] = beta_ci / Vc * (m_sv / rho_ci + 2.0 * P[I_ACI] * v)  # eq. (12)
+    dy[3] = m_p - m_sv  # eq. (14) as the supply line's mass balance
+    dy[2] = m_sv  # eq. (12) as the chamber's mass balance
     # melt and mold
     F_s = 0.0
     dy[4] = 0.0
@@ -349,7 +405,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
         ynew[1] = 0.0
     for i in range(2, 5):
         if ynew[i] < 0.0:
-            ynew[i] = 0.0
+            ynew[i] = 0.0  # an empty volume (m = 0) or p_ac = 0; never reached in practice
 
 
 @njit(cache=True)
@@ -383,7 +439,8 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, 
         if kind == SW_POSITION:
             g[EV_SWITCH] = y[0] - C[C_SWVAL]
         elif kind == SW_PRESSURE:
-            g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[2]
+            pci, _ = oil_pressures(y, P)
+            g[EV_SWITCH] = (C[C_SWVAL] + p0) - pci
         elif kind == SW_MELT_PRESSURE:
             g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[4]
 
@@ -401,8 +458,7 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
     p0 = P[I_P0]
     x = y[0]
     u = -y[1]
-    pci = y[2]
-    pp = y[3]
+    pci, pp = oil_pressures(y, P)
     r = (pp - p0) / (P[I_PVOLN] - p0)
     eta_vol = P[I_ETA0] - (P[I_ETA0] - P[I_ETAN]) * r * r
     u_ref = u_prev
@@ -466,7 +522,8 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
 def _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d):
     # the pressure PI starts from the current set point: integrator = n_d - Kp e
     pref, _ = series_at(t - t_sw, pk_t, pk_p, pk_t.size)
-    return n_d - C[C_KPP] * (pref + P[I_P0] - y[2])
+    pci, _ = oil_pressures(y, P)
+    return n_d - C[C_KPP] * (pref + P[I_P0] - pci)
 
 
 @njit(cache=True)
@@ -524,8 +581,11 @@ def simulate_kernel(
         out_t[io] = t
         out[io, O_X] = y[0]
         out[io, O_V] = y[1]
-        out[io, O_PCI] = y[2]
-        out[io, O_PP] = y[3]
+        pci, pp = oil_pressures(y, P)
+        out[io, O_PCI] = pci
+        out[io, O_PP] = pp
+        out[io, O_MCI] = y[2]
+        out[io, O_MP] = y[3]
         out[io, O_PAC] = y[4]
         out[io, O_NP] = n_p
         out[io, O_DNP] = dn
