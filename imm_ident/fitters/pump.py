@@ -191,7 +191,7 @@ def block_sums(fs: FlowSamples, y: np.ndarray) -> np.ndarray:
     return np.add.reduceat(y, fs.starts) * fs.dt
 
 
-def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str):
+def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str, vary: tuple[str, ...] = ("cylinder", "supply_line")):
     """lmfit of the block-summed volume balance for eta_vol0, eta_voln and/or the oil bulk moduli.
 
     Each block's residual, (pumped - consumed volume) / pumped volume, is weighted by its
@@ -210,8 +210,9 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
     oil = oil or {}
     for cav, start in (("cylinder", (1.2e9, 5.0, 0.0)), ("supply_line", (7e8, 3.0, 0.0))):
         b = oil.get(cav, start)
-        pars.add(f"{cav}_beta0", value=b[0], min=5e7, max=5e9, vary=vary_oil)
-        pars.add(f"{cav}_beta1", value=b[1], min=-20.0, max=50.0, vary=vary_oil)
+        # beta rises with pressure (Remark 2, Fig. 3): beta1 >= 0 keeps it positive
+        pars.add(f"{cav}_beta0", value=b[0], min=1e8, max=5e9, vary=vary_oil and cav in vary)
+        pars.add(f"{cav}_beta1", value=max(b[1], 0.0), min=0.0, max=50.0, vary=vary_oil and cav in vary)
         pars.add(f"{cav}_beta2", value=b[2], min=-1e-6, max=1e-6, vary=False)
 
     def model(p, s):
@@ -249,7 +250,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
     if vary_oil:
         for f in (0.5, 2.0):
             alt = pars.copy()
-            for cav in ("cylinder", "supply_line"):
+            for cav in vary:
                 alt[f"{cav}_beta0"].set(value=min(alt[f"{cav}_beta0"].value * f, 4.9e9))
             starts.append(alt)
     best, best_c = None, np.inf
