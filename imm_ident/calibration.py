@@ -19,7 +19,7 @@ from typing import Any
 
 from imm_ident import __version__
 from imm_ident.errors import BadInput, ImmIdentError
-from imm_ident.recipe import Recipe, Tolerance, load_recipe
+from imm_ident.recipe import DEPENDS, Recipe, Tolerance, fitter_of, load_recipe
 
 
 def _progress(machine: str, msg: str) -> None:
@@ -119,13 +119,23 @@ def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance]) -> list
 
     checks = []
     for tol in tolerances:
-        fitted, true = _value(profile, tol.key), _value(truth, tol.key)
+        key, lo, hi = tol.key, -math.inf, math.inf
+        if key.endswith("]") and "[" in key:  # a curve over part of its range: name[lo:hi]
+            key, rng = key[:-1].split("[", 1)
+            a, b = rng.split(":")
+            lo, hi = float(a) if a else -math.inf, float(b) if b else math.inf
+        fitted, true = _value(profile, key), _value(truth, key)
         if fitted is None or true is None:
             checks.append(TruthCheck(tol.key, None, None, tol.describe(), False, "missing in " + ("fit" if fitted is None else "truth")))
             continue
         if isinstance(fitted, dict) and "x" in fitted:  # a curve: every fitted knot
             x = np.asarray(fitted["x"], float)
             y_fit = np.asarray(fitted["y"], float)
+            inside = (x >= lo) & (x <= hi)
+            x, y_fit = x[inside], y_fit[inside]
+            if x.size == 0:
+                checks.append(TruthCheck(tol.key, None, None, tol.describe(), False, "no fitted knot in the range"))
+                continue
             y_true = np.asarray(evaluate_curve(true, x), float)
             err = np.abs(y_fit - y_true)
             bound = tol.bound * np.abs(y_true) if tol.relative else np.full_like(err, tol.bound)
@@ -200,12 +210,10 @@ def calibrate_recipe(
     failed: set[str] = set()
     order = recipe.fit_order()
     _progress(name, f"{len(order)} fits: {', '.join(order)}")
-    from imm_ident.recipe import DEPENDS
-
     for sub in order:
         paths = recipe.fits[sub]
         t0 = time.perf_counter()
-        blocked = [d for d in DEPENDS.get(sub, ()) if d in failed]
+        blocked = [k for k in failed if fitter_of(k) in DEPENDS.get(fitter_of(sub), ())]
         if blocked:
             outcome.fits.append(FitOutcome(sub, paths, False, 0.0, error=f"skipped: {', '.join(blocked)} failed"))
             failed.add(sub)
@@ -213,11 +221,11 @@ def calibrate_recipe(
             continue
         _progress(name, f"fit {sub} ({len(paths)} log{'s' if len(paths) != 1 else ''}) ...")
         try:
-            fitter = get_fitter(sub, **recipe.options.get(sub, {}))
+            fitter = get_fitter(fitter_of(sub), **recipe.options.get(sub, {}))
             result = fitter.fit(logs_for(paths), read_profile(work))
             fo = FitOutcome(sub, paths, bool(result.ok), time.perf_counter() - t0, result=result)
             if result.ok:
-                record = fits_record(subsystem=sub.replace("-", "_"), logs=paths, method=result.method,
+                record = fits_record(subsystem=fitter_of(sub).replace("-", "_"), logs=paths, method=result.method,
                                      metrics=result.metrics, warnings=list(result.warnings))
                 update_profile(work, result.section, result.section_values(), record)
             else:

@@ -10,6 +10,10 @@ constants: ../examples/demo-servo-01.constants.yaml   # or an inline mapping
 map: channel-map.yaml                                  # optional, for every log
 fit:
   friction: [../datasets/demo-servo-01/dry_run_*.mcap]
+  filling: [../datasets/demo-servo-01/injection_A_*.mcap]
+  filling@B: [../datasets/demo-servo-01/injection_B_*.mcap]   # a second run, another mold
+options:                                               # optional, per fit key
+  filling@B: {mold: B}
 validate:
   logs: [../datasets/demo-servo-01/injection_A_fast.mcap]
   min_fit_percent: {cylinder_pressure: 90, screw_position: 95}
@@ -23,6 +27,7 @@ output: out/demo-servo-01.yaml
 from __future__ import annotations
 
 import glob as _glob
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -83,16 +88,26 @@ class Recipe:
         return self.machine.get("id") or self.path.stem
 
     def fit_order(self) -> list[str]:
-        """The recipe's fits ordered so that each runs after those it depends on."""
+        """The recipe's fits ordered so that each runs after those it depends on.
+
+        A key is a fitter name, or `name@label` for a second run of the same fitter
+        (`filling@B`: the filling of another mold); dependencies go by fitter name.
+        """
         order: list[str] = []
         pending = list(self.fits)
         while pending:
-            for sub in pending:
-                if all(d not in self.fits or d in order for d in DEPENDS.get(sub, ())):
-                    order.append(sub)
-                    pending.remove(sub)
+            for key in pending:
+                needs = [k for k in self.fits if fitter_of(k) in DEPENDS.get(fitter_of(key), ())]
+                if all(k in order for k in needs):
+                    order.append(key)
+                    pending.remove(key)
                     break
         return order
+
+
+def fitter_of(key: str) -> str:
+    """The fitter a recipe key runs: `filling@B` -> `filling`."""
+    return key.split("@", 1)[0]
 
 
 def _line(node: Any, key: Any) -> int | None:
@@ -113,7 +128,7 @@ def _paths(recipe: Path, node: Any, key: Any, value: Any, *, must_exist: bool = 
     for item in items:
         if not isinstance(item, str):
             raise _err(recipe, f"'{key}': expected a path or glob, got {item!r}", _line(node, key))
-        pattern = item if Path(item).is_absolute() else str(recipe.parent / item)
+        pattern = item if Path(item).is_absolute() else os.path.normpath(recipe.parent / item)
         if any(ch in item for ch in "*?["):
             hits = sorted(_glob.glob(pattern))
             if not hits:
@@ -170,15 +185,15 @@ def load_recipe(path: str | Path) -> Recipe:
         raise _err(path, "'fit' must map fitter names to lists of logs", _line(doc, "fit"))
     fits: dict[str, list[Path]] = {}
     for sub, logs in fit_node.items():
-        if sub not in FITTERS:
+        if fitter_of(str(sub)) not in FITTERS:
             raise _err(path, f"unknown fitter '{sub}' (one of: {', '.join(FITTERS)})", _line(fit_node, sub))
         fits[sub] = _paths(path, fit_node, sub, logs)
 
     options_node = doc.get("options") or {}
     options: dict[str, dict[str, Any]] = {}
     for sub, opts in options_node.items():
-        if sub not in FITTERS:
-            raise _err(path, f"options for unknown fitter '{sub}'", _line(options_node, sub))
+        if str(sub) not in fits:
+            raise _err(path, f"options for '{sub}', which 'fit' does not run", _line(options_node, sub))
         options[sub] = dict(opts or {})
 
     val = doc.get("validate") or {}
@@ -204,7 +219,7 @@ def load_recipe(path: str | Path) -> Recipe:
     output = None
     if doc.get("output"):
         out = str(doc["output"])
-        output = Path(out) if Path(out).is_absolute() else path.parent / out
+        output = Path(out) if Path(out).is_absolute() else Path(os.path.normpath(path.parent / out))
     return Recipe(
         path=path,
         machine={str(k): str(v) for k, v in machine.items()},

@@ -48,12 +48,102 @@ def replay(profile: dict, log: Any):
     check_log_matches(profile, log)
     drive = profile["machine"]["drive"]
     if drive == "servo_pump":
-        from imm_ident.sim.servo import replay_log
-    elif drive == "valve":
-        from imm_ident.sim.valve import replay_log
-    else:
-        raise BadInput(f"unknown drive '{drive}'")
-    return replay_log(profile, log)
+        return _replay_servo(profile, log)
+    if drive == "valve":
+        return _replay_valve(profile, log)
+    raise BadInput(f"unknown drive '{drive}'")
+
+
+def _replay_servo(profile: dict, log: Any):
+    """The measured pump speed (else the set point delayed by t_dt) drives the model."""
+    from imm_ident.sim.servo import ServoMachine, simulate
+
+    exp = log.experiment
+    if exp not in ("dry_run", "melt_cushion", "injection"):
+        raise BadInput(f"experiment '{exp}' is not one of a servo-pump machine", path=log.path)
+    polymer = log.polymer if exp in ("melt_cushion", "injection") else None
+    if polymer is None and exp != "dry_run":
+        polymer = next(iter(profile.get("polymers") or {}), None)
+    machine = ServoMachine.from_profile(profile, polymer=polymer, mold=log.mold if exp == "injection" else None)
+    if exp == "melt_cushion":
+        machine = machine.with_cushion(_melt_contact(log))
+    return simulate(machine, experiment=exp, inputs=log, metadata={"log": log.name})
+
+
+def _melt_contact(log: Any) -> float:
+    """Where the screw first meets the melt in a cushion test: the melt (or cylinder)
+    pressure leaves its starting level."""
+    name = "melt_pressure" if "melt_pressure" in log else "cylinder_pressure"
+    log.require("screw_position", name, needed_by="melt cushion replay")
+    p = log[name]
+    x = log["screw_position"].at(p.t)
+    base = np.median(p.values[: max(5, p.values.size // 50)])
+    rise = np.flatnonzero(p.values > base + 0.02 * (np.max(p.values) - base))
+    return float(x[rise[0]]) if rise.size else float(x[0])
+
+
+def _replay_valve(profile: dict, log: Any):
+    """The two logged valve voltages drive the model; the ram starts where the log does.
+
+    A sweep's pull-back strokes are not modelled (logs.md): the log is cut into its
+    forward strokes, each replayed from the position and pressures the log shows at
+    its start, and the pull-backs are left as gaps (NaN) in the response.
+    """
+    from dataclasses import replace
+
+    from imm_ident.sim.valve import ValveMachine
+
+    log.require("flow_valve_voltage", "relief_valve_voltage", "screw_position", needed_by="valve-machine replay")
+    exp = log.experiment
+    if exp not in ("flow_valve_sweep", "relief_valve_steps"):
+        raise BadInput(f"experiment '{exp}' cannot be replayed on a valve machine", path=log.path)
+    machine = ValveMachine.from_profile(profile)
+    vf = log["flow_valve_voltage"]
+    x = log["screw_position"]
+    pieces = [(vf.t[0], vf.t[-1])] if exp == "relief_valve_steps" else _forward_strokes(x.t, x.values)
+    parts = []
+    for t0, t1 in pieces:
+        sel = (vf.t >= t0) & (vf.t <= t1)
+        if sel.sum() < 10:
+            continue
+        t = vf.t[sel]
+        start = {k: float(log[k].at(t[:1])[0]) for k in ("line_pressure", "cylinder_pressure") if k in log}
+        parts.append(machine.simulate(
+            t, vf.values[sel], log["relief_valve_voltage"].at(t), x0=float(x.at(t[:1])[0]),
+            fixed=exp == "relief_valve_steps", line_pressure0=start.get("line_pressure"),
+            cylinder_pressure0=start.get("cylinder_pressure"), t_end=float(t[-1])))
+    if not parts:
+        raise BadInput("no stroke long enough to replay", path=log.path)
+    if len(parts) == 1:
+        return parts[0]
+    ts, sig = [], {k: [] for k in parts[0].signals}
+    for r in parts:  # NaN at both ends of every gap: nothing is interpolated across it
+        ts += [r.t, [r.t[-1] + 1e-9]]
+        for k in sig:
+            sig[k] += [np.asarray(r.signals[k], float), [np.nan]]
+    phases = tuple(ph for r in parts for ph in r.phases)
+    events = {f"{k}@{i}": v for i, r in enumerate(parts) for k, v in r.events.items()}
+    return replace(parts[0], t=np.concatenate(ts[:-1]), signals={k: np.concatenate(v[:-1]) for k, v in sig.items()},
+                   phases=phases, events=events)
+
+
+def _forward_strokes(t: np.ndarray, x: np.ndarray, v_back: float = 1e-3) -> list[tuple[float, float]]:
+    """Spans of a sweep without pull-back (the ram not moving back faster than v_back)."""
+    n = max(2, int(round(0.02 / np.median(np.diff(t)))))  # 20 ms difference quotient
+    v = np.zeros_like(x)
+    v[n:] = (x[n:] - x[:-n]) / (t[n:] - t[:-n])
+    back = np.convolve(v > v_back, np.ones(n, bool), mode="same") > 0  # widen by the window
+    spans, i = [], 0
+    while i < t.size:
+        if back[i]:
+            i += 1
+            continue
+        j = i
+        while j < t.size and not back[j]:
+            j += 1
+        spans.append((float(t[i]), float(t[j - 1])))
+        i = j
+    return spans
 
 
 def simulated_gauge(resp: Any, name: str, p0: float) -> np.ndarray | None:
@@ -72,7 +162,10 @@ def validate_log(profile: dict, log: Any, *, min_fit: dict[str, float] | None = 
     resp = replay(profile, log)
     p0 = float(profile["constants"].get("ambient_pressure", {}).get("value", 101325.0))
     comps = []
-    for name in OUTPUTS[profile["machine"]["drive"]]:
+    outputs = OUTPUTS[profile["machine"]["drive"]]
+    if log.experiment == "relief_valve_steps":  # the ram is held: only pressures move
+        outputs = ("line_pressure", "cylinder_pressure")
+    for name in outputs:
         if name not in log.channels:
             continue
         ys = simulated_gauge(resp, name, p0)

@@ -1,0 +1,38 @@
+# Calibration of the bundled servo-pump reference machine (the paper's type).
+#   imm-ident calibrate recipes/demo-servo-01.yaml
+machine: {id: demo-servo-01, drive: servo_pump}
+constants: demo-servo-01.start.yaml
+fit:
+  friction: [../datasets/demo-servo-01/dry_run_*.mcap]
+  bulk-modulus: [../datasets/demo-servo-01/melt_cushion_*.mcap, ../datasets/demo-servo-01/dry_run_*.mcap]
+  pump: [../datasets/demo-servo-01/dry_run_*.mcap, ../datasets/demo-servo-01/melt_cushion_*.mcap]
+  flow-index: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
+  filling: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
+  filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap]
+options:
+  filling@B: {mold: B}
+validate:
+  # an injection into B that the fits did not see
+  logs: [../datasets/demo-servo-01/injection_B_fast.csv]
+  min_fit_percent: {cylinder_pressure: 95, screw_position: 95}
+truth:
+  profile: ../datasets/demo-servo-01/truth.yaml
+  tolerances:
+    friction.d_c: 3%
+    friction.d_v: 3%
+    friction.d_q: 10%
+    friction.v_t0: 10%
+    pump.dead_time: 0.001
+    pump.eta_vol0: 0.005
+    pump.eta_voln: 0.005
+    pump.inertia: 10%
+    polymers.PP.bulk_modulus.beta0: 3%
+    polymers.PP.flow_index: 0.02
+    molds.A.fill_start: 0.0005
+    molds.A.fill_end: 0.0005
+    molds.A.t_fz1: 10%
+    molds.A.t_fz2: 10%
+    molds.A.r_fz: 15%
+    molds.B.fill_start: 0.0005
+    molds.B.fill_end: 0.0005
+output: ../out/demo-servo-01.yaml
