@@ -377,7 +377,9 @@ class FrictionFitter:
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
         drive = (profile.get("machine") or {}).get("drive")
         if drive == "valve":
-            return self._valve().fit(logs, profile)
+            from imm_ident.fitters.friction_valve import fit_valve_friction
+
+            return fit_valve_friction(logs, profile, **self.options)
         import lmfit
 
         check_logs(logs, ("dry_run",), "friction")
@@ -514,21 +516,13 @@ class FrictionFitter:
         )
 
     # ----------------------------------------------------------------------------------
-    def _valve(self):
-        try:
-            from imm_ident.fitters import friction_valve
-        except ModuleNotFoundError as exc:
-            from imm_ident.errors import NotImplementedYet
-
-            raise NotImplementedYet("friction for valve machines (imm_ident.fitters.friction_valve) is not available yet") from exc
-        cls = getattr(friction_valve, "ValveFrictionFitter", None) or getattr(friction_valve, "FrictionValveFitter")
-        return cls(**self.options)
-
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        if result.plot_data is None:
+        if "coulomb_force" in result.params or "breakaway_velocity" in result.params:
+            from imm_ident.fitters.friction_valve import plot_valve_friction
+
+            return plot_valve_friction(result, outdir)
+        if not isinstance(result.plot_data, dict) or "v" not in result.plot_data:
             return []
-        if result.plot_data.get("valve"):
-            return self._valve().plot(result, outdir)
         import matplotlib
 
         matplotlib.use("Agg")
