@@ -47,71 +47,118 @@ N_OUT = 12
 EV_BREAKAWAY, EV_STICK, EV_CONTACT, EV_END_STOP = 1, 2, 3, 4
 
 
-@njit(cache=True, inline="always")
-def _curve(xk, yk, mk, x):
-    """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py)."""
+def curve_arrays(knots):
+    """(x, y, slopes) of `imm_ident.models.curves.curve_knots` plus 1/dx, contiguous float64."""
+    x, y, m = (np.ascontiguousarray(a, dtype=np.float64) for a in knots)
+    inv = np.zeros(x.size)
+    if x.size > 1:
+        inv[:-1] = 1.0 / np.diff(x)
+    return x, y, m, inv
+
+
+def series_slopes(t, v):
+    """Segment slopes of a sampled series, for linear interpolation in the kernel."""
+    s = np.zeros(t.size)
+    if t.size > 1:
+        s[:-1] = np.diff(v) / np.diff(t)
+    return s
+
+
+@njit(cache=True, error_model="numpy")
+def _curve(xk, yk, mk, ik, x, hint):
+    """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py).
+
+    ik[i] = 1 / (xk[i+1] - xk[i]), computed once by the caller (`curve_arrays`); hint[0]
+    is the interval of the last call (0 <= hint[0] <= n - 2).
+    """
     n = xk.size
     if n == 1 or x <= xk[0]:
         return yk[0]
     if x >= xk[n - 1]:
         return yk[n - 1]
-    lo = 0
-    hi = n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        if xk[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    h = xk[lo + 1] - xk[lo]
-    s = (x - xk[lo]) / h
+    lo = hint[0]
+    if not (xk[lo] <= x < xk[lo + 1]):
+        # not in the interval of the last call (inputs move slowly): bisect
+        lo = 0
+        hi = n - 1
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            if xk[mid] <= x:
+                lo = mid
+            else:
+                hi = mid
+        hint[0] = lo
+    s = (x - xk[lo]) * ik[lo]
     if np.isnan(mk[0]):
         return yk[lo] + s * (yk[lo + 1] - yk[lo])
+    h = xk[lo + 1] - xk[lo]
     s2 = s * s
     s3 = s2 * s
     return ((2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo]
             + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1])
 
 
-@njit(cache=True, inline="always")
-def _lookup(tk, vk, t, hold_previous, ptr):
-    """Sample series value at t (pointer ptr[0] only moves forward): linear or previous."""
-    n = tk.size
-    if t <= tk[0]:
-        return vk[0]
-    if t >= tk[n - 1]:
-        ptr[0] = n - 1
-        return vk[n - 1]
+@njit(cache=True, error_model="numpy")
+def _seek(tk, t, ptr):
+    """Index i with tk[i] <= t < tk[i+1] (tk[0] < t < tk[-1]); ptr[0] only moves forward."""
     i = ptr[0]
-    if i > n - 2 or tk[i] > t:
+    if tk[i] > t:
         i = 0
     while tk[i + 1] <= t:
         i += 1
     ptr[0] = i
-    if hold_previous:
-        return vk[i]
-    return vk[i] + (t - tk[i]) / (tk[i + 1] - tk[i]) * (vk[i + 1] - vk[i])
+    return i
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
+def _linear(tk, vk, sk, t, ptr):
+    """Sampled series at t, linear between samples, held outside (a logged input).
+
+    sk[i] = (vk[i+1] - vk[i]) / (tk[i+1] - tk[i]), computed once by the caller.
+    """
+    n = tk.size
+    if t <= tk[0]:
+        return vk[0]
+    if t >= tk[n - 1]:
+        return vk[n - 1]
+    i = _seek(tk, t, ptr)
+    return vk[i] + (t - tk[i]) * sk[i]
+
+
+@njit(cache=True, error_model="numpy")
+def _held(tk, vk, t, ptr):
+    """Sampled series at t, each sample held until the next (a controller's output)."""
+    n = tk.size
+    if t <= tk[0]:
+        return vk[0]
+    if t >= tk[n - 1]:
+        return vk[n - 1]
+    return vk[_seek(tk, t, ptr)]
+
+
+@njit(cache=True, error_model="numpy")
 def _orifice_step(r, hk):
     """Root of d = r - hk sgn(d) sqrt|d| (backward Euler of the orifice, 6.13): sqrt|d|, sgn."""
     u = 0.5 * (-hk + np.sqrt(hk * hk + 4.0 * abs(r)))
     return u, (1.0 if r >= 0.0 else -1.0)
 
 
-@njit(cache=True)
-def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
-              in_t, in_vf, in_vr, ctl, prof_x, prof_v, ff_k, ff_v, pack_t, pack_vr,
-              y0, stuck0, fixed0, out, ev_t, ev_code):
+@njit(cache=True, error_model="numpy")
+def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc_m, rc_i,
+              in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, prof_i, ff_k, ff_v, ff_i,
+              pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code):
     """Advance the machine n_steps of h from t0; fill `out` every `decim` steps.
+
+    Curves come as (x, y, slopes, 1/dx) arrays (`curve_arrays`), sampled series as
+    (t, values, segment slopes); in closed loop the controller writes its commands into
+    in_vf / in_vr (held between its samples).
 
     Returns (status, i_step, n_events, state): status 0 ok, 1 non-finite state,
     2 ram beyond the rear (actuator volume gone); i_step where it stopped.
     `fixed0`: 0 free ram, 1 against the mold (reduced orifice), 2 at the front stop.
     """
     p_sup = par[P_SUP]
-    C_l = par[V_L] / par[BETA]
+    inv_Cl = par[BETA] / par[V_L]
     A = par[A_A]
     p0 = par[P0]
     beta = par[BETA]
@@ -135,6 +182,14 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
     ptr_rd = np.zeros(1, np.int64)
     lin_prof = np.full(prof_x.size, np.nan)
     lin_ff = np.full(ff_k.size, np.nan)
+    vf_last = np.nan
+    h_prof = np.zeros(1, np.int64)
+    h_ff = np.zeros(1, np.int64)
+    h_kv = np.zeros(1, np.int64)
+    h_rc = np.zeros(1, np.int64)
+    vr_last = np.nan
+    kv = 0.0
+    p_set = 0.0
     # closed loop: the controller's commands are kept as a zero-order-hold series so that
     # the line delay reads them like a logged input
     if closed_loop:
@@ -162,12 +217,12 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
                     u_f = ctl[C_V_IDLE]
                     u_r = ctl[C_VR_INJ]
                 elif fixed == 0:
-                    vset = _curve(prof_x, prof_v, lin_prof, x)
+                    vset = _curve(prof_x, prof_v, lin_prof, prof_i, x, h_prof)
                     dp = p_sup - pl
                     if dp < 1.0:
                         dp = 1.0
                     kneed = (A * abs(vset) + par[C_1] * (pa - p0)) / np.sqrt(dp)
-                    u_ff = _curve(ff_k, ff_v, lin_ff, kneed)
+                    u_ff = _curve(ff_k, ff_v, lin_ff, ff_i, kneed, h_ff)
                     e = v - vset  # > 0: slower than wanted (v less negative)
                     u_f = u_ff + ctl[C_KP] * e + ctl[C_KI] * integ
                     if u_f > 10.0:
@@ -179,25 +234,31 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
                     u_r = ctl[C_VR_INJ]
                 else:
                     u_f = ctl[C_VF_PACK]
-                    u_r = _lookup(pack_t, pack_vr, in_t[k_ctl] - t_contact, False, ptr_pk)
+                    u_r = _linear(pack_t, pack_vr, pack_s, in_t[k_ctl] - t_contact, ptr_pk)
                 in_vf[k_ctl] = u_f
                 in_vr[k_ctl] = u_r
                 k_ctl += 1
         # --- commands at the valves, through the line delay (6.3) ---------------------
-        vf_now = _lookup(in_t, in_vf, t, closed_loop, ptr_p)
-        vr_now = _lookup(in_t, in_vr, t, closed_loop, ptr_r)
-        vf_d = _lookup(in_t, in_vf, t - par[TAU], closed_loop, ptr_f)
-        vr_d = _lookup(in_t, in_vr, t - par[TAU_R], closed_loop, ptr_rd)
-        if vf_d <= par[DZ]:
-            kv = 0.0  # dead zone, 6.2
+        if closed_loop:
+            vf_d = _held(in_t, in_vf, t - par[TAU], ptr_f)
+            vr_d = _held(in_t, in_vr, t - par[TAU_R], ptr_rd)
         else:
-            vc = vf_d if vf_d < par[SAT] else par[SAT]
-            kv = _curve(kv_x, kv_y, kv_m, vc)
-            if kv < 0.0:
-                kv = 0.0
+            vf_d = _linear(in_t, in_vf, in_sf, t - par[TAU], ptr_f)
+            vr_d = _linear(in_t, in_vr, in_sr, t - par[TAU_R], ptr_rd)
+        if vf_d != vf_last:
+            vf_last = vf_d
+            if vf_d <= par[DZ]:
+                kv = 0.0  # dead zone, 6.2
+            else:
+                vc = vf_d if vf_d < par[SAT] else par[SAT]
+                kv = _curve(kv_x, kv_y, kv_m, kv_i, vc, h_kv)
+                if kv < 0.0:
+                    kv = 0.0
+        if vr_d != vr_last:
+            vr_last = vr_d
+            p_set = _curve(rc_x, rc_y, rc_m, rc_i, vr_d, h_rc) + p0  # calibration is gauge
         dps = p_sup - pl
         qp = kv * np.sqrt(dps) if dps > 0.0 else 0.0  # 6.2
-        p_set = _curve(rc_x, rc_y, rc_m, vr_d) + p0  # calibration is gauge
         p_max = pr if pr < par[P_RMAX] else par[P_RMAX]
         if p_max < p0:
             p_max = p0
@@ -205,6 +266,20 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
         # --- output ----------------------------------------------------------------------
         if i % decim == 0:
             j = i // decim
+            if not (np.isfinite(pl) and np.isfinite(pa) and np.isfinite(v) and np.isfinite(x)):
+                state[0] = x
+                state[1] = v
+                state[2] = pl
+                state[3] = pa
+                state[4] = pr
+                state[5] = wr
+                return 1, i, n_ev, state
+            if closed_loop:
+                vf_now = _held(in_t, in_vf, t, ptr_p)
+                vr_now = _held(in_t, in_vr, t, ptr_r)
+            else:
+                vf_now = _linear(in_t, in_vf, in_sf, t, ptr_p)
+                vr_now = _linear(in_t, in_vr, in_sr, t, ptr_r)
             out[j, O_X] = x
             out[j, O_V] = v
             out[j, O_PL] = pl
@@ -293,21 +368,21 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
         if p_max < p0:
             p_max = p0
         # --- pressures: orifice 6.13 by backward Euler, 6.5 and 6.15 -----------------------
-        C_a = (par[V_A0] - A * x) / beta
+        inv_Ca = beta / (par[V_A0] - A * x)
         cv = par[C_V_PACK] if fixed == 1 else par[C_V]
         src_a = A * v - par[C_1] * (pa - p0)  # 6.15 (v < 0 grows the volume)
-        hk = h * cv * (1.0 / C_l + 1.0 / C_a)
-        r = (pl - pa) + h * (qp / C_l - src_a / C_a)
+        hk = h * cv * (inv_Cl + inv_Ca)
+        r = (pl - pa) + h * (qp * inv_Cl - src_a * inv_Ca)
         u, sg = _orifice_step(r, hk)
         q2 = cv * sg * u
-        pl_new = pl + h * (qp - q2) / C_l  # 6.5
+        pl_new = pl + h * (qp - q2) * inv_Cl  # 6.5
         if pl_new > p_max or pl_new < p0:
             # the relief valve (or the zero-gauge floor) holds the line, 6.7
             pl_new = p_max if pl_new > p_max else p0
-            r = (pl_new - pa) - h * src_a / C_a
-            u, sg = _orifice_step(r, h * cv / C_a)
+            r = (pl_new - pa) - h * src_a * inv_Ca
+            u, sg = _orifice_step(r, h * cv * inv_Ca)
             q2 = cv * sg * u
-        pa_new = pa + h * (q2 + src_a) / C_a
+        pa_new = pa + h * (q2 + src_a) * inv_Ca
         if pa_new < par[P_FLOOR]:
             pa_new = par[P_FLOOR]  # cavitating actuator: held at the vapour floor
         pl = pl_new
@@ -315,14 +390,6 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
         if fixed != 0:
             v = 0.0
         fd_prev = fd
-        if not (np.isfinite(pl) and np.isfinite(pa) and np.isfinite(v) and np.isfinite(x)):
-            state[0] = x
-            state[1] = v
-            state[2] = pl
-            state[3] = pa
-            state[4] = pr
-            state[5] = wr
-            return 1, i, n_ev, state
     state[0] = x
     state[1] = v
     state[2] = pl

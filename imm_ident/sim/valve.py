@@ -241,11 +241,9 @@ class ValveMachine:
     # --- integration -------------------------------------------------------------------------
     def _par(self, h: float, x_contact: float) -> np.ndarray:
         from imm_ident.sim import _valve_kernel as k
-        from scipy.linalg import expm
 
         p0 = self.ambient_pressure
-        wn, z = self.relief_natural_frequency, self.relief_damping_ratio
-        phi = expm(np.array([[0.0, 1.0], [-wn * wn, -2.0 * z * wn]]) * h)  # exact ZOH of 6.1.4.1
+        phi = _second_order_phi(self.relief_natural_frequency, self.relief_damping_ratio, h)
         par = np.zeros(k.N_PAR)
         par[k.P_SUP] = self.supply_pressure + p0
         par[k.V_L] = self.line_volume
@@ -273,10 +271,11 @@ class ValveMachine:
 
     def _knots(self):
         from imm_ident.models.curves import curve_knots
+        from imm_ident.sim._valve_kernel import curve_arrays
 
         fc, rc = self.flow_coefficient, self.relief_calibration
-        kv = curve_knots((fc["x"], fc["y"], fc["interpolation"]))
-        rcal = curve_knots((rc["x"], rc["y"], rc["interpolation"]))
+        kv = curve_arrays(curve_knots((fc["x"], fc["y"], fc["interpolation"])))
+        rcal = curve_arrays(curve_knots((rc["x"], rc["y"], rc["interpolation"])))
         return kv, rcal
 
     def relief_setting(self, V) -> np.ndarray:
@@ -313,15 +312,20 @@ class ValveMachine:
         out = np.zeros((n_out, k.N_OUT))
         ev_t = np.zeros(4096)
         ev_c = np.zeros(4096, dtype=np.int64)
-        (kvx, kvy, kvm), (rcx, rcy, rcm) = self._knots()
+        kv, rcal = self._knots()
         z1 = np.zeros(1)
+        closed = ctl is not None
         ctl = np.zeros(k.N_CTL) if ctl is None else ctl
         px, pv = prof if prof is not None else (z1, z1)
         fk, fv = ff if ff is not None else (z1, z1)
         pt, pr_ = pack if pack is not None else (z1, z1)
+        _, _, _, p_i = k.curve_arrays((px, pv, px))
+        _, _, _, f_i = k.curve_arrays((fk, fv, fk))
+        sf = np.zeros(in_t.size) if closed else k.series_slopes(in_t, in_vf)
+        sr = np.zeros(in_t.size) if closed else k.series_slopes(in_t, in_vr)
         status, i_stop, n_ev, state = k.integrate(
-            float(t_start), float(dt), n_steps, decim, self._par(dt, x_contact), kvx, kvy, kvm, rcx, rcy, rcm,
-            in_t, in_vf, in_vr, ctl, px, pv, fk, fv, pt, pr_,
+            float(t_start), float(dt), n_steps, decim, self._par(dt, x_contact), *kv, *rcal,
+            in_t, in_vf, in_vr, sf, sr, ctl, px, pv, p_i, fk, fv, f_i, pt, pr_, k.series_slopes(pt, pr_),
             np.asarray(y0, dtype=float), bool(stuck), int(fixed), out, ev_t, ev_c,
         )
         if status != 0:
@@ -420,6 +424,25 @@ class ValveMachine:
         meta.update(machine=self.machine_id, drive="valve", ambient_pressure=self.ambient_pressure,
                     event_list=events)
         return Response(t=t, signals=signals, events=first, phases=tuple(phases), meta=meta)
+
+
+def _second_order_phi(wn: float, z: float, h: float) -> np.ndarray:
+    """exp(A h) of e'' + 2 z wn e' + wn^2 e = 0, A = [[0, 1], [-wn^2, -2 z wn]] (6.1.4.1).
+
+    With the eigenvalues s1, s2 of A: exp(A h) = (s1 e^{s2 h} - s2 e^{s1 h}) / (s1 - s2) I
+    + (e^{s1 h} - e^{s2 h}) / (s1 - s2) A (Sylvester), in complex arithmetic, which also
+    covers the under-damped case; the critically damped case is its limit.
+    """
+    A = np.array([[0.0, 1.0], [-wn * wn, -2.0 * z * wn]])
+    if abs(z - 1.0) < 1e-9:
+        e = np.exp(-wn * h)
+        return e * (np.eye(2) + h * (A + wn * np.eye(2)))
+    r = np.sqrt(complex(z * z - 1.0))
+    s1, s2 = wn * (-z + r), wn * (-z - r)
+    e1, e2 = np.exp(s1 * h), np.exp(s2 * h)
+    c0 = (s1 * e2 - s2 * e1) / (s1 - s2)
+    c1 = (e1 - e2) / (s1 - s2)
+    return np.real(c0 * np.eye(2) + c1 * A)
 
 
 def _decimation(dt: float, sample_rate: float) -> int:
