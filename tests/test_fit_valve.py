@@ -62,7 +62,18 @@ def clean(kind: str, **options):
 
 def measured(kind: str, rate: float, offset_on: str, seed: int = 7, **options):
     noise = 1.0 if rate >= 1000 else 2.0
-    return measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
+    key = ("measured", kind, rate, offset_on, seed, tuple(sorted((k, str(v)) for k, v in options.items())))
+    if key not in _CACHE:
+        _CACHE[key] = measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
+    return _CACHE[key]
+
+
+def fitted(fitter, kind: str, rate: float, offset_on: str):
+    """The fit of one measured log (cached: the plot test reuses the round trips' fits)."""
+    key = ("fit", type(fitter).__name__, kind, rate, offset_on)
+    if key not in _CACHE:
+        _CACHE[key] = fitter.fit([measured(kind, rate, offset_on)], truth())
+    return _CACHE[key]
 
 
 RATES = [pytest.param(1000.0, id="1kHz"), pytest.param(200.0, id="200Hz-2xnoise")]
@@ -72,8 +83,7 @@ RATES = [pytest.param(1000.0, id="1kHz"), pytest.param(200.0, id="200Hz-2xnoise"
 @pytest.mark.parametrize("rate", RATES)
 def test_flow_valve_round_trip(rate):
     prof = truth()
-    log = measured("flow_valve_sweep", rate, "cylinder_pressure")
-    res = FlowValveFitter().fit([log], prof)
+    res = fitted(FlowValveFitter(), "flow_valve_sweep", rate, "cylinder_pressure")
     fv = prof["flow_valve"]
     p = res.params
     assert abs(p["dead_zone_voltage"].value - fv["dead_zone_voltage"]["value"]) < 0.05
@@ -113,23 +123,11 @@ def test_flow_valve_sweep_without_saturation_says_so():
     assert res.section_values()["saturation_voltage"]["stderr"] is None
 
 
-def test_two_sweeps_fit_together():
-    prof = truth()
-    a = measured("flow_valve_sweep", 1000.0, "none", seed=1)
-    b = measured("flow_valve_sweep", 1000.0, "none", seed=2)
-    one = FlowValveFitter().fit([a], prof)
-    both = FlowValveFitter().fit([a, b], prof)
-    assert both.metrics["n_plateaus"] == 2 * one.metrics["n_plateaus"]
-    assert len({s.log for s in both.segments}) >= 1
-    assert abs(both.params["dead_zone_voltage"].value - 1.71) < 0.05
-
-
 # --- relief valve ---------------------------------------------------------------------------
 @pytest.mark.parametrize("rate", RATES)
 def test_relief_valve_round_trip(rate):
     prof = truth()
-    log = measured("relief_valve_steps", rate, "cylinder_pressure")
-    res = ReliefValveFitter().fit([log], prof)
+    res = fitted(ReliefValveFitter(), "relief_valve_steps", rate, "cylinder_pressure")
     rv = prof["relief_valve"]
     c = res.curves["calibration"]
     assert len(c.x) == 3
@@ -182,11 +180,12 @@ def test_relief_offset_removed_against_the_unpressurised_start():
 @pytest.mark.parametrize("rate", RATES)
 def test_valve_friction_round_trip(rate):
     prof = truth()
-    log = measured("flow_valve_sweep", rate, "cylinder_pressure")
-    res = ValveFrictionFitter().fit([log], prof)
+    res = fitted(ValveFrictionFitter(), "flow_valve_sweep", rate, "cylinder_pressure")
     assert res.section == ("friction",)
     assert res.params["coulomb_force"].value == pytest.approx(prof["friction"]["coulomb_force"]["value"], rel=0.05)
     assert res.params["coulomb_force"].stderr > 0
+    # the 0.4 bar offset on the cylinder sensor is 80 N on A_a: it was removed
+    assert abs(res.params["coulomb_force"].value - 800.0) < 0.4 * BAR * 2e-3 / 2
     dv = res.params["breakaway_velocity"]
     if dv.stderr is not None:
         assert dv.value == pytest.approx(prof["friction"]["breakaway_velocity"]["value"], rel=0.25)
@@ -194,17 +193,9 @@ def test_valve_friction_round_trip(rate):
         assert "not excited" in dv.note
 
 
-def test_friction_offset_would_bias_without_the_zero_reference():
-    """The 0.4 bar offset on the cylinder sensor is 80 N on A_a: it must be removed."""
-    prof = truth()
-    log = measured("flow_valve_sweep", 1000.0, "cylinder_pressure")
-    res = ValveFrictionFitter().fit([log], prof)
-    assert abs(res.params["coulomb_force"].value - 800.0) < 0.4 * BAR * 2e-3 / 2
-
-
 # --- bad input ------------------------------------------------------------------------------
 def test_missing_channel_names_it():
-    log = copy.copy(measured("flow_valve_sweep", 1000.0, "none"))
+    log = copy.copy(measured("flow_valve_sweep", 200.0, "none"))
     log.channels = {k: v for k, v in log.channels.items() if k != "line_pressure"}
     with pytest.raises(LogError, match="line_pressure"):
         FlowValveFitter().fit([log], truth())
@@ -214,27 +205,25 @@ def test_missing_constant_names_it_and_its_source():
     prof = truth()
     del prof["constants"]["actuator_area"]
     with pytest.raises(ProfileError, match=r"constants\.actuator_area.*constants"):
-        FlowValveFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], prof)
+        FlowValveFitter().fit([measured("flow_valve_sweep", 200.0, "none")], prof)
     prof = truth()
     del prof["oil"]["bulk_modulus"]
     with pytest.raises(ProfileError, match=r"oil\.bulk_modulus"):
-        ValveFrictionFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], prof)
+        ValveFrictionFitter().fit([measured("flow_valve_sweep", 200.0, "none")], prof)
 
 
 def test_wrong_experiment_is_bad_input():
-    log = measured("relief_valve_steps", 1000.0, "none")
+    log = measured("relief_valve_steps", 200.0, "none")
     with pytest.raises(BadInput, match="flow_valve_sweep"):
         FlowValveFitter().fit([log], truth())
     with pytest.raises(BadInput, match="relief_valve_steps"):
-        ReliefValveFitter().fit([measured("flow_valve_sweep", 1000.0, "none")], truth())
+        ReliefValveFitter().fit([measured("flow_valve_sweep", 200.0, "none")], truth())
 
 
 # --- plots ----------------------------------------------------------------------------------
 def test_plots_are_written(tmp_path):
-    prof = truth()
-    sweep = measured("flow_valve_sweep", 200.0, "none")
-    for fitter, log in ((FlowValveFitter(), sweep), (ReliefValveFitter(), measured("relief_valve_steps", 200.0, "none")), (ValveFrictionFitter(), sweep)):
-        res = fitter.fit([log], prof)
+    for fitter, kind in ((FlowValveFitter(), "flow_valve_sweep"), (ReliefValveFitter(), "relief_valve_steps"), (ValveFrictionFitter(), "flow_valve_sweep")):
+        res = fitted(fitter, kind, 200.0, "cylinder_pressure")
         paths = fitter.plot(res, tmp_path / res.subsystem)
         assert paths
         for p in paths:

@@ -116,10 +116,11 @@ def write_vendor_csv(log, path: Path) -> Path:
     for name, (ch, k) in cols.items():
         data.append(t * k if ch == "time" else log[ch].at(t) * k)
     arr = np.vstack(data).T
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(";".join(cols) + "\n")
-        for row in arr:
-            fh.write(";".join(f"{v:.6f}".replace(".", ",") for v in row) + "\n")
+    import io
+
+    buf = io.StringIO()
+    np.savetxt(buf, arr, fmt="%.6f", delimiter=";")
+    path.write_text(";".join(cols) + "\n" + buf.getvalue().replace(".", ","), encoding="utf-8")
     mp = path.with_name("vendor-map.yaml")
     mp.write_text(
         "channels:\n"
