@@ -228,3 +228,36 @@ def test_plots_are_written(tmp_path):
         assert paths
         for p in paths:
             assert p.suffix == ".png" and p.stat().st_size > 5000
+
+
+# --- outliers -------------------------------------------------------------------------------
+def with_spikes(log, names, n=30, size=20 * BAR, seed=5):
+    """A copy of `log` with `n` single-sample spikes of +-`size` on each channel of `names`."""
+    from imm_ident.logs.model import Channel, Log
+
+    rng = np.random.default_rng(seed)
+    ch = dict(log.channels)
+    for name in names:
+        c = ch[name]
+        v = c.values.copy()
+        idx = rng.choice(v.size, n, replace=False)
+        v[idx] += rng.choice([-1.0, 1.0], n) * size
+        ch[name] = Channel(c.name, c.t, v, c.source, c.unit)
+    return Log(path=None, format="memory", metadata=dict(log.metadata), channels=ch)
+
+
+def test_a_few_outliers_do_not_move_the_fits():
+    prof = truth()
+    sweep = with_spikes(measured("flow_valve_sweep", 1000.0, "none"), ["line_pressure", "cylinder_pressure"])
+    fv = FlowValveFitter().fit([sweep], prof).params
+    assert abs(fv["dead_zone_voltage"].value - 1.71) < 0.05
+    assert abs(fv["saturation_voltage"].value - 9.1) < 0.1
+    assert abs(fv["delay"].value - 0.03) < 1e-3
+    fr = ValveFrictionFitter().fit([sweep], prof).params
+    assert fr["coulomb_force"].value == pytest.approx(800.0, rel=0.05)
+    relief = with_spikes(measured("relief_valve_steps", 1000.0, "none"), ["line_pressure"])
+    rv = ReliefValveFitter().fit([relief], prof)
+    ty = np.array(prof["relief_valve"]["calibration"]["y"])
+    c = rv.curves["calibration"]
+    assert np.max(np.abs(evaluate_curve((c.x, c.y, "linear"), prof["relief_valve"]["calibration"]["x"]) / ty - 1)) < 0.01
+    assert rv.params["damping_ratio"].value == pytest.approx(0.45, rel=0.05)

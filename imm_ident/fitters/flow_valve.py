@@ -277,7 +277,6 @@ def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: 
     for p in sw.plateaus:
         if p.level <= 0.05:
             continue
-        i0 = p.i_start
         # skip the line delay and the start transient; stop before the end stop
         w0 = p.t_start + delay + max(0.05, 0.05 * p.duration)
         w1 = p.t_end - 0.02
@@ -326,7 +325,6 @@ def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: 
                 n=n,
             )
         )
-        del i0
     return out
 
 
