@@ -42,6 +42,7 @@ DP_REG = 1.0e3
 V_REG = 1.0e-4
 P_FLOOR = 1.0e-3
 H_DEFAULT = 2.5e-4
+JAC_EVERY = 4
 
 
 def _num(section: Mapping, key: str, where: str) -> float:
@@ -397,6 +398,7 @@ def simulate(
     x0: Mapping | None = None,
     solver: str = "fast",
     h: float = H_DEFAULT,
+    jac_every: int = JAC_EVERY,
     rtol: float = 1e-6,
     atol: Mapping | None = None,
     dp_reg: float = DP_REG,
@@ -421,6 +423,8 @@ def simulate(
     solver : 'fast' (compiled ROS2) or a solve_ivp method ('BDF', 'Radau', 'LSODA';
         replay only)
     h : step length of the fast solver [s] (rounded down to divide dt_out)
+    jac_every : the fast solver's finite-difference Jacobian is refreshed every this
+        many steps (and after every event)
     rtol, atol : tolerances of the scipy solvers
     """
     if experiment not in EXPERIMENTS:
@@ -458,7 +462,7 @@ def simulate(
         meta["polymer"] = machine.polymer
     meta.update(metadata or {})
     if solver == "fast":
-        raw = _run_fast(machine, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg)
+        raw = _run_fast(machine, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, jac_every)
     else:
         if replay is None:
             raise BadInput(f"solver '{solver}' replays logged inputs only; use solver='fast' with a controller")
@@ -500,7 +504,7 @@ def _valve_arrays(replay: ReplayInputs | None) -> tuple[np.ndarray, np.ndarray]:
 _SCALE = np.array([1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e5])  # x [m], v [m/s], masses [kg], p_ac [Pa]
 
 
-def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
+def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, jac_every):
     from imm_ident.sim import servo_kernel as k
     from imm_ident.sim.controller import replay_pack
 
@@ -533,7 +537,7 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg):
     y0[3] = float(m.oil_p(y0[3])[0]) * m.V_p
     status, t_fail = k.simulate_kernel(
         P, rx, ry, rm, ex, ey, em, np_T, np_V, np_cnt, sv_T, sv_V,
-        C, vp_x, vp_v, pk_t, pk_p, y0, t0, n_out, sub, hh, at_stop0, out, out_t, ev_t, ev_tol, _SCALE,
+        C, vp_x, vp_v, pk_t, pk_p, y0, t0, n_out, sub, hh, at_stop0, out, out_t, ev_t, ev_tol, _SCALE, int(jac_every),
     )
     if status != 0:
         i = max(0, int(np.searchsorted(out_t, t_fail)) - 1)

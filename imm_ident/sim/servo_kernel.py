@@ -359,30 +359,42 @@ def _lusolve(LU, perm, b, out, n):
 
 
 @njit(cache=True)
-def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, W, perm, scale):
+def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, J, W, perm, scale, jstate):
     """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
 
-    The seven right-hand side evaluations (f, five finite-difference columns, stage 2)
-    go through one call site, which keeps the compiled code small.
+    The finite-difference Jacobian J is recomputed when jstate[0] > 0 (the caller asks
+    for it every few steps and after every event) and kept otherwise: ROS2 is a W-method,
+    of order two with any approximation of the Jacobian. W = I - gamma h J is factorised
+    again only when J or h changed (jstate[1] holds the h of the factors). All
+    right-hand side evaluations go through one call site, which keeps the code small.
     """
     f0 = work[0]
     f1 = work[1]
     yp = work[2]
     k1 = work[3]
     k2 = work[4]
-    for e in range(7):
+    new_jac = jstate[0] > 0.0
+    n_eval = 7 if new_jac else 2
+    for e in range(n_eval):
         for i in range(5):
             yp[i] = y[i]
         te = t
         ne = n0
         xe = xsv0
         d = 0.0
-        if e >= 1 and e <= 5:
+        stage2 = e == n_eval - 1
+        if not stage2 and e >= 1:
             d = 1.5e-8 * max(abs(y[e - 1]), scale[e - 1])
             yp[e - 1] = y[e - 1] + d
-        elif e == 6:
-            # stage 2: W k2 = f(t + h, y + h k1) - 2 k1
-            _lu(W, 5, perm)
+        elif stage2:
+            # W k1 = f(t, y); stage 2: W k2 = f(t + h, y + h k1) - 2 k1
+            if new_jac or jstate[1] != h:
+                for i in range(5):
+                    for j in range(5):
+                        W[i, j] = -GAMMA * h * J[i, j]
+                    W[i, i] += 1.0
+                _lu(W, 5, perm)
+                jstate[1] = h
             _lusolve(W, perm, f0, k1, 5)
             for i in range(5):
                 yp[i] = y[i] + h * k1[i]
@@ -390,11 +402,11 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
             ne = n1
             xe = xsv1
         rhs(te, yp, P, rx, ry, rm, ne, xe, at_stop, contact, filled, t_fe, r_fe, f0 if e == 0 else f1)
-        if e >= 1 and e <= 5:
+        if not stage2 and e >= 1:
             j = e - 1
             for i in range(5):
-                W[i, j] = -GAMMA * h * (f1[i] - f0[i]) / d
-            W[j, j] += 1.0
+                J[i, j] = (f1[i] - f0[i]) / d
+    jstate[0] = 0.0
     for i in range(5):
         f1[i] -= 2.0 * k1[i]
     _lusolve(W, perm, f1, k2, 5)
@@ -531,7 +543,7 @@ def simulate_kernel(
     P, rx, ry, rm, ex, ey, em,
     np_T, np_V, np_cnt, sv_T, sv_V,
     C, vp_x, vp_v, pk_t, pk_p,
-    y0, t0, n_out, sub, h, at_stop0, out, out_t, ev_t, ev_tol, scale,
+    y0, t0, n_out, sub, h, at_stop0, out, out_t, ev_t, ev_tol, scale, jac_every,
 ):
     """Integrate from t0 over n_out - 1 output intervals of `sub` steps of h each.
 
@@ -543,10 +555,14 @@ def simulate_kernel(
     ytry = np.empty(5)
     g0 = np.empty(N_EV)
     g_valid = False
+    g_fresh = False
     gt = np.empty(N_EV)
     tmp = np.empty(5)
     work = np.empty((5, 5))
+    J = np.zeros((5, 5))
     W = np.empty((5, 5))
+    jstate = np.zeros(2)
+    n_since_jac = 0
     perm = np.empty(5, dtype=np.int64)
     ctrl_on = C[C_ON] > 0.0
     tdt = P[I_TDT]
@@ -641,7 +657,10 @@ def simulate_kernel(
                     tc = t + thc * hh
                     nc, _ = series_at(tc, np_T, np_V, cnt)
                     xc, _ = series_at(tc, sv_T, sv_V, sv_T.size)
-                    ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, contact, filled, t_fe, r_fe, ytry, work, W, perm, scale)
+                    if it == 0 and (n_since_jac >= jac_every or not g_fresh):
+                        jstate[0] = 1.0
+                        n_since_jac = 0
+                    ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, contact, filled, t_fe, r_fe, ytry, work, J, W, perm, scale, jstate)
                     for i in range(5):
                         if not math.isfinite(ytry[i]):
                             return 1, t
@@ -677,6 +696,8 @@ def simulate_kernel(
                         side = -1
                     thc = (a * gb - b * ga) / (gb - ga)
                 t = tc
+                n_since_jac += 1
+                g_fresh = True
                 for i in range(5):
                     y[i] = ytry[i]
                 for k in range(N_EV):
@@ -684,6 +705,7 @@ def simulate_kernel(
                 if kev < 0:
                     continue
                 g_valid = False
+                g_fresh = False  # a new Jacobian after every event
                 if math.isnan(ev_t[kev]):
                     ev_t[kev] = t
                 # event actions
