@@ -295,3 +295,157 @@ def test_friction_plot(dry_logs, tmp_path):
     res = fitter.fit([measured(dry_logs[0], seed=5)], TRUTH)
     paths = fitter.plot(res, tmp_path)
     assert paths and all(p.exists() and p.stat().st_size > 10_000 for p in paths)
+
+
+# ------------------------------------------------------------------------------------
+# pump
+# ------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def cushion_logs():
+    t_dt = val(TRUTH, "pump", "dead_time")
+    return [setpoint(melt_cushion(TRUTH, c)[0], t_dt) for c in (0.02, 0.06)]
+
+
+def eta_hm_error(curve):
+    """Largest deviation of a fitted eta_hm curve from the truth over its knots' range."""
+    xs = np.linspace(curve.x[0], curve.x[-1], 40)
+    return float(np.max(np.abs(evaluate_curve((curve.x, curve.y, curve.interpolation), xs) - evaluate_curve(TRUTH["pump"]["eta_hm"], xs))))
+
+
+@pytest.mark.parametrize("rate,noise,factor", [(1000.0, 1.0, 1.0), (250.0, 2.0, 2.0)])
+def test_pump_round_trip(dry_logs, cushion_logs, rate, noise, factor):
+    from imm_ident.fitters.pump import PumpFitter
+
+    logs = [measured(lg, seed=20 + i, rate=rate, noise=noise, p_offset=0.3e5, drop=("screw_velocity",) if i % 2 else ()) for i, lg in enumerate(dry_logs + cushion_logs)]
+    res = PumpFitter().fit(logs, TRUTH)
+    pu = TRUTH["pump"]
+    got = {k: e.value for k, e in res.params.items()}
+    assert abs(got["dead_time"] - pu["dead_time"]["value"]) < 1e-3 * factor
+    assert abs(got["eta_vol0"] - pu["eta_vol0"]["value"]) < 0.005 * factor
+    assert abs(got["eta_voln"] - pu["eta_voln"]["value"]) < 0.005 * factor
+    assert rel(got["inertia"], pu["inertia"]["value"]) < 0.10 * factor
+    curve = res.curves["eta_hm"]
+    assert curve.x[-1] > 1.2e7  # the knots cover the pressures reached (140 bar here)
+    assert eta_hm_error(curve) < 0.01 * factor
+    for name in ("dead_time", "eta_vol0", "eta_voln", "inertia", "d_c_mot", "d_v_mot"):
+        assert res.params[name].stderr is not None and res.params[name].stderr > 0
+    assert res.params["p_voln"].stderr is None and res.params["p_voln"].note == "given"
+    # the pump-pressure sensor's zero error is found from the zero-flow stretches
+    assert abs(res.metrics["pump_pressure_offset"] - 0.6e5) < 0.1e5
+
+
+def test_pump_without_torque_and_setpoint(dry_logs):
+    from imm_ident.fitters.pump import PumpFitter
+
+    logs = [measured(lg, seed=30 + i, drop=("motor_torque", "pump_speed_setpoint")) for i, lg in enumerate(dry_logs)]
+    res = PumpFitter().fit(logs, TRUTH)
+    assert set(res.params) == {"eta_vol0", "eta_voln", "p_voln"}
+    text = " ".join(res.warnings)
+    assert "dead_time not fitted" in text and "inertia, d_c_mot, d_v_mot and eta_hm not fitted" in text
+
+
+def test_pump_without_oil_and_p_voln(dry_logs, cushion_logs):
+    from imm_ident.fitters.pump import PumpFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["oil"]["cylinder"], prof["oil"]["supply_line"], prof["pump"]["p_voln"]
+    logs = [measured(lg, seed=40 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
+    res = PumpFitter().fit(logs, prof)
+    assert "fitted jointly" in " ".join(res.warnings)
+    # p_voln is put at the highest pressure reached; eta there follows the truth's (8)
+    p_voln = res.params["p_voln"].value
+    assert 1.3e7 < p_voln < 1.6e7 and res.params["p_voln"].stderr is None
+    pu = TRUTH["pump"]
+    truth_at = mpump.volumetric_efficiency(p_voln, 101325.0, pu["eta_vol0"]["value"], pu["eta_voln"]["value"], pu["p_voln"]["value"])
+    assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
+    assert abs(res.params["eta_voln"].value - truth_at) < 0.01
+
+
+def test_pump_bad_input(dry_logs):
+    from imm_ident.fitters.pump import PumpFitter
+
+    with pytest.raises(BadInput, match="pump_speed"):
+        PumpFitter().fit([measured(dry_logs[0], seed=5, drop=("pump_speed",))], TRUTH)
+    prof = copy.deepcopy(TRUTH)
+    del prof["constants"]["pump_displacement"]
+    with pytest.raises(ProfileError, match="constants.pump_displacement"):
+        PumpFitter().fit([measured(dry_logs[0], seed=5)], prof)
+
+
+# ------------------------------------------------------------------------------------
+# bulk modulus
+# ------------------------------------------------------------------------------------
+
+
+def beta_error(bm, p_lo, p_hi):
+    from imm_ident.models.antechamber import polymer_bulk_modulus
+
+    tb = [TRUTH["polymers"]["PP"]["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    pg = np.linspace(p_lo, p_hi, 50)
+    fit = polymer_bulk_modulus(pg, *(bm[k]["value"] for k in ("beta0", "beta1", "beta2")))
+    return float(np.max(np.abs(fit / polymer_bulk_modulus(pg, *tb) - 1.0)))
+
+
+@pytest.mark.parametrize("rate,noise,factor,drop", [(1000.0, 1.0, 1.0, ()), (250.0, 2.0, 2.0, ()), (1000.0, 1.0, 1.0, ("melt_pressure",))])
+def test_polymer_bulk_modulus_round_trip(cushion_logs, rate, noise, factor, drop):
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+
+    logs = [measured(lg, seed=50 + i, rate=rate, noise=noise, p_offset=0.3e5, drop=drop) for i, lg in enumerate(cushion_logs)]
+    res = BulkModulusFitter().fit(logs, TRUTH)
+    assert res.section == ("polymers", "PP")
+    bm = res.extra["bulk_modulus"]
+    assert set(bm) == {"beta0", "beta1", "beta2"} and all(e["unit"] for e in bm.values())
+    assert rel(bm["beta0"]["value"], 1.0e9) < 0.03 * factor
+    assert beta_error(bm, res.metrics["p_min"], res.metrics["p_max"]) < 0.03 * factor
+    assert res.metrics["p_max"] > 8e7
+    rs = res.params["screw_stiffness"]
+    assert rel(rs.value, 5.0e-12) < 0.10 * factor and rs.stderr > 0
+    # the section as the profile gets it: nested bulk_modulus plus screw_stiffness
+    vals = res.section_values()
+    assert vals["bulk_modulus"]["beta0"]["source"] == "fit/bulk_modulus"
+    assert vals["screw_stiffness"]["unit"] == "m/Pa"
+    if drop:
+        assert "force balance" in res.segments[0].label
+
+
+def test_polymer_one_cushion_volume(cushion_logs):
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+
+    res = BulkModulusFitter().fit([measured(cushion_logs[1], seed=60)], TRUTH)
+    assert "screw_stiffness" not in res.params
+    assert "one cushion volume only" in " ".join(res.warnings)
+    # r_s held at the profile's value: beta still comes out right
+    assert rel(res.extra["bulk_modulus"]["beta0"]["value"], 1.0e9) < 0.03
+
+
+@pytest.mark.parametrize("rate,noise,factor", [(1000.0, 1.0, 1.0), (250.0, 2.0, 2.0)])
+def test_oil_bulk_modulus_round_trip(dry_logs, rate, noise, factor):
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+    from imm_ident.models.oil import bulk_modulus
+
+    prof = copy.deepcopy(TRUTH)
+    prof["oil"]["supply_line"] = {"beta0": {"value": 1.0e9, "unit": "Pa"}, "beta1": {"value": 0.0, "unit": "1"}, "beta2": {"value": 0.0, "unit": "1/Pa"}}
+    logs = [measured(lg, seed=70 + i, rate=rate, noise=noise) for i, lg in enumerate(dry_logs)]
+    res = BulkModulusFitter().fit(logs, prof)
+    assert res.section == ("oil",)
+    sl = res.extra["supply_line"]
+    pg = np.linspace(2e6, 1.4e7, 20)
+    tb = [TRUTH["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    fit = bulk_modulus(pg, sl["beta0"]["value"], sl["beta1"]["value"], sl["beta2"]["value"])
+    assert np.max(np.abs(fit / bulk_modulus(pg, *tb) - 1)) < 0.05 * factor
+    assert sl["beta0"]["stderr"] > 0
+
+
+def test_bulk_modulus_bad_input(dry_logs, cushion_logs):
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["pump"]["eta_vol0"]
+    with pytest.raises(ProfileError, match="pump.eta_vol0.*fit pump"):
+        BulkModulusFitter().fit([measured(dry_logs[0], seed=8)], prof)
+    prof = copy.deepcopy(TRUTH)
+    del prof["friction"]
+    with pytest.raises(ProfileError, match="friction.d_v.*fit friction"):
+        BulkModulusFitter().fit([measured(cushion_logs[0], seed=8, drop=("melt_pressure",))], prof)

@@ -363,7 +363,7 @@ class BulkModulusFitter:
         # the compression phases: the screw at rest against the stop, the pressure rising
         comp = [s for s in samples if s.t.size]
         hp = sum(int(np.sum((np.abs(s.q_screw) < 1e-6) & (s.dp_ci > 1e6))) for s in comp)
-        if hp < 50:
+        if hp < 20:
             raise FitFailed("bulk-modulus (oil): no compression against the end stop in these dry runs (pump delivering, screw at the stop, pressure rising)")
         cyl = oil_poly(profile, "cylinder")
         sup = oil_poly(profile, "supply_line")

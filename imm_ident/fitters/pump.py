@@ -148,7 +148,7 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     block = np.full(sig.t.size, -1)
     k = 0
     for i0, i1 in runs(ok):
-        if i1 - i0 < nb // 2:
+        if i1 - i0 < max(2, nb // 4):
             ok[i0:i1] = False
             continue
         idx = np.arange(i0, i1)
