@@ -164,3 +164,9 @@ def test_bad_csv(tmp_path, text, message):
         read_log(p)
     assert message in str(e.value)
     assert str(e.value).startswith(str(p))
+
+
+def test_decimal_comma_found_past_integer_first_rows(tmp_path):
+    p = tmp_path / "late.csv"
+    p.write_text("time [s];pump_speed [rpm]\n0;0\n1;60\n1,5;90\n")
+    np.testing.assert_allclose(read_log(p)["pump_speed"].values, [0.0, 1.0, 1.5])

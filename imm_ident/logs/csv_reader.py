@@ -39,11 +39,12 @@ def split_header(text: str) -> tuple[str, str | None]:
 
 
 def _head(path: Path) -> tuple[dict[str, str], int, str, str | None]:
-    """Metadata words, number of leading comment lines, header line, first data line."""
+    """Metadata words, number of leading comment lines, header line, first data lines."""
     meta: dict[str, str] = {}
     n_comment = 0
     header = None
     first = None
+    n_data = 0
     try:
         with open(path, "r", encoding="utf-8-sig", newline="") as f:
             for line in f:
@@ -63,8 +64,10 @@ def _head(path: Path) -> tuple[dict[str, str], int, str, str | None]:
                     header = line.rstrip("\r\n")
                     continue
                 if s:
-                    first = line.rstrip("\r\n")
-                    break
+                    first = line.rstrip("\r\n") if first is None else first + "\n" + line.rstrip("\r\n")
+                    n_data += 1
+                    if n_data >= 50:  # enough rows to sniff the decimal mark
+                        break
     except UnicodeDecodeError as exc:
         raise LogError(f"not a text CSV file ({exc.reason} at byte {exc.start})", path=path) from None
     except OSError as exc:
@@ -82,8 +85,9 @@ def _dialect(header: str, first: str | None) -> tuple[str, str]:
     else:
         sep = ","
     decimal = "."
-    if sep != "," and first is not None and _DECIMAL_COMMA.search(first.replace("\t", ";")):
-        decimal = ","
+    if sep != "," and first is not None:
+        if any(_DECIMAL_COMMA.search(line.replace("\t", ";")) for line in first.splitlines()):
+            decimal = ","
     return sep, decimal
 
 
