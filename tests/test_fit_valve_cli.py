@@ -162,3 +162,17 @@ def test_vendor_csv_through_a_map(tmp_path, capsys):
     assert code == 0, err
     assert abs(json.loads(out)["params"]["saturation_voltage"]["value"] - 9.1) < 0.1
     assert prof_path.read_bytes() == before  # --dry
+
+
+def test_cli_friction_on_a_valve_machine_dispatches_to_the_valve_fitter(files, capsys):
+    d, sweep, _ = files
+    prof = fresh_profile(d, "p_friction.yaml")
+    code, out, err = invoke(capsys, "fit", "friction", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "fplots"))
+    assert code == 0, err
+    res = json.loads(out)
+    assert res["section"] == "friction"
+    assert res["params"]["coulomb_force"]["value"] == pytest.approx(800.0, rel=0.05)
+    assert (d / "fplots" / "friction_valve.png").exists()
+    from imm_ident.profile import read_profile
+
+    assert read_profile(prof)["friction"]["coulomb_force"]["source"] == "fit/friction"

@@ -661,7 +661,7 @@ class FlowValveFitter:
         V = np.array([f.voltage for f in flows])
         K = np.array([f.K_v for f in flows])
         sK = np.array([f.K_v_stderr if np.isfinite(f.K_v_stderr) else np.nan for f in flows])
-        floor = 1e-4 * np.nanmax(np.abs(K))
+        floor = 1e-5 * np.nanmax(np.abs(K))
         sK = np.where(np.isfinite(sK), np.maximum(sK, floor), np.nanmax(sK))
         Vm, Km, sKm = merge_voltages(V, K, sK)
         curve = fit_curve(Vm, Km, sKm, interpolation=self.interpolation)
