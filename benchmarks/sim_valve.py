@@ -16,6 +16,10 @@ What is measured, all in this run:
   position, the line and the cylinder pressure; "equal accuracy" compares the RMS;
 - cold start: a fresh interpreter importing the simulator and running the cycle once,
   with the compiled kernel cached on disk and with an empty cache (compilation).
+
+Times are CPU seconds of this process (`time.process_time`; both solvers are single
+threaded), so that a loaded machine does not distort the ratios; the cold starts give
+CPU and wall time of the child interpreter.
 """
 
 from __future__ import annotations
@@ -181,7 +185,7 @@ def show(dev) -> str:
 
 COLD = """
 import time, sys
-t0 = time.perf_counter()
+t0 = time.process_time()
 import yaml
 sys.path.insert(0, {root!r})
 from imm_ident.sim.valve import ValveMachine
@@ -190,21 +194,26 @@ prof = yaml.safe_load(open({profile!r}))
 d = np.load({inputs!r})
 m = ValveMachine.from_profile(prof)
 m.simulate(d["t"], d["vf"], d["vr"], x0={x0}, contact_position={xc})
-print(time.perf_counter() - t0)
+print(time.process_time() - t0)
 """
 
 
-def cold_start(inputs: Path, cache_dir: str | None) -> float:
+def cold_start(inputs: Path, cache_dir: str | None) -> tuple[float, float]:
+    """(CPU, wall) seconds of a fresh interpreter: import, read the profile, one cycle."""
+    import resource
+
     env = dict(os.environ)
     if cache_dir is not None:
         env["NUMBA_CACHE_DIR"] = cache_dir
     code = COLD.format(root=str(ROOT), profile=str(PROFILE), inputs=str(inputs), x0=X0, xc=X_CONTACT)
-    t0 = time.perf_counter()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    w0 = time.perf_counter()
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
-    wall = time.perf_counter() - t0
+    wall = time.perf_counter() - w0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if r.returncode != 0:
         raise RuntimeError(r.stderr)
-    return wall
+    return after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime, wall
 
 
 def main() -> int:
@@ -216,29 +225,29 @@ def main() -> int:
     t_in, vf_in, vr_in = logged_inputs(profile)
 
     # fast: first call in this process (may load from the cache), then best of 7
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     r = m.simulate(t_in, vf_in, vr_in, x0=X0, contact_position=X_CONTACT)
-    first = time.perf_counter() - t0
+    first = time.process_time() - t0
     grid = r.t
 
     def best_of(n, dt):
         times = []
         for _ in range(n):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             rr = m.simulate(t_in, vf_in, vr_in, x0=X0, contact_position=X_CONTACT, dt=dt)
-            times.append(time.perf_counter() - t0)
+            times.append(time.process_time() - t0)
         return min(times), rr
 
     fast, r = best_of(7, 1e-4)
 
     base = Baseline(m, t_in, vf_in, vr_in)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     ref = base.solve(grid, rtol=1e-8, atol_p=1e-3)
-    t_ref = time.perf_counter() - t0
+    t_ref = time.process_time() - t0
     dev_fast = deviation(grid, r["screw_position"], r["line_pressure"], r["cylinder_pressure"], ref)
     ref_contact = float(ref[0][np.argmax(ref[1][0] <= X_CONTACT + 1e-12)])
 
-    print(f"valve machine, injection + packing cycle, {T_END:.0f} s replayed from logged inputs (1 kHz)")
+    print(f"valve machine, injection + packing cycle, {T_END:.0f} s replayed from logged inputs (1 kHz); CPU times")
     print(f"  switch-over (mold contact) at {r.events.get('mold_contact', float('nan')):.4f} s (fast), "
           f"reference run {t_ref:.1f} s")
     print(f"  reference switch-over {ref_contact:.4f} s; deviations below are RMS (max) on the 1 kHz grid")
@@ -252,9 +261,9 @@ def main() -> int:
     rows = []
     for rtol in ([1e-5] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6]):
         base.nfev = 0
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         tb, yb = base.solve(grid, rtol=rtol)
-        tb_wall = time.perf_counter() - t0
+        tb_wall = time.process_time() - t0
         yg = np.array([np.interp(grid, tb, yb[i]) for i in range(6)])
         dev = deviation(grid, yg[0], yg[2], yg[3], ref)
         rows.append((rtol, tb_wall, base.nfev, dev))
@@ -274,8 +283,9 @@ def main() -> int:
             np.savez(inputs, t=t_in, vf=vf_in, vr=vr_in)
             cold_compile = cold_start(inputs, tmp)  # empty cache: compiles
             cold_cached = cold_start(inputs, tmp)  # the cache it just wrote
-        print(f"  cold start (fresh interpreter, import + one cycle): {cold_cached:.2f} s with the kernel cached, "
-              f"{cold_compile:.2f} s compiling it")
+        print(f"  cold start (fresh interpreter, import + one cycle), CPU (wall): "
+              f"{cold_cached[0]:.2f} s ({cold_cached[1]:.2f} s) with the kernel cached, "
+              f"{cold_compile[0]:.2f} s ({cold_compile[1]:.2f} s) compiling it")
     print(f"\n  goals: >= 500x real time: {'yes' if T_END / fast >= 500 else 'NO'}; "
           f">= 20x baseline at equal accuracy: {'yes' if fair and fair[0][1] / fast >= 20 else 'NO'}")
     return 0
