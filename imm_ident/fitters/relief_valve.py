@@ -198,6 +198,35 @@ def _windows(rls: Sequence[ReliefLog], steady: dict[tuple[str, float], float], h
     return wins
 
 
+def odd_steps(wins, wn: float, zeta: float, delay: float, sigma: float) -> np.ndarray:
+    """Steps whose own second-order fit is far from the others' (robust, needs 5 steps).
+
+    Each step is fitted alone from the joint values; a step whose natural frequency or
+    damping ratio differs from the median of all steps by more than 20 % (and 5 robust
+    spreads) follows some other law -- a rise limited by the flow, a disturbance.
+    """
+    from scipy.optimize import least_squares
+
+    from imm_ident.models.relief_valve import second_order_step
+
+    n = len(wins)
+    if n < 5:
+        return np.zeros(n, dtype=bool)
+    est = np.zeros((n, 2))
+    for i, (t, p, ts, a, b, _) in enumerate(wins):
+        r = least_squares(
+            lambda q: (second_order_step(t, ts, a, b, q[0], q[1], q[2]) - p) / sigma,
+            [wn, zeta, delay], bounds=([0.5, 0.02, 0.0], [np.inf, 3.0, np.inf]), loss="soft_l1", f_scale=3.0, max_nfev=60,
+        )
+        est[i] = r.x[:2]
+    bad = np.zeros(n, dtype=bool)
+    for j in range(2):
+        med = float(np.median(est[:, j]))
+        mad = 1.4826 * float(np.median(np.abs(est[:, j] - med)))
+        bad |= np.abs(est[:, j] - med) > max(0.2 * abs(med), 5 * mad)
+    return bad
+
+
 def max_unit_rate(wn: float, zeta: float) -> float:
     """Largest slope [1/s] of the unit second-order step response (6.1.4.1), numerically."""
     from imm_ident.models.relief_valve import second_order_step
@@ -334,6 +363,7 @@ class ReliefValveFitter:
             wn, z, d = (tfit.params[k].value for k in ("natural_frequency", "damping_ratio", "delay"))
             rms = np.array([np.sqrt(np.mean((second_order_step(t, ts, a, b, wn, z, d) - p) ** 2)) for t, p, ts, a, b, _ in wins])
             bad = rms > np.maximum(3 * np.median(rms), 2 * sigma_p)
+            bad |= odd_steps(wins, wn, z, d, sigma_p)
             g = max_unit_rate(wn, z)
             for i, (t, p, ts, a, b, nm) in enumerate(wins):
                 f = fill[nm]
