@@ -116,6 +116,21 @@ def test_kernel_agrees_with_the_model_functions():
     assert r["orifice_flow"][1:] == pytest.approx(q2, rel=1e-9, abs=1e-12)
 
 
+def test_kernel_pchip_curves_match_the_models():
+    prof = copy.deepcopy(PROFILE)
+    prof["flow_valve"]["flow_coefficient"]["interpolation"] = "pchip"
+    prof["relief_valve"]["calibration"]["interpolation"] = "pchip"
+    m = ValveMachine.from_profile(prof)
+    t = np.array([0.0, 1.0])
+    r = m.simulate(t, np.array([1.8, 9.0]), np.array([10.0, 10.0]), x0=0.14)
+    fc = prof["flow_valve"]["flow_coefficient"]
+    K = flow_coefficient(delayed_command(r.t, t, [1.8, 9.0], 0.03), fc["x"], fc["y"], 1.71, 9.1, "pchip")
+    assert r["valve_flow"] == pytest.approx(valve_flow(K, 1.9e7 + P0, r["line_pressure"]), rel=1e-9, abs=1e-15)
+    assert m.relief_setting(2.0) != pytest.approx(machine().relief_setting(2.0), rel=1e-3)  # pchip is not the lines
+    r = m.simulate(np.array([0.0, 1.0]), np.full(2, 10.0), np.full(2, 2.0), x0=0.03, fixed=True)
+    assert r["line_pressure"][-1] - P0 == pytest.approx(m.relief_setting(2.0), rel=1e-9)
+
+
 def test_oil_is_conserved_with_the_valve_closed():
     # ram against the mold, no leak: V_l P_l + V_a P_a is constant (6.5, 6.15)
     m = machine(flow_valve__leakage_coefficient=0.0, flow_valve__orifice_coefficient_packing=1e-8)
@@ -161,6 +176,9 @@ def test_bad_inputs():
     m = machine()
     with pytest.raises(BadInput, match="flow_valve_voltage = 11.0 V at t = 1.0 s is outside 0-10 V"):
         m.simulate(np.array([0.0, 1.0]), np.array([0.0, 11.0]), np.array([5.0, 5.0]), x0=0.1)
+    # a measured command a little below 0 V (ADC noise) is clipped, not refused
+    r = m.simulate(np.array([0.0, 0.1]), np.array([-0.05, -0.05]), np.array([10.0, 10.05]), x0=0.1)
+    assert r["flow_valve_voltage"][0] == 0.0 and r["relief_valve_voltage"][-1] == 10.0
     with pytest.raises(BadInput, match="outside the stroke"):
         m.simulate(*const(1.0, 5.0, 5.0), x0=-0.01)
     with pytest.raises(BadInput, match="negative stroke"):

@@ -361,8 +361,9 @@ class ValveMachine:
         Parameters
         ----------
         t : sample times of the voltages [s], increasing; the run covers t[0]..t_end
-        flow_valve_voltage : flow-valve command [V], 0-10, linearly interpolated
-        relief_valve_voltage : relief-valve command [V], 0-10
+        flow_valve_voltage : flow-valve command [V], 0-10 (measured values up to 0.1 V
+            outside are clipped), linearly interpolated
+        relief_valve_voltage : relief-valve command [V], 0-10, likewise
         x0 : ram position at the start (and after each reset) [m], 0 < x0 < stroke
         contact_position : position of the solid mold [m]: reaching it fixes the ram and
             reduces the orifice (packing, 6.1.4); None: open air down to the front stop
@@ -381,7 +382,8 @@ class ValveMachine:
         t = np.asarray(t, dtype=float)
         vf = np.asarray(flow_valve_voltage, dtype=float)
         vr = np.asarray(relief_valve_voltage, dtype=float)
-        _check_inputs(t, vf, vr)
+        vf, vr = _check_inputs(t, vf, vr)
+        t = np.ascontiguousarray(t)
         t_end = float(t[-1] if t_end is None else t_end)
         x_contact = self._check_position(x0, contact_position, fixed)
         decim = _decimation(dt, sample_rate)
@@ -454,16 +456,24 @@ def _decimation(dt: float, sample_rate: float) -> int:
     return decim
 
 
-def _check_inputs(t, vf, vr) -> None:
+#: measured commands may stray this far outside 0-10 V (ADC noise); they are clipped [V]
+VOLTAGE_SLACK = 0.1
+
+
+def _check_inputs(t, vf, vr) -> tuple[np.ndarray, np.ndarray]:
+    """Shapes, increasing time, voltages in 0-10 V (within `VOLTAGE_SLACK`, then clipped)."""
     if t.ndim != 1 or t.size < 1 or vf.shape != t.shape or vr.shape != t.shape:
         raise BadInput("the valve voltages need one sample per time stamp")
-    if t.size > 1 and np.any(np.diff(t) <= 0):
-        raise BadInput("the time stamps of the valve voltages must be strictly increasing")
+    if not np.all(np.isfinite(t)) or (t.size > 1 and np.any(np.diff(t) <= 0)):
+        raise BadInput("the time stamps of the valve voltages must be finite and strictly increasing")
+    out = []
     for name, v in (("flow_valve_voltage", vf), ("relief_valve_voltage", vr)):
-        bad = ~np.isfinite(v) | (v < 0.0) | (v > 10.0)
+        bad = ~np.isfinite(v) | (v < -VOLTAGE_SLACK) | (v > 10.0 + VOLTAGE_SLACK)
         if np.any(bad):
             i = int(np.argmax(bad))
             raise BadInput(f"{name} = {v[i]} V at t = {t[i]} s is outside 0-10 V")
+        out.append(np.ascontiguousarray(np.clip(v, 0.0, 10.0)))
+    return out[0], out[1]
 
 
 # ----------------------------------------------------------------------------------------
