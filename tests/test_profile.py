@@ -154,6 +154,21 @@ def test_fresh_file_has_the_layout_of_the_examples(tmp_path: Path):
     pyyaml_agrees(p)
 
 
+def test_numpy_values_from_a_fitter_are_written_as_plain_floats(servo: Path):
+    import numpy as np
+
+    update_profile(servo, ("pump",), {
+        "inertia": {"value": np.float64(0.021), "unit": "kg m^2", "stderr": np.float32(0.5), "source": "fit/pump"},
+        "eta_hm": {"x": np.array([0.0, 1.0e7]), "y": np.array([0.8, 0.9]), "x_unit": "Pa", "y_unit": "1",
+                   "interpolation": "linear", "source": "fit/pump"}},
+        fits_record(subsystem="pump", logs=[], metrics={**METRICS, "n_samples": np.int64(12)}))
+    text = servo.read_text()
+    assert "  inertia: {value: 0.021, unit: kg m^2, stderr: 0.5, source: fit/pump}\n" in text
+    assert "    x: [0.0, 1.0e+7]\n    y: [0.8, 0.9]\n" in text
+    assert "      n_samples: 12\n" in text
+    pyyaml_agrees(servo)
+
+
 def test_write_refuses_an_invalid_profile_and_leaves_the_file(servo: Path):
     before = servo.read_bytes()
     data = read_profile(servo)
@@ -355,6 +370,14 @@ BAD = [
      "YAML:"),
     ("not a mapping", "d_c: {value: 1500.0, unit: N, source: given}", "d_c: [1500.0, N]", "friction.d_c", 0,
      "expected a mapping, got a list"),
+    ("null parameter", "d_c: {value: 1500.0, unit: N, source: given}", "d_c: null", "friction.d_c", 0,
+     "expected a mapping, got None"),
+    ("empty section", "friction:\n  # cylinder seal friction of a 100 t unit: 1.5 kN breakaway, about 2.3 kN at 150 mm/s\n"
+     "  d_v: {value: 4000.0, unit: N s/m, source: given}\n  d_q: {value: 8000.0, unit: N s^2/m^2, source: given}\n"
+     "  d_c: {value: 1500.0, unit: N, source: given}\n  v_t0: {value: 0.008, unit: m/s, source: given}\n", "friction:\n",
+     "friction", 0, "expected a mapping, got None"),
+    ("scalar for a parameter", "d_c: {value: 1500.0, unit: N, source: given}", "d_c: 1500.0", "friction.d_c", 0,
+     "expected a mapping, got 1500.0 (a parameter is {value: ..., unit: ...})"),
     ("unknown drive", "drive: servo_pump", "drive: servo", "machine.drive", 0, "unknown drive 'servo' (servo_pump or valve)"),
     ("unknown schema", "schema: imm-ident/profile/1", "schema: imm-ident/profile/2", "schema", 0, "unknown schema"),
     ("second document", "fits: []", "fits: []\n---\nfits: []", "", 1, "more than one YAML document"),

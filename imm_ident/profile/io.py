@@ -20,6 +20,7 @@ import difflib
 import hashlib
 import io
 import math
+import numbers
 import os
 import re
 import stat
@@ -314,16 +315,20 @@ def to_plain(node: Any, *, _in_fits: bool = False, _loc: tuple = ()) -> Any:
         return out
     if isinstance(node, (list, tuple)):
         return [to_plain(v, _in_fits=_in_fits, _loc=_loc + (i,)) for i, v in enumerate(node)]
-    if isinstance(node, bool) or node is None:
-        return node if not isinstance(node, bool) else bool(node)
-    if isinstance(node, int):
-        return int(node) if _in_fits else float(node)
-    if isinstance(node, float):
-        return float(node)
+    if node is None:
+        return None
     if isinstance(node, str):
         return str(node)
+    if isinstance(node, bool) or type(node).__name__ == "bool_":  # numpy bools too
+        return bool(node)
+    if isinstance(node, numbers.Integral):
+        return int(node) if _in_fits else float(node)
+    if isinstance(node, numbers.Real):
+        return float(node)
     if isinstance(node, (_dt.datetime, _dt.date)):
         return _iso(node)
+    if hasattr(node, "tolist"):  # numpy arrays and scalars given by a fitter
+        return to_plain(node.tolist(), _in_fits=_in_fits, _loc=_loc)
     raise _TypeIssue(_loc, f"unsupported value {node!r}")
 
 
@@ -348,8 +353,8 @@ def _line_of(tree: Any, loc: Sequence[Any]) -> int | None:
             if isinstance(node, CommentedMap) and part in node:
                 line = node.lc.key(part)[0] + 1
                 child = node[part]
-                if not isinstance(child, (CommentedMap, CommentedSeq)):
-                    line = node.lc.value(part)[0] + 1
+                if child is not None and not isinstance(child, (CommentedMap, CommentedSeq)):
+                    line = node.lc.value(part)[0] + 1  # an empty value: its key's line
                 node = child
             elif isinstance(node, CommentedSeq) and isinstance(part, int) and 0 <= part < len(node):
                 line = node.lc.item(part)[0] + 1
@@ -395,7 +400,8 @@ def _message(err: dict[str, Any]) -> str:
     if kind == "finite_number":
         return f"{inp!r} is not a finite number"
     if kind in ("model_type", "dict_type", "model_attributes_type"):
-        return f"expected a mapping, got {_shown(inp)}"
+        hint = " (a parameter is {value: ..., unit: ...})" if isinstance(inp, (int, float)) and not isinstance(inp, bool) else ""
+        return f"expected a mapping, got {_shown(inp)}{hint}"
     if kind == "list_type":
         return f"expected a list, got {_shown(inp)}"
     if kind == "string_type":
@@ -801,8 +807,6 @@ def sha256_file(path: str | Path) -> str:
 
 
 def _metric(name: str, v: Any) -> Any:
-    import numbers
-
     if v is None or isinstance(v, bool):
         return v
     if isinstance(v, numbers.Integral):

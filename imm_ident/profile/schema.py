@@ -75,8 +75,8 @@ class Parameter(_Strict):
     value: Float
     unit: str
     stderr: Optional[NonNegFloat] = None
-    note: Optional[str] = None
-    source: Optional[Source] = None
+    note: str = None  # absent unless said; never null
+    source: Source = None
 
     @model_validator(mode="before")
     @classmethod
@@ -107,10 +107,10 @@ class Curve(_Strict):
     y: list[Float] = Field(min_length=2)
     x_unit: str
     y_unit: str
-    y_stderr: Optional[list[NonNegFloat]] = None
+    y_stderr: list[NonNegFloat] = None
     interpolation: Literal["linear", "pchip"]
-    source: Optional[Source] = None
-    note: Optional[str] = None
+    source: Source = None
+    note: str = None
 
     @model_validator(mode="before")
     @classmethod
@@ -280,9 +280,9 @@ def _section(name: str, table: dict[str, Any], doc: str, base: type = _Strict, *
     for key, spec in table.items():
         if isinstance(spec, tuple):
             unit, kind, desc = spec
-            fields[key] = (Optional[param(unit, kind)], Field(None, description=f"{desc} [{unit}]"))
+            fields[key] = (param(unit, kind), Field(None, description=f"{desc} [{unit}]"))
         else:
-            fields[key] = (Optional[spec], None)
+            fields[key] = (spec, None)
     fields.update(extra)
     model = create_model(name, __base__=base, __doc__=doc, **fields)
     return model
@@ -378,7 +378,7 @@ Mold = _section(
     },
     "A mold (Sec. 3.3.2).",
     base=_MoldBase,
-    polymer=(Optional[Ident], Field(None, description="id of a polymer in `polymers`")),
+    polymer=(Ident, Field(None, description="id of a polymer in `polymers`")),
 )
 
 
@@ -428,12 +428,12 @@ class ServoProfile(_ProfileBase):
     """A profile of the paper's servo-pump machine."""
 
     machine: ServoMachine
-    constants: Optional[ServoConstants] = None  # type: ignore[valid-type]
-    friction: Optional[ServoFriction] = None  # type: ignore[valid-type]
-    pump: Optional[Pump] = None  # type: ignore[valid-type]
-    oil: Optional[ServoOil] = None  # type: ignore[valid-type]
-    polymers: Optional[dict[Ident, Polymer]] = None  # type: ignore[valid-type]
-    molds: Optional[dict[Ident, Mold]] = None  # type: ignore[valid-type]
+    constants: ServoConstants = None  # type: ignore[valid-type]
+    friction: ServoFriction = None  # type: ignore[valid-type]
+    pump: Pump = None  # type: ignore[valid-type]
+    oil: ServoOil = None  # type: ignore[valid-type]
+    polymers: dict[Ident, Polymer] = None  # type: ignore[valid-type]
+    molds: dict[Ident, Mold] = None  # type: ignore[valid-type]
     fits: list[FitRecord] = Field(default_factory=list)
 
 
@@ -441,13 +441,13 @@ class ValveProfile(_ProfileBase):
     """A profile of the thesis's valve machine."""
 
     machine: ValveMachine
-    constants: Optional[ValveConstants] = None  # type: ignore[valid-type]
-    flow_valve: Optional[FlowValve] = None  # type: ignore[valid-type]
-    relief_valve: Optional[ReliefValve] = None  # type: ignore[valid-type]
-    friction: Optional[ValveFriction] = None  # type: ignore[valid-type]
-    oil: Optional[ValveOil] = None  # type: ignore[valid-type]
-    polymers: Optional[dict[Ident, Polymer]] = None  # type: ignore[valid-type]
-    molds: Optional[dict[Ident, Mold]] = None  # type: ignore[valid-type]
+    constants: ValveConstants = None  # type: ignore[valid-type]
+    flow_valve: FlowValve = None  # type: ignore[valid-type]
+    relief_valve: ReliefValve = None  # type: ignore[valid-type]
+    friction: ValveFriction = None  # type: ignore[valid-type]
+    oil: ValveOil = None  # type: ignore[valid-type]
+    polymers: dict[Ident, Polymer] = None  # type: ignore[valid-type]
+    molds: dict[Ident, Mold] = None  # type: ignore[valid-type]
     fits: list[FitRecord] = Field(default_factory=list)
 
 
