@@ -137,6 +137,15 @@ def _held(tk, vk, t, ptr):
 
 
 @njit(cache=True, error_model="numpy")
+def _event(ev_t, ev_code, n_ev, t, code):
+    """Record an event (as many as the buffers hold; the count goes on)."""
+    if n_ev < ev_t.size:
+        ev_t[n_ev] = t
+        ev_code[n_ev] = code
+    return n_ev + 1
+
+
+@njit(cache=True, error_model="numpy")
 def _orifice_step(r, hk):
     """Root of d = r - hk sgn(d) sqrt|d| (backward Euler of the orifice, 6.13): sqrt|d|, sgn."""
     u = 0.5 * (-hk + np.sqrt(hk * hk + 4.0 * abs(r)))
@@ -208,6 +217,8 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
     q2 = 0.0
     ff = 0.0
     state = np.empty(6)
+    status = 0
+    i = 0
     for i in range(n_steps + 1):
         t = t0 + i * h
         # --- controller (mode 1): one sample every ctl_dt ----------------------------
@@ -267,13 +278,8 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
         if i % decim == 0:
             j = i // decim
             if not (np.isfinite(pl) and np.isfinite(pa) and np.isfinite(v) and np.isfinite(x)):
-                state[0] = x
-                state[1] = v
-                state[2] = pl
-                state[3] = pa
-                state[4] = pr
-                state[5] = wr
-                return 1, i, n_ev, state
+                status = 1
+                break
             if closed_loop:
                 vf_now = _held(in_t, in_vf, t, ptr_p)
                 vr_now = _held(in_t, in_vr, t, ptr_r)
@@ -311,10 +317,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                 ff = sg * F_c
                 v = (fd - ff) / m * (1.0 - th) * h
                 stuck = False
-                if n_ev < ev_t.size:
-                    ev_t[n_ev] = t - (1.0 - th) * h
-                    ev_code[n_ev] = EV_BREAKAWAY
-                n_ev += 1
+                n_ev = _event(ev_t, ev_code, n_ev, t - (1.0 - th) * h, EV_BREAKAWAY)
             else:
                 v = 0.0
         if fixed == 0 and not stuck:
@@ -331,10 +334,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                 v_new = 0.0
                 stuck = True
                 ff = fd
-                if n_ev < ev_t.size:
-                    ev_t[n_ev] = t + h
-                    ev_code[n_ev] = EV_STICK
-                n_ev += 1
+                n_ev = _event(ev_t, ev_code, n_ev, t + h, EV_STICK)
             v = v_new
         x_new = x + h * v
         if fixed == 0 and x_new <= par[X_CONTACT]:
@@ -346,19 +346,11 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
             v = (x_new - x) / h  # volume change of this step, then at rest
             fixed = 1 if par[X_CONTACT] > 0.0 else 2
             t_contact = t + th * h
-            if n_ev < ev_t.size:
-                ev_t[n_ev] = t_contact
-                ev_code[n_ev] = EV_CONTACT if fixed == 1 else EV_END_STOP
-            n_ev += 1
+            n_ev = _event(ev_t, ev_code, n_ev, t_contact, EV_CONTACT if fixed == 1 else EV_END_STOP)
         x = x_new
         if x > par[X_REAR]:
-            state[0] = x
-            state[1] = v
-            state[2] = pl
-            state[3] = pa
-            state[4] = pr
-            state[5] = wr
-            return 2, i, n_ev, state
+            status = 2
+            break
         # --- relief transient, exact ZOH of 6.1.4.1; the line is held at its new value ------
         e_r = pr - p_set
         pr_new = p_set + par[PHI00] * e_r + par[PHI01] * wr
@@ -396,4 +388,4 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
     state[3] = pa
     state[4] = pr
     state[5] = wr
-    return 0, n_steps, n_ev, state
+    return status, i, n_ev, state
