@@ -261,3 +261,26 @@ def test_a_few_outliers_do_not_move_the_fits():
     c = rv.curves["calibration"]
     assert np.max(np.abs(evaluate_curve((c.x, c.y, "linear"), prof["relief_valve"]["calibration"]["x"]) / ty - 1)) < 0.01
     assert rv.params["damping_ratio"].value == pytest.approx(0.45, rel=0.05)
+
+
+def test_leakage_is_fitted_where_a_stall_excites_it():
+    """A last stroke into the front stop, then 6 s with the valve shut: the trapped
+    pressure (up to the relief setting) decays through the seal leak only (6.14)."""
+    from imm_ident.sim import valve
+
+    m = valve.ValveMachine.from_profile(truth())
+    tk, vf, t, resets = [0.0], [0.0], 0.5, []
+    for V in [1.5, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 9.5, 10.0]:
+        tk += [t - 1e-6, t, t + 0.8 - 1e-6, t + 0.8]
+        vf += [0.0, V, V, 0.0]
+        t += 1.2
+        resets.append(t - 0.1)
+    tk += [t - 1e-6, t, t + 3.0 - 1e-6, t + 3.0, t + 9.0]
+    vf += [0.0, 10.0, 10.0, 0.0, 0.0]
+    resp = m.simulate(np.array(tk), np.array(vf), np.full(len(tk), 10.0), x0=0.14, resets=resets, t_end=t + 9.0)
+    assert "end_stop" in resp.events
+    log = measure(valve.response_to_log(resp, {"experiment": "flow_valve_sweep", "machine": "demo-valve-01"}), layer(1000.0, 1.0, "none"), seed=4)
+    c1 = FlowValveFitter().fit([log], truth()).params["leakage_coefficient"]
+    assert c1.stderr is not None and c1.note is None
+    assert c1.value == pytest.approx(truth()["flow_valve"]["leakage_coefficient"]["value"], rel=0.1)
+    assert c1.stderr < 0.1 * c1.value

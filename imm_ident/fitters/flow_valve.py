@@ -775,33 +775,45 @@ class FlowValveFitter:
         return plotting.flow_valve_figures(result, Path(outdir))
 
 
-def leakage_from_stalls(sweeps: Sequence[SweepData], *, A_a: float, V_l: float, V_a0: float, beta: float, rest_level: float, min_duration: float = 0.5):
+def leakage_from_stalls(sweeps: Sequence[SweepData], *, A_a: float, V_l: float, V_a0: float, beta: float, rest_level: float, min_duration: float = 0.2):
     """C_1 from the decay of a trapped pressure with the valve shut and the ram still (6.14).
 
     With no flow in and no motion, line and actuator (joined by the orifice) lose oil
-    only by the leak: (V_l + V_a)/beta dP_a/dt = -C_1 P_a. Returns (C_1, stderr, count).
+    only by the leak: (V_l + V_a)/beta dP_a/dt = -C_1 P_a. Stalls are the stretches of
+    the shut-valve plateaus where the ram stands (its position within 10 noise sigmas)
+    under a pressure above 20 noise sigmas, at least `min_duration` long, less their
+    first 50 ms (line and actuator still equalising) and the line delay. Each gives
+    C_1 = -(V_l + V_a)/beta (dP_a/dt) / P_a from a robust line; they are combined by
+    weighted mean. Returns (C_1, stderr, count).
     """
     from imm_ident.models.actuator import actuator_volume
 
     est, ses = [], []
     for sw in sweeps:
+        sx = max(seg.noise_sigma(sw.x), 1e-9)
+        sp = max(seg.noise_sigma(sw.p_a), 1.0)
+        still_v = np.abs(seg.local_slope(sw.t, sw.x, 0.05)) < max(20 * sx / 0.05, 1e-5)
         for p in sw.plateaus:
             if p.level > rest_level or p.duration < min_duration:
                 continue
-            m = (sw.t >= p.t_start + 0.1) & (sw.t <= p.t_end - 0.05)
-            if m.sum() < 50:
-                continue
-            xs = sw.x[m]
-            if np.ptp(xs) > max(10 * seg.noise_sigma(xs), 1e-4):
-                continue  # the ram moves (pull-back): not a stall
-            pa = sw.p_a[m]
-            pm = float(np.mean(pa))
-            if pm < 20 * max(seg.noise_sigma(pa), 1.0):
-                continue
-            slope, _, s_slope, _ = robust_line(sw.t[m], pa)
-            Vt = V_l + float(np.mean(actuator_volume(xs, A_a, V_a0)))
-            est.append(-Vt / beta * slope / pm)
-            ses.append(Vt / beta * s_slope / pm)
+            idx = np.arange(p.i_start, p.i_end)
+            ok = still_v[idx] & (sw.p_a[idx] > 20 * sp)
+            edges = np.diff(np.concatenate([[0], ok.astype(int), [0]]))
+            for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]):
+                seg_i = idx[a:b]
+                tt = sw.t[seg_i]
+                m = tt >= tt[0] + 0.05
+                if tt[-1] - tt[0] < min_duration or m.sum() < 50:
+                    continue
+                tt, pa, xs = tt[m], sw.p_a[seg_i][m], sw.x[seg_i][m]
+                if np.ptp(xs) > max(10 * sx, 1e-5):
+                    continue
+                slope, _, s_slope, _ = robust_line(tt, pa)
+                pm = float(np.mean(pa))
+                Vt = V_l + float(np.mean(actuator_volume(xs, A_a, V_a0)))
+                if np.isfinite(s_slope):
+                    est.append(-Vt / beta * slope / pm)
+                    ses.append(Vt / beta * s_slope / pm)
     if not est:
         return None, None, 0
     e, s = np.array(est), np.array(ses)
@@ -809,5 +821,5 @@ def leakage_from_stalls(sweeps: Sequence[SweepData], *, A_a: float, V_l: float, 
     c1 = float(np.sum(w * e) / np.sum(w))
     se = float(1.0 / math.sqrt(np.sum(w)))
     if e.size > 2:
-        se = max(se, float(np.std(e, ddof=1) / math.sqrt(e.size)))
+        se = max(se, float(np.sqrt(np.sum(w * (e - c1) ** 2) / np.sum(w) / (e.size - 1))))
     return c1, se, int(e.size)
