@@ -101,7 +101,8 @@ def smooth(y: np.ndarray, window: int, deriv: int = 0, dt: float = 1.0) -> np.nd
     if window < 3:
         return np.gradient(y, dt) if deriv == 1 else (np.zeros_like(y) if deriv else y.copy())
     order = 3 if deriv >= 2 and window > 5 else 2
-    return savgol_filter(y, window, order, deriv=deriv, delta=dt, mode="interp")
+    # mirror at the ends (fast); the fitters leave the first and last windows out
+    return savgol_filter(y, window, order, deriv=deriv, delta=dt, mode="mirror")
 
 
 def runs(mask: np.ndarray) -> list[tuple[int, int]]:
@@ -357,7 +358,7 @@ def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None 
     if w is not None:
         X = X * w[:, None]
         F = F * w
-    coef, *_ = np.linalg.lstsq(X, F, rcond=None)
+    coef = np.linalg.solve(X.T @ X + 1e-12 * np.eye(3) * np.trace(X.T @ X), X.T @ F)
     r = F - X @ coef
     return coef, float(np.dot(r, r))
 
@@ -414,17 +415,27 @@ class FrictionFitter:
         vmax = float(np.max(np.abs(v)))
         grid = np.geomspace(2e-4, max(0.5 * vmax, 1e-3), 40)
         costs = []
+        # the robust search runs on a subsample; the final fit uses every sample
+        stride = max(1, v.size // 3000)
+        vs_, Fs_ = v[::stride], F[::stride]
         for vt in grid:
-            coef, c = _linear_fit(v, F, vt)
+            coef, c = _linear_fit(vs_, Fs_, vt)
             costs.append((c, vt, coef))
         costs.sort(key=lambda r: r[0])
         starts = [costs[0]] + [r for r in costs[1:] if all(abs(math.log(r[1] / s[1])) > 0.5 for s in costs[:1])][:2]
 
-        def residual(pars, vv, FF, ww):
-            p = pars.valuesdict()
-            from imm_ident.models.friction import cylinder_friction
+        from imm_ident.models.friction import cylinder_friction
 
-            return (FF - cylinder_friction(vv, p["d_v"], p["d_q"], p["d_c"], p["v_t0"])) * ww
+        def residual(pars, vv, FF):
+            p = pars.valuesdict()
+            return FF - cylinder_friction(vv, p["d_v"], p["d_q"], p["d_c"], p["v_t0"])  # eq. (2)
+
+        def jacobian(pars, vv, FF):
+            p = pars.valuesdict()
+            z = vv / p["v_t0"]
+            th = np.tanh(z)
+            # d(residual)/d(d_v, d_q, d_c, v_t0), in the order of the parameters
+            return -np.column_stack([vv, vv * np.abs(vv), th, p["d_c"] * (1.0 - th * th) * (-z / p["v_t0"])])
 
         def make_params(coef, vt):
             pars = lmfit.Parameters()
@@ -436,24 +447,23 @@ class FrictionFitter:
 
         scale = float(np.median(np.abs(F - np.median(F)))) or 1.0
         f_scale = 0.05 * scale
-
         def robust_cost(r):
-            z = (residual(r.params, v, F, np.ones_like(v)) / f_scale) ** 2
+            z = (residual(r.params, vs_, Fs_) / f_scale) ** 2
             return float(np.sum(2.0 * (np.sqrt(1.0 + z) - 1.0)))  # soft_l1 of scipy
 
         best, best_cost = None, np.inf
         for _, vt, coef in starts:
-            r = lmfit.minimize(residual, make_params(coef, vt), args=(v, F, np.ones_like(v)), method="least_squares", loss="soft_l1", f_scale=f_scale)
+            r = lmfit.minimize(residual, make_params(coef, vt), args=(vs_, Fs_), method="least_squares", loss="soft_l1", f_scale=f_scale)
             c = robust_cost(r)
             if c < best_cost:
                 best, best_cost = r, c
         # outliers out, then a plain least-squares fit for the covariance
-        res0 = residual(best.params, v, F, np.ones_like(v))
+        res0 = residual(best.params, v, F)
         sigma = 1.4826 * float(np.median(np.abs(res0 - np.median(res0)))) or 1.0
         keep = np.abs(res0) < self.outlier_sigma * sigma
         n_out = int((~keep).sum())
-        final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep], np.ones(keep.sum())), method="leastsq")
-        resid = residual(final.params, v[keep], F[keep], np.ones(keep.sum()))
+        final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
+        resid = residual(final.params, v[keep], F[keep])
         inflate = effective_samples_factor(resid)
         names = ["d_v", "d_q", "d_c", "v_t0"]
         errs, corr, atb = lmfit_report(final, names, inflate)

@@ -358,8 +358,10 @@ def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float |
     return TorqueSamples(log.name, tt[sl], tau[sl], n[sl], dn[sl], dp[sl])
 
 
-def _knots(p_max: float) -> np.ndarray:
-    return np.array([0.0, 0.1, 0.25, 0.5, 0.75, 1.0]) * p_max
+def _knots(p_lo: float, p_max: float) -> np.ndarray:
+    """Knots of the eta_hm curve over the pressure rises reached, closer where it bends
+    (at low pressure the constant friction share of the torque dominates, Fig. 7)."""
+    return p_lo + np.array([0.0, 0.05, 0.12, 0.25, 0.5, 0.75, 1.0]) * (p_max - p_lo)
 
 
 class PumpFitter:
@@ -368,8 +370,9 @@ class PumpFitter:
     subsystem = "pump"
     experiments = KINDS
 
-    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, **options: Any) -> None:
+    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, eta_hm_max_stderr: float = 0.01, **options: Any) -> None:
         self.n_min = n_min
+        self.eta_hm_max_stderr = eta_hm_max_stderr  # knots less sure than this are left out
         self.n_still = n_still
         self.options = options
 
@@ -411,16 +414,18 @@ class PumpFitter:
         offsets: dict[str, list[float]] = {"cylinder_pressure": [], "pump_pressure": []}
         # dry runs first: only they show the sensors' zero errors; the others take them
         logs = sorted(logs, key=lambda lg: lg.experiment != "dry_run")
+        mean_off: dict[str, float] = {}
         for lg in logs:
-            fs = flow_samples(lg, profile, "pump", n_min=self.n_min)
+            fs = flow_samples(lg, profile, "pump", n_min=self.n_min, offsets=mean_off if lg.experiment != "dry_run" else None)
             samples.append(fs)
-            for k, v in fs.offsets.items():
-                if v is not None:
-                    offsets[k].append(v)
-        mean_off = {k: float(np.mean(v)) for k, v in offsets.items() if v}
+            if lg.experiment == "dry_run":
+                for k, v in fs.offsets.items():
+                    if v is not None:
+                        offsets[k].append(v)
+                mean_off = {k: float(np.mean(v)) for k, v in offsets.items() if v}
         # logs without a zero-flow stretch take the sensors' offsets from the others
         for i, (lg, fs) in enumerate(zip(logs, samples)):
-            if any(fs.offsets[k] is None and k in mean_off for k in fs.offsets):
+            if lg.experiment == "dry_run" and any(fs.offsets[k] is None and k in mean_off for k in fs.offsets):
                 samples[i] = flow_samples(lg, profile, "pump", n_min=self.n_min, offsets=mean_off)
         for k, v in mean_off.items():
             metrics[f"{k}_offset"] = v
@@ -507,7 +512,10 @@ class PumpFitter:
         import lmfit
 
         dp_max = max(float(np.percentile(s.dp, 99.5)) for s in ts)
-        knots = _knots(max(dp_max, 1e5))
+        # below the lowest pressures reached the torque (9) says nothing of eta_hm
+        dp_all = np.concatenate([s.dp[np.abs(s.n) > self.n_still] for s in ts])
+        dp_lo = max(0.0, float(np.percentile(dp_all, 1.0))) if dp_all.size else 0.0
+        knots = _knots(dp_lo, max(dp_max, dp_lo + 1e5))
         tau = np.concatenate([s.tau for s in ts])
         n = np.concatenate([s.n for s in ts])
         dn = np.concatenate([s.dn for s in ts])
@@ -555,7 +563,26 @@ class PumpFitter:
         def jac(pars):
             return -Xk
 
-        final = lmfit.minimize(residual, pars, method="leastsq", Dfun=jac)
+        lin = lmfit.minimize(residual, pars, method="leastsq", Dfun=jac)
+        # refine with the curve the profile stores: eta_hm itself, pchip between the knots
+        from imm_ident.models.curves import evaluate_curve
+
+        keep_dn, keep_n, keep_dp = dn[keep], n[keep], dp[keep]
+        base = np.column_stack([2 * math.pi * keep_dn, np.sign(keep_n), keep_n])
+        hyd = V_th * keep_dp / (2 * math.pi)
+        cpars = lmfit.Parameters()
+        for nm in ("inertia", "d_c_mot", "d_v_mot"):
+            cpars.add(nm, value=lin.params[nm].value, min=pars[nm].min, max=pars[nm].max)
+        for k in range(knots.size):
+            cpars.add(f"eta_hm_{k}", value=float(np.clip(1.0 / lin.params[f"inv_eta_{k}"].value, 0.21, 0.999)), min=0.2, max=1.0)
+
+        def residual_c(p):
+            eta = evaluate_curve((knots, np.array([p[f"eta_hm_{k}"].value for k in range(knots.size)]), "pchip"), np.maximum(keep_dp, 0.0))
+            return yk - (base @ np.array([p["inertia"].value, p["d_c_mot"].value, p["d_v_mot"].value]) + hyd / eta)  # eq. (10) with (9), (11)
+
+        final = lmfit.minimize(residual_c, cpars, method="leastsq")
+        residual = residual_c
+        names = ["inertia", "d_c_mot", "d_v_mot"] + [f"eta_hm_{k}" for k in range(knots.size)]
         resid = residual(final.params)
         infl = effective_samples_factor(resid)
         errs, c2, atb = lmfit_report(final, names, infl)
@@ -563,16 +590,13 @@ class PumpFitter:
             params[nme] = estimate(final.params[nme].value, unit, errs[nme], nme in atb)
             if nme in atb:
                 warnings.append(f"{nme} is at a bound of the fit ({final.params[nme].value:.4g})")
-        # eta_hm = 1 / w at the knots; knots the pressures reached do not support are left out
-        w = np.array([final.params[f"inv_eta_{k}"].value for k in range(knots.size)])
-        we = [errs[f"inv_eta_{k}"] for k in range(knots.size)]
-        y = 1.0 / w
-        ye = [None if e is None else e / wk**2 for e, wk in zip(we, w)]
-        support = phi[keep].sum(axis=0) * 0  # weight of the data at each knot, in samples
+        # knots the pressures reached do not support are left out
+        y = np.array([final.params[f"eta_hm_{k}"].value for k in range(knots.size)])
+        ye = [errs[f"eta_hm_{k}"] for k in range(knots.size)]
         support = np.array([float(np.sum(phi[keep, k] * (dp[keep] > 0.02 * knots[-1]))) for k in range(knots.size)])
-        good = [k for k in range(knots.size) if ye[k] is not None and ye[k] < 0.05 and support[k] > 20 and f"inv_eta_{k}" not in atb]
+        good = [k for k in range(knots.size) if ye[k] is not None and ye[k] < self.eta_hm_max_stderr and support[k] > 20 and f"eta_hm_{k}" not in atb]
         if len(good) < knots.size:
-            warnings.append(f"eta_hm: {knots.size - len(good)} of {knots.size} knots not determined by these logs (too few samples near them, or at a bound); left out")
+            warnings.append(f"eta_hm: {knots.size - len(good)} of {knots.size} knots not determined by these logs (stderr above {self.eta_hm_max_stderr:g}, too few samples near them, or at a bound); left out")
         if len(good) >= 2:
             curves["eta_hm"] = CurveEstimate(
                 tuple(float(knots[k]) for k in good), tuple(float(y[k]) for k in good), "Pa", "1",
@@ -580,17 +604,18 @@ class PumpFitter:
             )
         else:
             warnings.append("eta_hm not determined: the pump pressure hardly varies in these logs")
-        corr.update({k: v for k, v in c2.items() if not (k[0].startswith("inv_eta") and k[1].startswith("inv_eta"))})
+        corr.update({k: v for k, v in c2.items() if not (k[0].startswith("eta_hm") and k[1].startswith("eta_hm"))})
         m = fit_metrics(tau[keep], tau[keep] - resid, len(names))
         metrics.update({f"torque_{k}": v for k, v in m.items() if k in ("rmse", "nrmse", "r2")})
         if float(np.max(np.abs(dn[keep]))) * 2 * math.pi * final.params["inertia"].value < 3 * sigma:
             warnings.append("too little excitation for the inertia: the pump speed hardly accelerates")
-        th = np.array([final.params[nm].value for nm in names])
+        fp = final.params.valuesdict()
 
         def model(_p, n_, dn_, dp_):
-            ph = np.column_stack([np.interp(np.clip(dp_, knots[0], knots[-1]), knots, np.eye(knots.size)[k]) for k in range(knots.size)])
-            Xm = np.column_stack([2 * math.pi * dn_, np.sign(n_), n_, ph * (V_th * dp_ / (2 * math.pi))[:, None]])
-            return Xm @ th
+            from imm_ident.models.pump import drive_torque
+
+            eta = evaluate_curve((knots, np.array([fp[f"eta_hm_{k}"] for k in range(knots.size)]), "pchip"), np.maximum(dp_, 0.0))
+            return drive_torque(dn_, n_, dp_, 0.0, V_th, eta, fp["inertia"], fp["d_c_mot"], fp["d_v_mot"])  # eq. (10) rearranged
 
         return {"ts": ts, "params": None, "knots": knots, "keep": keep, "model": model, "tau": tau, "n": n, "dn": dn, "dp": dp}
 
