@@ -739,7 +739,7 @@ class FlowValveFitter:
         for sw in sweeps:
             for ch, off in sw.offsets.items():
                 if off:
-                    metrics[f"offset_{ch}"] = off
+                    metrics[f"offset_{ch}" + ("" if len(sweeps) == 1 else f" ({sw.name})")] = off
         if len(flows) < 5:
             warnings.append(f"only {len(flows)} voltage plateaus: too few segments for a reliable curve")
         segs = tuple(Segment(f.log, f.w_start, f.w_end, f"plateau {f.voltage:.3g} V") for f in flows)

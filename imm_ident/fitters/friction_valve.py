@@ -165,7 +165,7 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     }
     for sw in sweeps:
         if sw.offsets.get("cylinder_pressure"):
-            metrics["offset_cylinder_pressure"] = sw.offsets["cylinder_pressure"]
+            metrics["offset_cylinder_pressure" + ("" if len(sweeps) == 1 else f" ({sw.name})")] = sw.offsets["cylinder_pressure"]
     segs = tuple(Segment(r["log"], r["w"][0], r["w"][1], f"stroke {r['voltage']:.3g} V{' (stick-slip)' if r in sticky else ''}") for r in rows)
     return FitResult(
         subsystem="friction",

@@ -327,7 +327,12 @@ class ReliefValveFitter:
             se, _ = lmfit_stderr(cal.params[n])
             y_se.append(float("nan") if se is None else se)
         corr, cw = correlation_warnings(cal)
-        warnings.extend(cw)
+        # the breakpoint's pressure follows its voltage along the lines: say that, not "hardly told apart"
+        warnings.extend(
+            f"the breakpoint's voltage and pressure are correlated ({corr[('xb', 'yb')]:+.3f}): it moves along the lines; "
+            "both still have their own error bars" if w.startswith("parameters xb and yb") else w
+            for w in cw
+        )
         for n in ("xb",):
             if at_bound(cal.params[n]):
                 warnings.append("the calibration breakpoint is at the end of the voltage range: the data show one line")
@@ -418,7 +423,7 @@ class ReliefValveFitter:
         }
         for rl in rls:
             if rl.offset:
-                metrics[f"offset_{rl.channel}"] = rl.offset
+                metrics[f"offset_{rl.channel}" + ("" if len(rls) == 1 else f" ({rl.name})")] = rl.offset
         if len(used) < 6:
             warnings.append(f"only {len(used)} plateaus for a three-knot calibration: too few segments")
         segs = tuple(Segment(q.log, q.w_start, q.w_end, f"steady {q.voltage:.3g} V") for q in used)
