@@ -51,6 +51,21 @@ def test_steady_stroke_matches_the_algebra(V):
         assert ss["line_pressure"] - 4e5 == pytest.approx((q / 2e-7) ** 2, rel=1e-9)
 
 
+def test_stick_slip_below_the_breakaway_velocity_moves_at_the_mean_flow():
+    # 1.8 V gives about 0.5 mm/s, below D_v = 2 mm/s: the ram sticks and slips (6.18),
+    # and on average moves as the valve flow allows
+    m = machine()
+    r = m.simulate(*const(4.0, 1.8, 10.0), x0=0.14)
+    n_break = sum(1 for name, _ in r.meta["event_list"] if name == "breakaway")
+    assert n_break > 100
+    sel = r.t > 1.0
+    x, t = r["screw_position"][sel], r.t[sel]
+    assert (x[-1] - x[0]) / (t[-1] - t[0]) == pytest.approx(m.steady_state(1.8)["v"], rel=0.01)
+    # it never slides properly: the velocity stays inside the stick band, and it rests at times
+    assert np.max(np.abs(r["screw_velocity"][sel])) < 0.002
+    assert 0.01 < np.mean(r["ram_at_rest"][sel]) < 0.5
+
+
 def test_dead_zone_and_saturation_in_a_sweep():
     r = run_experiment(PROFILE, "flow_valve_sweep", options={"voltages": [1.5, 9.5, 10.0], "plateau_time": 0.8})
     p = r.meta["plateaus"]

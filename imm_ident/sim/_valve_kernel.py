@@ -296,7 +296,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
             out[j, O_QP] = qp
             out[j, O_Q2] = q2
             out[j, O_FF] = ff
-            out[j, O_STUCK] = 1.0 if (stuck or fixed) else 0.0
+            out[j, O_STUCK] = 1.0 if (stuck or fixed != 0) else 0.0
             out[j, O_FIXED] = fixed
         if i == n_steps:
             break
