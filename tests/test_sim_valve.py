@@ -61,9 +61,11 @@ def test_stick_slip_below_the_breakaway_velocity_moves_at_the_mean_flow():
     sel = r.t > 1.0
     x, t = r["screw_position"][sel], r.t[sel]
     assert (x[-1] - x[0]) / (t[-1] - t[0]) == pytest.approx(m.steady_state(1.8)["v"], rel=0.01)
-    # it never slides properly: the velocity stays inside the stick band, and it rests at times
+    # it never slides properly: the velocity stays inside the stick band
     assert np.max(np.abs(r["screw_velocity"][sel])) < 0.002
-    assert 0.01 < np.mean(r["ram_at_rest"][sel]) < 0.5
+    # at rest until the first breakaway (the pressure building up to F_c / A_a)
+    tb = r.events["breakaway"]
+    assert np.all(r["ram_at_rest"][r.t < tb] == 1.0) and r["ram_at_rest"][np.searchsorted(r.t, tb) + 1] == 0.0
 
 
 def test_dead_zone_and_saturation_in_a_sweep():
