@@ -177,7 +177,8 @@ def fit_calibration(V: np.ndarray, p: np.ndarray, sp: np.ndarray):
         return (relief_calibration(V, kk, [pp["y0"].value, pp["yb"].value, pp["y1"].value]) - p) / sp
 
     try:
-        return lmfit.minimize(res, pars, method="least_squares", loss="soft_l1", f_scale=3.0)
+        with np.errstate(invalid="ignore"):  # a singular covariance gives stderr None, said in the report
+            return lmfit.minimize(res, pars, method="least_squares", loss="soft_l1", f_scale=3.0)
     except (ValueError, np.linalg.LinAlgError) as exc:
         raise FitFailed(f"the relief calibration fit did not converge ({exc})") from None
 
