@@ -58,7 +58,10 @@ SERVO_SENSORS = SensorLayer(
     sensors={
         "screw_position": Sensor(resolution=1.0e-6),
         "screw_velocity": Sensor(noise=0.2 * MM, resolution=0.01 * MM),
-        "cylinder_pressure": Sensor(noise=0.25 * BAR, span=(-5.0 * BAR, 250.0 * BAR), bits=16),
+        # a precision transducer: sample-to-sample noise behind the 1 kHz anti-aliasing
+        # filter 0.02 % FS (the dry-run friction is only 1.2-2.3 bar of it); the accuracy
+        # class of such sensors (0.1-0.3 % FS) shows as a zero error, here on the pump side
+        "cylinder_pressure": Sensor(noise=0.05 * BAR, span=(-5.0 * BAR, 250.0 * BAR), bits=16),
         # the one sensor with a zero error: +0.6 bar (0.24 % FS), as a drifted transducer
         "pump_pressure": Sensor(noise=0.5 * BAR, span=(-5.0 * BAR, 250.0 * BAR), bits=12, offset=0.6 * BAR),
         "melt_pressure": Sensor(noise=2.5 * BAR, span=(-50.0 * BAR, 2500.0 * BAR), bits=16),
@@ -165,6 +168,11 @@ REST = 0.3
 PULL_BACK = (0.25, 0.15)
 
 MPA = 1.0e6
+#: Packing programs of the injections: about the hydraulic pressure at the end of the
+#: filling (a bumpless switch-over, as a setter tunes it), held until the part is solid,
+#: then reduced. Two levels over the slow and fast shots probe eq. (24) at two pressures.
+PACKING_SLOW = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (6.5 * MPA, 6.5 * MPA, 4 * MPA, 4 * MPA)}
+PACKING_FAST = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (12 * MPA, 12 * MPA, 6 * MPA, 6 * MPA)}
 
 
 def _steps(times: list[float], levels: list[float], ramp: float = 0.05) -> dict:
@@ -179,28 +187,49 @@ def _steps(times: list[float], levels: list[float], ramp: float = 0.05) -> dict:
 
 
 PLANS: tuple[LogPlan, ...] = (
-    # --- demo-servo-01: dry runs (paper, Fig. 7), three staircases over 5-150 mm/s ------
+    # --- demo-servo-01: dry runs (paper, Fig. 7): six staircases, 5-170 mm/s in all ------
     LogPlan(
         SERVO, "dry_run_1.mcap", "dry_run",
-        {"x_start": 0.20, "speed_positions": (0.20, 0.19, 0.17, 0.13, 0.08), "speed_profile": (0.005, 0.01, 0.02, 0.04, 0.06),
+        {"x_start": 0.22, "speed_positions": (0.22, 0.21, 0.19, 0.15), "speed_profile": (0.005, 0.01, 0.02, 0.04),
          **_steps([0.6, 1.2, 1.8], [2 * MPA, 6 * MPA, 10 * MPA, 14 * MPA])},
-        "Dry run (empty barrel), slow staircase: 5, 10, 20, 40, 60 mm/s from 200 mm to the end stop, then held "
+        "Dry run (empty barrel), slow staircase: 5, 10, 20, 40 mm/s from 220 mm to the end stop, then held "
         "against the stop under pressure control at 20, 60, 100 and 140 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_2.mcap", "dry_run",
-        {"x_start": 0.20, "speed_positions": (0.20, 0.17, 0.12, 0.07, 0.025), "speed_profile": (0.03, 0.07, 0.11, 0.15, 0.08),
+        {"x_start": 0.22, "speed_positions": (0.22, 0.12), "speed_profile": (0.03, 0.07),
          **_steps([0.5, 1.0, 1.5], [4 * MPA, 9 * MPA, 15 * MPA, 18 * MPA])},
-        "Dry run, fast staircase: 30, 70, 110, 150, 80 mm/s from 200 mm to the end stop (large pump accelerations), "
-        "then held against the stop at 40, 90, 150 and 180 bar.",
+        "Dry run: 30 then 70 mm/s from 220 mm to the end stop, then held against the stop at 40, 90, 150 and "
+        "180 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_3.mcap", "dry_run",
-        {"x_start": 0.20, "speed_positions": (0.20, 0.13, 0.085, 0.05, 0.025), "speed_profile": (0.13, 0.09, 0.05, 0.015, 0.025),
+        {"x_start": 0.22, "speed_positions": (0.22,), "speed_profile": (0.17,),
          "packing_times": (0.0, 1.5, 2.0, 2.6), "packing_pressures": (1 * MPA, 16 * MPA, 16 * MPA, 4 * MPA)},
-        "Dry run, descending staircase: 130, 90, 50, 15, 25 mm/s to the end stop, then a pressure ramp against the "
-        "stop from 10 to 160 bar and back to 40 bar. No velocity channel (the controller does not export it).",
+        "Dry run: one stroke at 170 mm/s (near the top speed) from 220 mm to the end stop, then a pressure ramp "
+        "against the stop from 10 to 160 bar and back to 40 bar. No velocity channel (the controller does not "
+        "export it).",
         drop=("screw_velocity",),
+    ),
+    LogPlan(
+        SERVO, "dry_run_4.mcap", "dry_run",
+        {"x_start": 0.22, "speed_positions": (0.22, 0.11), "speed_profile": (0.11, 0.06),
+         **_steps([0.8], [3 * MPA, 12 * MPA])},
+        "Dry run: 110 then 60 mm/s (a deceleration step) from 220 mm to the end stop, then held at 30 and "
+        "120 bar.",
+    ),
+    LogPlan(
+        SERVO, "dry_run_5.mcap", "dry_run",
+        {"x_start": 0.22, "speed_positions": (0.22, 0.10), "speed_profile": (0.14, 0.09),
+         **_steps([0.8], [5 * MPA, 17 * MPA])},
+        "Dry run: 140 then 90 mm/s from 220 mm to the end stop, then held at 50 and 170 bar.",
+    ),
+    LogPlan(
+        SERVO, "dry_run_6.mcap", "dry_run",
+        {"x_start": 0.22, "speed_positions": (0.22, 0.12, 0.05), "speed_profile": (0.05, 0.16, 0.015),
+         **_steps([0.8], [8 * MPA, 2 * MPA])},
+        "Dry run: 50 mm/s, a fast acceleration to 160 mm/s, and a hard deceleration to 15 mm/s before the end "
+        "stop, then held at 80 and 20 bar.",
     ),
     # --- melt cushion tests (paper, Fig. 9) ---------------------------------------------
     LogPlan(
@@ -219,26 +248,26 @@ PLANS: tuple[LogPlan, ...] = (
     ),
     # --- injections (paper, Figs. 10-12) ------------------------------------------------
     LogPlan(
-        SERVO, "injection_A_slow.mcap", "injection", {"speed": 0.03},
+        SERVO, "injection_A_slow.mcap", "injection", {"speed": 0.03, **PACKING_SLOW},
         "Injection into mold A at 30 mm/s (about 20 % of the top speed), switch-over by position 1 mm before the "
-        "fill end, packing at 60 bar hydraulic for 2 s, then 40 bar.",
+        "fill end, packing at 65 bar hydraulic (about 620 bar melt, the pressure at the end of the filling) for 1.5 s, then 40 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
-        SERVO, "injection_A_fast.mcap", "injection", {"speed": 0.14},
+        SERVO, "injection_A_fast.mcap", "injection", {"speed": 0.14, **PACKING_FAST},
         "Injection into mold A at 140 mm/s (near the top speed; the injection pressure limiter takes over near the "
-        "fill end), packing as in injection_A_slow.",
+        "fill end), packing at 120 bar hydraulic (about 1150 bar melt) for 1.5 s, then 60 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
-        SERVO, "injection_B_slow.mcap", "injection", {"speed": 0.03},
-        "Injection into mold B at 30 mm/s, switch-over by position 1 mm before the fill end, packing at 60 bar "
+        SERVO, "injection_B_slow.mcap", "injection", {"speed": 0.03, **PACKING_SLOW},
+        "Injection into mold B at 30 mm/s, switch-over by position 1 mm before the fill end, packing at 65 bar "
         "then 40 bar. No velocity channel.",
         mold="B", polymer="PP", drop=("screw_velocity",),
     ),
     LogPlan(
-        SERVO, "injection_B_fast.csv", "injection", {"speed": 0.14},
-        "Injection into mold B at 140 mm/s, packing as in injection_B_slow. Exported as the controller's trace CSV "
+        SERVO, "injection_B_fast.csv", "injection", {"speed": 0.14, **PACKING_FAST},
+        "Injection into mold B at 140 mm/s, packing at 120 bar then 60 bar. Exported as the controller's trace CSV "
         "with its own variable names, time in ms and its own signs; injection_B_fast.map.yaml maps it.",
         mold="B", polymer="PP", vendor=True,
     ),
@@ -251,9 +280,11 @@ PLANS: tuple[LogPlan, ...] = (
     ),
     LogPlan(
         VALVE, "flow_valve_sweep_2.mcap", "flow_valve_sweep",
-        {"voltages": [1.6, 1.75, 1.85, 1.95, 2.1, 2.3, 2.7, 3.25, 4.5, 5.5, 6.5, 7.5, 8.3, 8.8, 9.0, 9.2, 9.4, 9.7]},
+        {"voltages": [1.6, 1.75, 1.85, 1.95, 2.1, 2.3, 2.7, 3.25, 4.5, 5.5, 6.5, 7.5, 8.3, 8.8, 9.0, 9.2, 9.4, 9.7],
+         "stall": {"voltage": 6.0, "at_stop": 0.08, "duration": 2.5}},
         "Flow-valve sweep, fine near the corners: 18 levels from 1.6 V with close steps just above the dead zone "
-        "and around saturation. No velocity channel.",
+        "and around saturation; then a last stroke at 6 V into the front end stop, the flow valve shut 80 ms "
+        "after the stop, and 2.5 s of the trapped pressure decaying by the seal leakage. No velocity channel.",
         drop=("screw_velocity",),
     ),
     # --- relief-valve steps (thesis 6.1.4.1) ---------------------------------------------
@@ -307,26 +338,71 @@ def simulate(plan: LogPlan, profile: dict):
         return with_rest(log, REST)
     from imm_ident.sim import valve
 
-    resp = valve.run_experiment(profile, plan.experiment, options={**VALVE_SIM, **plan.program})
+    program = dict(plan.program)
+    stall = program.pop("stall", None)
+    resp = valve.run_experiment(profile, plan.experiment, options={**VALVE_SIM, **program})
     log = valve.response_to_log(resp, plan.metadata)
-    if plan.experiment == "flow_valve_sweep":
-        log = with_pull_backs(log, resp.meta.get("resets", []))
-    return log
+    if plan.experiment == "relief_valve_steps":
+        return with_rest(log, REST, zero=("flow_valve_voltage",))
+    resets = list(resp.meta.get("resets", []))
+    if stall is not None:
+        log, t_join = with_stall(log, profile, program, **stall)
+        resets.append(t_join)
+    return with_pull_backs(log, resets)
 
 
-def with_rest(log, duration: float):
+def with_stall(log, profile: dict, program: dict, *, voltage: float, at_stop: float, duration: float):
+    """A last stroke of a sweep that runs into the front end stop, then a stall.
+
+    The flow valve at `voltage` drives the ram from the sweep's start into the front
+    stop; `at_stop` [s] after the stop it shuts (before the pressure reaches the relief
+    setting, so all the oil went into the line and the actuator), and the trapped
+    pressure is logged for `duration` [s]: it decays only by the leak (6.14). Returns
+    the log with the stroke appended after a reset, and the reset time.
+    """
+    from imm_ident.sim import valve
+
+    m = valve.ValveMachine.from_profile(profile)
+    x0 = float(program.get("x_start", valve.DEFAULTS["flow_valve_sweep"]["x_start"]))
+    vr = float(program.get("relief_voltage", valve.DEFAULTS["flow_valve_sweep"]["relief_voltage"]))
+    rest = float(program.get("rest_time", valve.DEFAULTS["flow_valve_sweep"]["rest_time"]))
+    rate = VALVE_SIM["sample_rate"]
+    eps = 1e-6
+
+    def run(t_off: float, t_end: float):
+        t = np.array([0.0, rest - eps, rest, t_off - eps, t_off, t_end])
+        vf = np.array([0.0, 0.0, voltage, voltage, 0.0, 0.0])
+        return m.simulate(t, vf, np.full(t.size, vr), x0=x0, sample_rate=rate)
+
+    probe = run(60.0, 61.0)
+    t_stop = dict(probe.events).get("end_stop")
+    if t_stop is None:
+        raise RuntimeError(f"the stall stroke at {voltage} V does not reach the front stop")
+    t_off = round((t_stop + at_stop) * rate) / rate
+    seg = valve.response_to_log(run(t_off, t_off + duration), log.metadata)
+    t_join = float(log["screw_position"].t[-1]) + 1.0 / rate
+    chans = {}
+    for name, ch in log.channels.items():
+        extra = seg.channels[name]
+        chans[name] = Channel(name, np.concatenate([ch.t, extra.t + t_join]), np.concatenate([ch.values, extra.values]),
+                              ch.source, ch.unit)
+    log.channels = chans
+    return log, t_join
+
+
+def with_rest(log, duration: float, zero: tuple[str, ...] = ("screw_velocity", "pump_speed", "pump_speed_setpoint", "motor_torque")):
     """The log with the machine at rest for `duration` [s] before it starts.
 
     The simulations start from rest (v = 0, pressures at zero gauge, pump stopped), so
-    the rest is that state held: speeds, set-points and the torque at zero, the rest
-    at the first value.
+    the rest is that state held: the channels `zero` (speeds, set-points, torque, a
+    valve command) at zero, the others at their first value.
     """
     chans = {}
     for name, ch in log.channels.items():
         dt = float(ch.t[1] - ch.t[0])
         n = int(round(duration / dt))
         t_rest = np.arange(n) * dt
-        still = 0.0 if name in ("screw_velocity", "pump_speed", "pump_speed_setpoint", "motor_torque") else ch.values[0]
+        still = 0.0 if name in zero else ch.values[0]
         chans[name] = Channel(name, np.concatenate([t_rest, ch.t + n * dt]), np.concatenate([np.full(n, still), ch.values]),
                               ch.source, ch.unit)
     log.channels = chans

@@ -159,6 +159,24 @@ def pressures_in_range(log, hi: float) -> None:
             assert v.min() > -3.0 * BAR and v.max() < hi, (name, v.min(), v.max())
 
 
+def held_speeds(x, t_until: float) -> list[float]:
+    """Forward speeds [m/s] held for at least 0.2 s (5 mm/s bins) before `t_until`."""
+    t, xv = x.t, x.values
+    v = np.gradient(xv, t)
+    fwd = -v[(v < -2 * MM) & (t < t_until)]
+    hist, edges = np.histogram(fwd, bins=np.arange(0.0, 0.2, 0.005))
+    return [float(e) for e, n in zip(edges, hist) if n > 200]
+
+
+def test_dry_runs_together_cover_a_staircase_of_speeds():
+    speeds = set()
+    for p in plans("dry_run"):
+        x = read(p)["screw_position"]
+        speeds.update(held_speeds(x, x.t[-1]))
+    assert len(speeds) >= 8, sorted(speeds)
+    assert min(speeds) < 0.01 and max(speeds) > 0.15
+
+
 @pytest.mark.parametrize("plan", plans("dry_run"), ids=lambda p: p.name)
 def test_dry_run_reaches_the_end_stop_after_a_staircase(plan):
     log = read(plan)
@@ -167,12 +185,8 @@ def test_dry_run_reaches_the_end_stop_after_a_staircase(plan):
     assert x.values.min() == pytest.approx(stop, abs=0.05 * MM)
     i_stop = int(np.argmax(x.values <= stop + 0.05 * MM))
     assert x.t[-1] - x.t[i_stop] > 0.3  # held against the stop under pressure control
-    # a staircase: several distinct forward speeds, each held over a stretch
-    t, xv = x.t, x.values
-    v = np.gradient(xv, t)
-    fwd = -v[(v < -2 * MM) & (t < t[i_stop])]
-    hist, edges = np.histogram(fwd, bins=np.arange(0.0, 0.2, 0.005))
-    assert (hist > 200).sum() >= 3, hist
+    # forward strokes at constant speeds, each held over a stretch
+    assert len(held_speeds(x, t_until=x.t[i_stop])) >= 1
     pressures_in_range(log, 250.0 * BAR)
     p = log["cylinder_pressure"]
     assert p.values[p.t > x.t[i_stop] + 0.2].max() > 20.0 * BAR  # pressure control at the stop
@@ -236,8 +250,11 @@ def test_relief_steps_reach_steady_states(plan):
         n_steady += 1
     assert n_steady >= 5
     pressures_in_range(log, 200.0 * BAR)
-    fv = log["flow_valve_voltage"].values
-    assert np.ptp(fv) < 1e-9  # the flow valve held constant
+    fv = log["flow_valve_voltage"]
+    assert np.all(fv.values[fv.t < 0.25] == 0.0)  # a rest with the valves shut, at zero pressure
+    assert np.abs(p.values[p.t < 0.25]).max() < 2.0 * BAR
+    on = fv.values[fv.t > 0.5]
+    assert np.ptp(on) < 1e-9 and on[0] > 1.0  # then the flow valve held at its setting
 
 
 @pytest.mark.parametrize("plan", plans("flow_valve_sweep"), ids=lambda p: p.name)
