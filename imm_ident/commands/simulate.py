@@ -40,7 +40,7 @@ def simulate(
             "channel of its kind (a length unit also sets the velocity, mm -> mm/s).",
         ),
     ] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="Length of the whole run [s] (default: the experiment's own).")] = None,
+    duration: Annotated[Optional[float], typer.Option("--duration", help="Length of the whole run in seconds (default: the experiment's own).")] = None,
     seed: Annotated[
         Optional[int],
         typer.Option("--seed", help="Record through the bundled datasets' sensor layer (noise, ADC, clock jitter) with this seed; without it the log is exact."),
