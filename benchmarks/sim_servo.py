@@ -121,25 +121,36 @@ def main() -> int:
 
     rows = []
     fast, w_fast, c_fast = timed(lambda: run(), args.repeat)
-    rows.append(("fast (ROS2, h = %.2g ms)" % (1e3 * H_DEFAULT), w_fast, c_fast, fast))
-    fast2, w_fast2, c_fast2 = timed(lambda: run(h=5e-4), args.repeat)
-    rows.append(("fast (ROS2, h = 0.5 ms)", w_fast2, c_fast2, fast2))
-    base, w_base, c_base = timed(lambda: run(solver="BDF", rtol=1e-6))
-    rows.append(("baseline (Python RHS, BDF rtol 1e-6)", w_base, c_base, base))
+    rows.append(("fast (ROS2, h = %.2g ms, default)" % (1e3 * H_DEFAULT), w_fast, c_fast, fast))
+    fine, w_fine, c_fine = timed(lambda: run(h=2.5e-4, jac_every=4), args.repeat)
+    rows.append(("fast (ROS2, h = 0.25 ms)", w_fine, c_fine, fine))
+    bases = []
+    for rtol in (1e-3, 1e-4, 1e-6):
+        b, w_b, c_b = timed(lambda: run(solver="BDF", rtol=rtol))
+        bases.append((rtol, b, w_b, c_b))
+        rows.append((f"baseline (Python RHS, BDF rtol {rtol:.0e})", w_b, c_b, b))
     ref = None
     if not args.no_reference:
         ref, w_ref, c_ref = timed(lambda: run(solver="Radau", rtol=1e-9, atol={"x": 1e-12, "v": 1e-12, "p": 1e-3}))
         rows.append(("reference (Python RHS, Radau rtol 1e-9)", w_ref, c_ref, ref))
+    # the baseline "at equal accuracy": the cheapest BDF run at least as accurate as the
+    # default fast run (all of them are, without a reference: then BDF rtol 1e-3)
+    c_base = bases[0][3]
+    if ref is not None:
+        d_fast = deviation(fast, ref)
+        ok = [bb for bb in bases if all(a <= f for a, f in zip(deviation(bb[1], ref)[:2], d_fast[:2]))]
+        c_base = min(bb[3] for bb in ok) if ok else bases[-1][3]
     cold = cold_start(log, compile_fresh=False)
     cold_c = cold_start(log, compile_fresh=True) if args.compile else None
 
     sim_t = float(fast.t[-1] - fast.t[0])
     print(f"servo-pump injection cycle, mold A: {sim_t:.1f} s simulated, inputs at 1 kHz, output at 1 kHz")
-    print(f"{'solver':42s} {'wall [ms]':>10s} {'cpu [ms]':>9s} {'x real time':>11s} {'vs BDF (cpu)':>12s} {'max dx [um]':>11s} {'max dp_ci [bar]':>15s} {'max dp_ac [bar]':>15s}")
+    print(f"{'solver':42s} {'wall [ms]':>10s} {'cpu [ms]':>9s} {'x real time':>11s} {'base/cpu':>9s} {'max dx [um]':>11s} {'max dp_ci [bar]':>15s} {'max dp_ac [bar]':>15s}")
     for name, w, c, r in rows:
         dev = deviation(r, ref) if ref is not None else (float("nan"),) * 3
-        print(f"{name:42s} {1e3 * w:10.1f} {1e3 * c:9.1f} {sim_t / w:11.0f} {c_base / c:12.1f} {dev[0]:11.2f} {dev[1]:15.3f} {dev[2]:15.2f}")
-    print(f"baseline right-hand side evaluations: {base.meta.get('nfev')}")
+        print(f"{name:42s} {1e3 * w:10.1f} {1e3 * c:9.1f} {sim_t / w:11.0f} {c_base / c:9.1f} {dev[0]:11.2f} {dev[1]:15.3f} {dev[2]:15.2f}")
+    print("base/cpu: cpu time of the cheapest BDF run at least as accurate as the default fast run, over the row's cpu time")
+    print("baseline right-hand side evaluations: " + ", ".join(f"rtol {bb[0]:.0e}: {bb[1].meta.get('nfev')}" for bb in bases))
     print(f"cold start, numba cache warm: {cold['total']:.2f} s (imports {cold['import']:.2f} s, first run {cold['first_run']:.2f} s)")
     if cold_c is not None:
         print(f"cold start, empty numba cache (compiles): {cold_c['total']:.2f} s (first run {cold_c['first_run']:.2f} s)")

@@ -17,7 +17,8 @@ such machines do:
 - pump speed limits and a set-point slew limit from the drive torque limit through
   eq. (10): 2 pi J_p |dn/dt| <= tau_max -+ (tau_p,hm + tau_fr).
 
-The controller runs once per integration step (its sample time is the step length).
+The controller samples at the output interval dt_out (1 kHz by default), the rate its
+set points are logged at.
 Speeds u are positive when injecting (u = -v_s); pressures in this module are GAUGE.
 """
 

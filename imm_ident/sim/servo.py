@@ -41,8 +41,8 @@ OIL_TEMPERATURE = 313.15
 DP_REG = 1.0e3
 V_REG = 1.0e-4
 P_FLOOR = 1.0e-3
-H_DEFAULT = 2.5e-4
-JAC_EVERY = 4
+H_DEFAULT = 5.0e-4
+JAC_EVERY = 8
 
 
 def _num(section: Mapping, key: str, where: str) -> float:
@@ -514,7 +514,7 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, ja
     sv_T, sv_V = _valve_arrays(replay)
     if controller is not None:
         C, vp_x, vp_v, pk_t, pk_p = controller.pack()
-        cap = (n_out - 1) * sub + 8
+        cap = n_out + 8
         np_T = np.zeros(cap)
         np_V = np.zeros(cap)
         np_cnt = 0

@@ -188,6 +188,24 @@ def series_at(tq, T, V, cnt):
 
 
 @njit(cache=True)
+def series_hint(tq, T, V, cnt, hint):
+    """`series_at` with a starting index (inputs are read forward in time): (value, slope, index)."""
+    if cnt == 0:
+        return 0.0, 0.0, 0
+    if tq <= T[0]:
+        return V[0], 0.0, 0
+    if tq >= T[cnt - 1]:
+        return V[cnt - 1], 0.0, cnt - 1
+    lo = min(max(hint, 0), cnt - 2)
+    while lo > 0 and T[lo] > tq:
+        lo -= 1
+    while lo < cnt - 2 and T[lo + 1] <= tq:
+        lo += 1
+    sl = (V[lo + 1] - V[lo]) / (T[lo + 1] - T[lo])
+    return V[lo] + sl * (tq - T[lo]), sl, lo
+
+
+@njit(cache=True)
 def melt_beta(pac, P):
     if P[I_MELT] == 2.0:
         # Tait (17)-(19) through (6): beta = -v / (dv/dp); twin of antechamber.tait_bulk_modulus
@@ -252,7 +270,7 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     dp = pp - pci
     rho_v = rho_p if dp >= 0.0 else rho_ci
     dpr = P[I_DPREG]
-    sq = dp / (dp * dp + dpr * dpr) ** 0.25 if dpr > 0.0 else math.copysign(math.sqrt(abs(dp)), dp)
+    sq = dp / math.sqrt(math.sqrt(dp * dp + dpr * dpr)) if dpr > 0.0 else math.copysign(math.sqrt(abs(dp)), dp)
     m_sv = P[I_ALPHA] * math.sqrt(2.0 * rho_v) * x_sv * P[I_ASV] * sq
     dy[3] = m_p - m_sv  # eq. (14) as the supply line's mass balance
     dy[2] = m_sv  # eq. (12) as the chamber's mass balance
@@ -556,6 +574,8 @@ def simulate_kernel(
     g0 = np.empty(N_EV)
     g_valid = False
     g_fresh = False
+    hn = 0
+    hs = 0
     gt = np.empty(N_EV)
     tmp = np.empty(5)
     work = np.empty((5, 5))
@@ -566,7 +586,7 @@ def simulate_kernel(
     perm = np.empty(5, dtype=np.int64)
     ctrl_on = C[C_ON] > 0.0
     tdt = P[I_TDT]
-    Tc = h * 1.0
+    Tc = h * sub
     at_stop = at_stop0
     contact = P[I_MELT] > 0.0 and y[0] <= P[I_XSF0]
     x_c = P[I_XSF0]
@@ -587,13 +607,25 @@ def simulate_kernel(
     t = t0
     if ctrl_on:
         # controller state at t0: set point history starts at the current speed (0)
-        np_T[0] = t0 - 1.0
+        np_T[0] = t0 + tdt - Tc  # the set point before the start: 0, one tick earlier
         np_V[0] = 0.0
         cnt = 1
     for io in range(n_out):
+        if ctrl_on:
+            # controller tick on the output grid (the log's sample time); the inverter
+            # follows the set point interpolated between ticks, delayed by t_dt (Sec. 3.2.2)
+            n_act, _, hn = series_hint(t, np_T, np_V, cnt, hn)
+            n_d, integ, u_ref = _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_d, u_ref, Tc)
+            if cnt < np_T.size:
+                tk = t + tdt
+                if tk <= np_T[cnt - 1]:
+                    tk = np_T[cnt - 1] + 1e-12
+                np_T[cnt] = tk
+                np_V[cnt] = n_d
+                cnt += 1
         # record
-        n_p, dn = series_at(t, np_T, np_V, cnt)
-        xsv, _ = series_at(t, sv_T, sv_V, sv_T.size)
+        n_p, dn, hn = series_hint(t, np_T, np_V, cnt, hn)
+        xsv, _, hs = series_hint(t, sv_T, sv_V, sv_T.size, hs)
         out_t[io] = t
         out[io, O_X] = y[0]
         out[io, O_V] = y[1]
@@ -614,26 +646,14 @@ def simulate_kernel(
             break
         for js in range(sub):
             t_target = t0 + (io * sub + js + 1) * h
-            if ctrl_on:
-                # controller tick at the start of each step; the inverter follows the
-                # set point interpolated between ticks, delayed by t_dt (Sec. 3.2.2)
-                n_act, _ = series_at(t, np_T, np_V, cnt)
-                n_d, integ, u_ref = _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_d, u_ref, Tc)
-                if cnt < np_T.size:
-                    tk = t + tdt
-                    if tk <= np_T[cnt - 1]:
-                        tk = np_T[cnt - 1] + 1e-12
-                    np_T[cnt] = tk
-                    np_V[cnt] = n_d
-                    cnt += 1
             guard = 0
             while t < t_target - 1e-13:
                 guard += 1
                 if guard > 60:
                     return 1, t
                 hh = t_target - t
-                na, _ = series_at(t, np_T, np_V, cnt)
-                xa, _ = series_at(t, sv_T, sv_V, sv_T.size)
+                na, _, hn = series_hint(t, np_T, np_V, cnt, hn)
+                xa, _, hs = series_hint(t, sv_T, sv_V, sv_T.size, hs)
                 if not g_valid:
                     for rep in range(2):
                         _event_values(t, y, P, rx, ry, rm, na, xa, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g0, tmp)
@@ -655,8 +675,8 @@ def simulate_kernel(
                 tc = t + hh
                 for it in range(45):
                     tc = t + thc * hh
-                    nc, _ = series_at(tc, np_T, np_V, cnt)
-                    xc, _ = series_at(tc, sv_T, sv_V, sv_T.size)
+                    nc, _, _ = series_hint(tc, np_T, np_V, cnt, hn)
+                    xc, _, _ = series_hint(tc, sv_T, sv_V, sv_T.size, hs)
                     if it == 0 and (n_since_jac >= jac_every or not g_fresh):
                         jstate[0] = 1.0
                         n_since_jac = 0
