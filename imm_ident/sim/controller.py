@@ -142,7 +142,7 @@ DRY_RUN = dict(
 MELT_CUSHION = dict(cushion=0.03, approach_speed=0.01, contact_pressure=5.0e5, peak_pressure=1.5e7, ramp_time=2.0, hold_time=0.5)
 INJECTION = dict(speed="slow", slow=0.03, fast=0.14, packing_times=(0.0, 2.0, 2.05, 3.5), packing_pressures=(6.0e6, 6.0e6, 4.0e6, 4.0e6))
 EXPERIMENT_OPTIONS = {
-    "common": ("t_end", "dt_out", "h", "x_start", "melt_model", "speed_positions", "speed_profile", "switch_over",
+    "common": ("t_end", "duration", "dt_out", "h", "x_start", "melt_model", "speed_positions", "speed_profile", "switch_over",
                "switch_value", "packing_times", "packing_pressures", "pressure_limit", "kp_speed", "ki_speed",
                "kp_pressure", "ki_pressure", "kp_limit", "speed_max", "speed_min", "torque_max", "accel_max"),
     "dry_run": (),
@@ -170,6 +170,9 @@ def build_experiment(profile, experiment, *, mold=None, polymer=None, options=No
         raise BadInput(f"unknown option '{unknown[0]}' for experiment {experiment} (allowed: {', '.join(sorted(allowed))})")
     sim_kw = {k: opts.pop(k) for k in ("dt_out", "h") if k in opts}
     t_end = opts.pop("t_end", None)
+    duration = opts.pop("duration", None)  # the CLI's --duration: the same as t_end (runs start at 0)
+    if t_end is None and duration is not None:
+        t_end = duration
     melt_model = opts.pop("melt_model", None)
     ctrl = {k: opts.pop(k) for k in _CTRL_FIELDS if k in opts}
     for k in ("speed_positions", "speed_profile", "packing_times", "packing_pressures"):

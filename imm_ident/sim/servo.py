@@ -377,6 +377,8 @@ def _initial_state(m: ServoMachine, x0: Mapping | None, default_x: float) -> np.
     )
     if not np.all(np.isfinite(y)):
         raise BadInput(f"initial state is not finite: {y.tolist()}")
+    if m.x_stop - 1e-3 <= y[0] < m.x_stop:
+        y[0] = m.x_stop  # a measured start a little in front of the stop: sensor noise
     if y[0] < m.x_stop - 1e-9:
         raise BadInput(f"initial screw position {y[0]:.6g} m lies in front of the end stop ({m.x_stop} m)")
     if y[0] >= m.V_ci0 / m.A_ci:
@@ -804,7 +806,7 @@ def run_experiment(
     mold : mold id (injection; default: the first mold of the profile)
     polymer : polymer id (melt_cushion; injection defaults to the mold's polymer)
     options : overrides, see `imm_ident.sim.controller.EXPERIMENT_OPTIONS` and
-        docs/models-servo.md: for every kind t_end, dt_out, h, x_start [m],
+        docs/models-servo.md: for every kind t_end (or duration) [s], dt_out, h, x_start [m],
         melt_model; controller fields (speed_profile, speed_positions, switch_over,
         switch_value, packing_times, packing_pressures, pressure_limit, ...);
         'speed' ('slow' | 'fast' | a speed [m/s]) for injection; 'cushion' (melt
