@@ -289,7 +289,9 @@ class BulkModulusFitter:
             C = cov[np.ix_(idx, idx)] * infl
             metrics["beta_rel_stderr_max"] = float(np.max(np.sqrt(np.einsum("ij,jk,ik->i", J, C, J)) / polymer_bulk_modulus(pg, vals["beta0"], vals["beta1"], vals["beta2"])))
         if two:
-            metrics["cushion_lengths"] = ", ".join(f"{1e3 * (c + x_s0):.1f} mm" for c in volumes)
+            metrics["n_cushion_volumes"] = len(volumes)
+            metrics["cushion_length_min"] = float(volumes[0] + x_s0)  # melt column at contact [m]
+            metrics["cushion_length_max"] = float(volumes[-1] + x_s0)
         if two and x_s0_given:
             chk = self._x_s0_check(residual, final.params, keep)
             if chk is not None:
