@@ -139,10 +139,13 @@ def test_every_log_has_its_metadata_and_channels(plan):
 # --- reproducible ----------------------------------------------------------------------
 
 
-def test_regenerating_a_log_gives_the_same_bytes(tmp_path):
-    plan = min(ds.PLANS, key=lambda p: (DATA / p.path).stat().st_size)
-    ds.generate(tmp_path, only=[plan.name], verbose=False)
-    assert (tmp_path / plan.path).read_bytes() == (DATA / plan.path).read_bytes()
+def test_regenerating_logs_gives_the_same_bytes(tmp_path):
+    # one CSV and one MCAP of the valve machine: both writers, and the quickest simulator
+    names = ["relief_valve_steps_2V.csv", "relief_valve_steps_5V.mcap"]
+    ds.generate(tmp_path, only=names, verbose=False)
+    for plan in ds.PLANS:
+        if plan.name in names:
+            assert (tmp_path / plan.path).read_bytes() == (DATA / plan.path).read_bytes(), plan.name
 
 
 # --- each experiment does what its name says -------------------------------------------
