@@ -197,7 +197,7 @@ def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, outdir
     if n == 0:
         return []
     fig, axes = plt.subplots(n, 2, figsize=(11, 2.2 * n), squeeze=False, gridspec_kw={"width_ratios": [3, 1.4]})
-    for row, c in zip(axes, comps):
+    for k, (row, c) in enumerate(zip(axes, comps)):
         ch = log.channels[c.channel]
         ys = simulated_gauge(resp, c.channel, p0)
         scale, unit = (1e-5, "bar") if c.channel in PRESSURES else ((1e3, "mm") if c.channel == "screw_position" else
@@ -206,7 +206,7 @@ def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, outdir
         a.plot(ch.t, ch.values * scale, lw=0.8, label="measured")
         a.plot(resp.t, ys * scale, lw=0.8, label="simulated")
         for i, (pname, t0, t1) in enumerate(resp.phases):
-            a.axvspan(t0, t1, color=f"C{(i + 2) % 10}", alpha=0.08, label=pname if row is axes[0] else None)
+            a.axvspan(t0, t1, color=f"C{(i + 2) % 10}", alpha=0.08, label=pname if k == 0 else None)
         a.set_ylabel(f"{c.channel}\n[{unit}]", fontsize=8)
         a.set_title(f"fit {c.overall.fit_percent:.1f} %" + (f" (threshold {c.threshold:g} %)" if c.threshold else ""), fontsize=8)
         inside = (ch.t >= resp.t[0]) & (ch.t <= resp.t[-1])

@@ -4,11 +4,17 @@ Without logs: the static check of profile.md (every key known, units, physical r
 with the line of each problem) and the consistency check a simulator needs (every
 parameter the drive's model uses is present; a mold names a polymer that exists).
 One verdict line on stdout; exit 0 valid and complete, 1 valid but incomplete for
-simulation, 2 malformed. With logs (simulate and compare): not implemented yet.
+simulation, 2 malformed.
+
+With `--log`: each log's measured inputs are replayed through the simulator and every
+output channel the log has is compared (fit percent of cli.md, RMSE, largest error and
+its time; overall and per phase); exit 0 when every channel with a threshold
+(`--min-fit CHANNEL=PERCENT`) reaches it, 1 when one falls below.
 """
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
@@ -28,14 +34,13 @@ def validate(
     ] = None,
 ) -> int:
     """Check PROFILE: is it well-formed, and complete enough to simulate its machine?"""
-    from imm_ident.errors import NotImplementedYet
-
     thresholds = parse_min_fit(min_fit or [])
-    if logs:
-        raise NotImplementedYet("validate --log (simulate and compare with logs) is not implemented yet")
-    del channel_map, plots, thresholds  # used only with logs
-
     result = check_profile(profile)
+    if logs:
+        return validate_logs(profile, result, logs, channel_map=channel_map, plots=plots, junit=junit,
+                             as_json=as_json, thresholds=thresholds)
+    del channel_map, plots  # used only with logs
+
     if junit is not None:
         write_junit(junit, result)
     if as_json:
@@ -100,20 +105,57 @@ def check_profile(path: Path) -> dict[str, Any]:
 
 def write_junit(path: Path, result: dict[str, Any]) -> None:
     """Two test cases, `schema` and `simulation-ready`, in a JUnit XML file."""
-    from xml.etree import ElementTree as ET
+    from imm_ident.junit import Case, write_junit as write
 
-    suite = ET.Element("testsuite", name="imm-ident validate", tests="2")
-    failures = 0
-    case = ET.SubElement(suite, "testcase", classname=str(result["profile"]), name="schema")
-    if result["errors"]:
-        failures += 1
-        text = "\n".join(f"line {e['line']}: {e['key']}: {e['message']}" for e in result["errors"])
-        ET.SubElement(case, "failure", message=f"{len(result['errors'])} problem(s)").text = text
-    case = ET.SubElement(suite, "testcase", classname=str(result["profile"]), name="simulation-ready")
+    name = str(result["profile"])
+    schema_fail = ("\n".join(f"line {e['line']}: {e['key']}: {e['message']}" for e in result["errors"])
+                   if result["errors"] else None)
+    cases = [Case(name, "schema", failure=schema_fail)]
     if not result["valid"]:
-        ET.SubElement(case, "skipped", message="profile is malformed")
-    elif result["missing"]:
-        failures += 1
-        ET.SubElement(case, "failure", message=f"missing {len(result['missing'])} item(s)").text = "\n".join(result["missing"])
-    suite.set("failures", str(failures))
-    ET.ElementTree(suite).write(path, encoding="utf-8", xml_declaration=True)
+        cases.append(Case(name, "simulation-ready", skipped="profile is malformed"))
+    else:
+        cases.append(Case(name, "simulation-ready", failure="\n".join(result["missing"]) or None))
+    write(path, cases)
+
+
+def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, channel_map, plots, junit, as_json,
+                  thresholds: dict[str, float]) -> int:
+    """Replay each log through the profile's machine and compare; the exit code."""
+    from imm_ident.errors import BadInput
+    from imm_ident.junit import Case, annotate, write_junit as write
+    from imm_ident.logs import read_log
+    from imm_ident.profile import ProfileInvalid, ProfileIssue, read_profile
+    from imm_ident.replay import validate_log
+
+    if result["errors"]:
+        raise ProfileInvalid([ProfileIssue(e["key"], e["line"], e["message"]) for e in result["errors"]], path=profile)
+    if result["missing"]:
+        raise BadInput(f"cannot simulate: missing {'; '.join(result['missing'])}", path=profile)
+    prof = read_profile(profile)
+    outcomes = [validate_log(prof, read_log(p, channel_map=channel_map), min_fit=thresholds, plot_dir=plots) for p in logs]
+    passed = all(o.passed for o in outcomes)
+    if as_json:
+        import json
+
+        typer.echo(json.dumps({"profile": str(profile), "passed": passed, "logs": [o.to_json() for o in outcomes]}, indent=2))
+    else:
+        for o in outcomes:
+            typer.echo(f"{o.log}:")
+            typer.echo(f"  {'channel':<18} {'fit %':>7} {'min %':>6} {'rmse':>10} {'max error':>10} {'at [s]':>7}  unit")
+            for c in o.channels:
+                m = c.overall
+                mark = "" if c.passed else "  BELOW"
+                typer.echo(f"  {c.channel:<18} {m.fit_percent:>7.2f} {'' if c.threshold is None else f'{c.threshold:g}':>6} "
+                           f"{m.rmse:>10.4g} {m.max_error:>10.4g} {m.max_error_time:>7.3f}  {c.unit}{mark}")
+            for pth in o.plots:
+                print(f"plot: {pth}", file=sys.stderr)
+        n = sum(len(o.channels) for o in outcomes)
+        bad = sum(not c.passed for o in outcomes for c in o.channels)
+        typer.echo(f"{profile}: {'PASS' if passed else 'FAIL'}: {n - bad}/{n} channels of {len(outcomes)} log(s) at or above their thresholds")
+    cases = [Case(str(profile), f"{Path(o.log).name} {c.channel}",
+                  failure=None if c.passed else f"fit {c.overall.fit_percent:.2f} % below threshold {c.threshold:g} %")
+             for o in outcomes for c in o.channels]
+    if junit is not None:
+        write(junit, cases)
+    annotate(cases, str(profile))
+    return 0 if passed else 1
