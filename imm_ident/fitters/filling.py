@@ -123,23 +123,30 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     p_raw = sig.p_raw - offset
     p_s = sig.p_ac - offset
     sig = MeltSignals(**{**sig.__dict__, "p_raw": p_raw, "p_ac": p_s})
-    # early rise: above the noise, below the pressure where q_no starts to matter
-    p_lo = max(10.0 * sigma, 0.01 * pmax)
-    p_hi = max(4.0 * p_lo, 0.06 * pmax)
-    i_hi = _first(p_s > p_hi, i_move)
-    # last sample before i_hi that is still at the baseline
-    below = np.flatnonzero(p_raw[i_move:i_hi] < p_lo / 2.0)
+    # early rise: above the noise, and while the melt is only compressed (q_no from (21)
+    # below 5 % of the screw's displacement flow; q_no grows like p^(1/n))
+    q = mold_inflow(sig, c)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = q / (c.A_ac * np.abs(v))
+    p_lo = max(5.0 * sigma, 0.003 * pmax)
+    # the last baseline sample before the rise (a spike earlier on, from the start of
+    # the stroke's acceleration in the force balance, is not the contact)
+    below = np.flatnonzero(p_raw[i_move:i_rise] < p_lo / 2.0)
     i0 = i_move + (int(below[-1]) + 1 if below.size else 0)
-    sel = np.arange(i0, i_hi)
-    sel = sel[(p_raw[sel] >= p_lo) & (p_raw[sel] <= p_hi)]
-    if sel.size == 0:
-        sel = np.array([i0])
+    i_lo = _first(p_raw > p_lo, i0)
+    i_end = _first((frac > 0.05) & (p_raw > p_lo) & (np.arange(frac.size) > i_lo + 2), i_lo)
+    sel = np.arange(i0, i_end if i_end > 0 else i0 + 1)
+    sel = sel[(p_raw[sel] >= p_lo) & (p_s[sel] < 0.5 * pmax)]
+    if sel.size < 2:  # no clean compression stretch: the first samples above the noise
+        sel = np.arange(i0, i0 + 4)
+        sel = sel[(sel < p_raw.size) & (p_raw[sel] >= p_lo)]
+        if sel.size == 0:
+            sel = np.array([i0])
     est = sig.x_s[sel] + compression_offset(p_raw[sel], sig.x_s[sel], c)
     x_f0 = float(np.median(est))
     x_f0_sd = float(1.2533 * np.std(est) / math.sqrt(sel.size)) if sel.size > 1 else float("nan")
     i_f0 = _first(sig.x_s <= x_f0, i_move)
     t_f0 = float(np.interp(-x_f0, -sig.x_s[i_move:], sig.t[i_move:])) if i_f0 > 0 else float(sig.t[i0])
-    q = mold_inflow(sig, c)
     sd_q = mold_inflow_sigma(sig, c, sig.sigma_v, sig.sigma_dp)
     n = c.n if c.n is not None else 1.0  # flow-index runs without n: ln_r unused there
     r = filling_resistance_from_flow(q, p_s + c.p0, c.p0, n, c.A_no)
@@ -149,7 +156,7 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     bad = ~np.isfinite(ln_r) | ~sig.valid | (q <= 0) | (p_s <= 3 * sigma)
     # the contact transient: most of the stroke still compresses the melt, and the
     # smoothed derivatives are biased within a window of the kink at the contact
-    bad |= (q < 0.3 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
+    bad |= (q < 0.6 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
     bad[: max(i_f0, 0) + int(round(sig.window / sig.dt))] = True
     ln_r[bad] = np.nan
     sd[bad] = np.nan
@@ -192,8 +199,8 @@ def _end_window(preps: Sequence[Prepared], x_fe: float, pre_len: float, post_len
     xs, taus, ys, ws, pres, logs = [], [], [], [], [], []
     for k, pr in enumerate(preps):
         t_fe, _ = _crossing_time(pr, x_fe)
-        if not math.isfinite(t_fe):
-            return None
+        if not math.isfinite(t_fe):  # this log never reached x_fe: all of it is filling
+            t_fe = math.inf
         s = pr.sig
         ok = np.isfinite(pr.ln_r) & (pr.sd_ln_r < max_sd)
         pre = ok & (s.t < t_fe) & (s.x_s <= x_fe + pre_len) & (s.x_s > x_fe)
@@ -229,18 +236,19 @@ def _changepoint_cost(win: _Window, x_fe: float, start: np.ndarray | None):
         m[post] = _ln_r_packing(win.tau[post], a, lrfz, math.exp(lt1), math.exp(lt2))
         return (win.y - m) * win.w
 
-    lo = [-np.inf, -np.inf, -np.inf, 0.0, math.log(1e-3), math.log(5e-3)]
-    hi = [np.inf, np.inf, np.inf, 40.0, math.log(5.0), math.log(50.0)]
+    a0 = float(np.median(win.y[pre]))
+    lo = [a0 - 5.0, -20.0, -20.0, a0 - 10.0, math.log(1e-3), math.log(5e-3)]  # b, c per mm
+    hi = [a0 + 5.0, 20.0, 20.0, a0 + 10.0, math.log(1.0), math.log(5.0)]
     th0 = np.clip(start, np.array(lo) + 1e-9, np.array(hi) - 1e-9)
-    sol = least_squares(resid, th0, bounds=(lo, hi), loss="soft_l1", f_scale=3.0, max_nfev=100)
+    sol = least_squares(resid, th0, bounds=(lo, hi), loss="soft_l1", f_scale=3.0, max_nfev=60)
     return float(np.sum(sol.fun**2)) / max(sol.fun.size - 6, 1), sol.x
 
 
 def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_len=1.0e-3, post_len=0.06, max_sd=0.2):
     """Fill end by the change point between r_no,x(x) and r_no,t(t), eq. (25) of [1].
 
-    Scans candidate fill ends from x_hi down to x_lo (every 0.25 mm, refined to 0.05 and
-    then 0.01 mm around the best); at each, fits a quadratic ln r_no,x in position on the last
+    Scans candidate fill ends from x_hi down to x_lo (every 0.25 mm, refined to 0.05 mm
+    around the best; `fit_packing` refines it further); at each, fits a quadratic ln r_no,x in position on the last
     `pre_len` [m] before it and (24) in time on the `post_len` [s] after it, all logs
     together. Returns (x_fe, stderr, cost profile).
     """
@@ -264,8 +272,7 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     x_best = scan(np.arange(x_hi, x_lo, -2.5e-4))
     if not math.isfinite(x_best):
         return math.nan, math.nan, (np.array(profile_x), np.array(profile_c))
-    x_best = scan(np.arange(x_best + 2.5e-4, x_best - 2.5e-4 - 1e-12, -5e-5))
-    x_fe = scan(np.arange(x_best + 5e-5, x_best - 5e-5 - 1e-12, -1e-5))
+    x_fe = scan(np.arange(x_best + 2.5e-4, x_best - 2.5e-4 - 1e-12, -5e-5))
     # error bar: where the reduced cost rises by 1/N_eff over its minimum
     win = _end_window(preps, x_fe, pre_len, post_len, max_sd)
     npts = win.y.size if win is not None else 1
@@ -277,34 +284,83 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     return x_fe, sd, (allc, allk)
 
 
+def scan_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, x_lo: float, x_hi: float, *, tol: float, step: float = 1e-4):
+    """Fill end by the packing fit's profile over candidate fill ends in [x_lo, x_hi].
+
+    For each candidate the curve r_no,x is built from the samples above it and (24) is
+    fitted on the positions of all logs from `x_hi` on (the same samples for every
+    candidate); the candidate of the least chi-square wins. Logs at different speeds are
+    what makes this work: below the true fill end their resistances at the same position
+    disagree (r_no,t grows with time, not position), above it (24) has to mimic the steep
+    end of r_no,x. Returns (x_fe, cands, chisqr).
+    """
+    seen_x: list[float] = []
+    seen_c: list[float] = []
+    state: dict[str, Any] = {"start": None}
+
+    def scan(cands):
+        for xc in cands:
+            for pr in preps:
+                pr.t_fe, pr.i_fe = _crossing_time(pr, xc)
+            try:
+                curve, _ = build_curve(preps, xc, x_f0, tol=tol)
+            except FitFailed:
+                continue
+            st = [state["start"]] if state["start"] is not None else None
+            pk = fit_packing(preps, curve, c, xc, x_top=x_hi + 2e-4, starts=st, max_nfev=80)
+            if pk["ok"]:
+                seen_x.append(float(xc))
+                seen_c.append(pk["chisqr"])
+                state["start"] = pk["start"]
+
+    scan(np.arange(x_hi, x_lo, -step))
+    if not seen_c:
+        return math.nan, np.array([]), np.array([])
+    cands, chi = np.array(seen_x), np.array(seen_c)
+    return float(cands[int(np.argmin(chi))]), cands, chi
+
+
 # --------------------------------------------------------------------------------------
 # r_no,x curve
 # --------------------------------------------------------------------------------------
 
 
-def position_bins(x, y, sd, *, min_count: int, min_width: float):
-    """Consecutive samples (sorted by x) grouped into bins of >= min_count samples and
-    >= min_width [m]; returns centre x, median y, its stderr and the count per bin."""
+def _weighted_median(y: np.ndarray, w: np.ndarray) -> float:
+    order = np.argsort(y)
+    cw = np.cumsum(w[order])
+    return float(y[order][np.searchsorted(cw, 0.5 * cw[-1])])
+
+
+def position_bins(x, y, sd, *, min_count: int, min_width: float, max_width: float = 5e-4, target_sd: float = 0.01):
+    """Consecutive samples (sorted by x) grouped into bins: each closes when it holds at
+    least `min_count` samples over `min_width` [m] and enough of them for a standard error
+    of about `target_sd` (in ln r), or when it is `max_width` [m] wide. Returns the bin
+    centre x, the inverse-variance weighted median of y, its standard error and the count.
+    """
     order = np.argsort(x)
     x, y, sd = x[order], y[order], sd[order]
+    w = 1.0 / np.maximum(sd, 1e-3) ** 2
+    cw = np.concatenate([[0.0], np.cumsum(w)])
+    need = 1.0 / target_sd**2
     cx, cy, cs, cn = [], [], [], []
     i = 0
     n = x.size
     while i < n:
         j = i + min_count
-        while j < n and x[j - 1] - x[i] < min_width:
+        while j < n and (x[j - 1] - x[i] < min_width or cw[j] - cw[i] < need) and x[j - 1] - x[i] < max_width:
             j += 1
         j = min(j, n)
         if n - j < min_count:  # fold a short tail into the last bin
             j = n
-        xb, yb, sb = x[i:j], y[i:j], sd[i:j]
-        med = float(np.median(yb))
+        xb, yb, wb = x[i:j], y[i:j], w[i:j]
+        med = _weighted_median(yb, wb)
+        # standard error: the propagated noise, or the scatter when that is larger
+        prop = 1.0 / math.sqrt(float(np.sum(wb)))
         mad = 1.4826 * float(np.median(np.abs(yb - med)))
-        prop = float(np.sqrt(np.mean(sb**2)))
-        spread = max(mad, prop) if yb.size >= 5 else prop
-        cx.append(float(np.median(xb)))
+        scatter = 1.2533 * mad / math.sqrt(yb.size) if yb.size >= 5 else 0.0
+        cx.append(float(np.average(xb, weights=wb)))
         cy.append(med)
-        cs.append(1.2533 * spread / math.sqrt(yb.size))
+        cs.append(max(1.2533 * prop, scatter))
         cn.append(yb.size)
         i = j
     return np.array(cx), np.array(cy), np.array(cs), np.array(cn)
@@ -444,7 +500,7 @@ class FillingFitter:
         p_limit = self.pressure_limit
         if p_limit is None and isinstance(mold_sec.get("pressure_limit"), dict):
             p_limit = float(mold_sec["pressure_limit"]["value"])
-        x_min = max(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
+        x_min = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
         method_fe = ""
         sd_fe: float | None
         note_fe = None
@@ -466,10 +522,16 @@ class FillingFitter:
             note_fe = None if sd_fe is not None else "one log: no spread to estimate from"
             method_fe = "pressure limit (Remark 4)"
         else:
-            x_fe, sd_fe, _ = find_fill_end(preps, x_min + 1e-4, min(x_f0 - 2e-3, x_min + 4e-3))
+            x_fe, sd_fe, _ = find_fill_end(preps, x_min + 5e-5, min(x_f0 - 2e-3, x_min + 4e-3))
             method_fe = "change point r_no,x(x) -> r_no,t(t)"
             if not math.isfinite(x_fe):
                 raise FitFailed("fill end not found: too few usable samples after the filling stroke (is there a packing phase in the logs?)")
+        if method_fe.startswith("change point") and len(preps) > 1:
+            # with two or more logs, the packing fit's profile over the fill end decides
+            x_scan, _, _ = scan_fill_end(preps, c, x_f0, x_min + 5e-5, min(x_f0 - 2e-3, max(x_fe, x_min) + 1.5e-3), tol=self.tol)
+            if math.isfinite(x_scan):
+                x_fe = x_scan
+                method_fe = "change point r_no,x(x) -> r_no,t(t), then the packing fit's profile over the fill end"
         for pr in preps:
             pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
         # ---- r_no,x curve, then (24) with the fill end refined, then the curve again ----------
@@ -648,14 +710,35 @@ def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
         ky.insert(0, ky[0] if y0 is None else y0)
         ks.insert(0, ks[0] * 1.5)
     if kx[-1] < x_f0 - 1e-9:
-        y1 = line_at(bx >= bx[-1] - span, x_f0)
+        # held: next to the contact the bins are few and the transient biases them
         kx.append(x_f0)
-        ky.append(ky[-1] if y1 is None else y1)
+        ky.append(ky[-1])
         ks.append(ks[-1] * 1.5)
     return np.array(kx), np.array(ky), np.array(ks)
 
 
-def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_fe0: float, *, free_fill_end: bool = False, span: float = 1.5e-4) -> dict[str, Any]:
+def _cumtrapz(y: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Cumulative trapezoidal integral of y over t, starting at 0."""
+    out = np.empty_like(y)
+    out[0] = 0.0
+    np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(t), out=out[1:])
+    return out
+
+
+def fit_packing(
+    preps: Sequence[Prepared],
+    curve: dict,
+    c: ProcessConstants,
+    x_fe0: float,
+    *,
+    free_fill_end: bool = False,
+    span: float = 1.5e-4,
+    max_len: float = 0.8,
+    pack_window: float = 0.0,
+    x_top: float | None = None,
+    starts: Sequence[tuple[float, float, float]] | None = None,
+    max_nfev: int = 200,
+) -> dict[str, Any]:
     """r_fz, t_fz1, t_fz2 of (24) by lmfit on the screw position after the fill end.
 
     In packing the flow into the mold is small and a differentiated position would be
@@ -668,10 +751,14 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
     The position moves little in packing (a few tenths of a mm), so the fit is sensitive
     to where it starts: with `free_fill_end` the fill end x_s,fe is a parameter too,
     within `span` [m] of `x_fe0` (t_fe of each log follows from its position), and the
-    samples before each log's t_fe carry zero residual.
+    samples before each log's t_fe are modelled with r_no,x(x_s).
+
+    `x_top` [m] fixes where each log's window starts (the first sample at or below it;
+    default: the top of the fill-end range), so that fits with different fill ends are
+    compared on the same samples; `starts` gives (ln r_fz, t_fz1, t_fz2) start values.
     """
     import lmfit
-    from scipy.integrate import cumulative_trapezoid
+    from scipy.signal import savgol_filter
 
     from imm_ident.models.mold import mold_flow, r_no_packing
 
@@ -687,17 +774,19 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
     data = []
     for pr in preps:
         s = pr.sig
-        i0 = _first(s.x_s <= hi_fe, max(pr.i_f0, 0))
+        i0 = _first(s.x_s <= (hi_fe if x_top is None else x_top), max(pr.i_f0, 0))
         if i0 <= 0:
             continue
         i0 = max(i0 - 1, 1)
         p_fe = float(s.p_ac[i0])
         m = np.zeros(s.t.size, dtype=bool)
         m[i0:] = True
-        # packing lasts while the pressure is held; stop where it is released
-        drop = _first(s.p_ac < 0.3 * p_fe, i0)
+        # packing lasts while the pressure is held; stop where it is released, and after
+        # `max_len` [s], when the gate has long frozen (Fig. 6b of [1]: after ~0.3 s)
+        drop = _first(s.p_ac < 0.1 * p_fe, i0)
         if drop > 0:
             m[drop:] = False
+        m &= s.t <= s.t[i0] + max_len
         m &= s.valid
         idx = np.flatnonzero(m)
         gaps = np.flatnonzero(np.diff(idx) != 1)
@@ -706,10 +795,17 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
         if idx.size < 8:
             continue
         t, x = s.t[idx], s.x_s[idx]
-        pg, dp = s.p_ac[idx], s.dp_dt[idx]
+        # the compression term turns pressure noise into position noise (1/K ~ 3e-11 m/Pa):
+        # smooth harder here; the packing pressure changes slowly
+        w = max(5, int(round(pack_window / s.dt)) | 1)
+        if pack_window > 0 and s.p_raw.size > w:
+            pg = savgol_filter(s.p_raw, w, 2)[idx]
+            dp = savgol_filter(s.p_raw, w, 2, deriv=1, delta=s.dt)[idx]
+        else:
+            pg, dp = s.p_ac[idx], s.dp_dt[idx]
         beta = bulk_modulus(pg, c)
         compliance = (c.x_s0 + x + c.r_s * (pg + c.p0 + beta)) / beta
-        x_comp = cumulative_trapezoid(dp * compliance, t, initial=0.0)
+        x_comp = _cumtrapz(dp * compliance, t)
         data.append((t, x, pg, x_comp))
     n_pts = sum(d[0].size for d in data)
     out: dict[str, Any] = {"warnings": [], "correlations": {}, "n": int(n_pts), "rmse": float("nan"), "ok": True, "data": data}
@@ -722,28 +818,25 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
         return out
     sig_x = max(max(pr.sig.sigma_v * pr.sig.window for pr in preps), 1e-7)
 
-    def model(v, d):
-        """Modelled position on the samples of `d`: measured before t_fe, (21)+(23)+(24) after."""
+    r_fill = [evaluate_curve(curve, d[1]) for d in data]  # r_no,x at the measured positions
+
+    def model(v, d, r_x):
+        """Modelled position on the samples of `d`: (21) integrated with (23), r_no,x(x_s)
+        before the log's fill end and (24) after it (25); also returns t_fe (nan: never)."""
         t, x, pg, x_comp = d
         x_fe = v["x_fe"]
         k = _first(x <= x_fe, 0)
-        if k <= 0:
-            return x.copy(), math.nan
-        t_fe = float(t[k - 1] + (t[k] - t[k - 1]) * (x[k - 1] - x_fe) / (x[k - 1] - x[k])) if x[k - 1] != x[k] else float(t[k])
-        r_fe = float(evaluate_curve(curve, x_fe))
-        tp = np.concatenate([[t_fe], t[k:]])
-        pp = np.concatenate([[np.interp(t_fe, t, pg)], pg[k:]])
-        xc = np.concatenate([[np.interp(t_fe, t, x_comp)], x_comp[k:]])
-        r = r_no_packing(tp, t_fe, r_fe, math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
-        q = mold_flow(pp + c.p0, c.p0, r, c.n, c.A_no)
-        xm = x_fe - (xc - xc[0]) - cumulative_trapezoid(q, tp, initial=0.0) / c.A_ac
-        out_x = x.copy()
-        out_x[k:] = xm[1:]
-        return out_x, t_fe
+        r = r_x.copy()
+        t_fe = math.nan
+        if k > 0:
+            t_fe = float(t[k - 1] + (t[k] - t[k - 1]) * (x[k - 1] - x_fe) / (x[k - 1] - x[k])) if x[k - 1] != x[k] else float(t[k])
+            r[k:] = r_no_packing(t[k:], t_fe, float(evaluate_curve(curve, x_fe)), math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
+        q = mold_flow(pg + c.p0, c.p0, r, c.n, c.A_no)
+        return x[0] - x_comp - _cumtrapz(q, t) / c.A_ac, t_fe
 
     def resid(p):
         v = p.valuesdict()
-        return np.concatenate([(d[1] - model(v, d)[0]) / sig_x for d in data])
+        return np.concatenate([(d[1] - model(v, d, rx)[0]) / sig_x for d, rx in zip(data, r_fill)])
 
     r_fe0 = float(evaluate_curve(curve, x_fe0))
     ln_fe = math.log(r_fe0)
@@ -764,8 +857,8 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
     # more from the fill end found, as the time constants move a lot with it
     def multistart(x_fe):
         best = None
-        for t1, t2 in ((0.03, 0.1), (0.1, 0.5), (0.01, 0.03)):
-            r = lmfit.minimize(resid, params(x_fe, ln_fe, t1, t2, False), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=200)
+        for lr, t1, t2 in starts or ((ln_fe, 0.03, 0.1), (ln_fe, 0.1, 0.5), (ln_fe, 0.01, 0.03)):
+            r = lmfit.minimize(resid, params(x_fe, lr, t1, t2, False), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=max_nfev)
             if best is None or r.chisqr < best.chisqr:
                 best = r
         return best
@@ -807,12 +900,16 @@ def fit_packing(preps: Sequence[Prepared], curve: dict, c: ProcessConstants, x_f
                 if abs(cc) > 0.95:
                     out["warnings"].append(f"{na} and {nb} correlated ({cc:+.3f}): the packing phase does not separate them well")
     v = p.valuesdict()
-    res = np.concatenate([d[1] - model(v, d)[0] for d in data])
+    res = np.concatenate([d[1] - model(v, d, rx)[0] for d, rx in zip(data, r_fill)])
     out["rmse"] = float(np.sqrt(np.mean(res**2)))
     out["params"] = params
+    out["chisqr"] = float(best.chisqr)
+    out["start"] = (p["ln_r_fz"].value, p["t_fz1"].value, p["t_fz2"].value)
+    out["cost"] = lambda vals: float(np.sum(np.concatenate([(d[1] - model(vals, d, rx)[0]) ** 2 for d, rx in zip(data, r_fill)])))
     out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
-    out["model"] = [model(v, d)[0] for d in data]
-    out["post_len"] = float(max(d[0][-1] - model(v, d)[1] for d in data))
+    out["model"] = [model(v, d, rx)[0] for d, rx in zip(data, r_fill)]
+    ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
+    out["post_len"] = float(max([e for e in ends if math.isfinite(e)] or [0.0]))
     if free_fill_end:
         xp = p["x_fe"]
         out["x_fe"] = float(xp.value)
