@@ -287,9 +287,9 @@ def dead_time(log: Any, *, max_delay: float = 0.1) -> tuple[float, float, float,
     ya = np.gradient(smooth(np.interp(tg, t, y), 5, 0, dt), dt)
     yb = np.gradient(np.interp(tg, nd.t, nd.values), dt)
     k = int(round(max_delay / dt))
-    lags = np.arange(0, k + 1)
-    cc = np.array([np.dot(ya[L:], yb[: yb.size - L]) for L in lags])
-    lag0 = float(lags[int(np.argmax(cc))]) * dt
+    nfft = 1 << int(np.ceil(np.log2(2 * ya.size)))
+    cc = np.fft.irfft(np.fft.rfft(ya, nfft) * np.conj(np.fft.rfft(yb, nfft)), nfft)[: k + 1]  # lags 0..k
+    lag0 = float(np.argmax(cc)) * dt
 
     def sse(tau, mask=None):
         r = y - np.interp(t - tau, nd.t, nd.values)
