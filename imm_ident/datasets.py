@@ -130,6 +130,8 @@ class LogPlan:
     drop: tuple[str, ...] = ()
     csv: dict[str, str] = field(default_factory=dict)
     vendor: bool = False
+    #: held out: no fitter sees it, only `validate` (the recipes' validation logs)
+    validation: bool = False
 
     @property
     def path(self) -> Path:
@@ -172,6 +174,7 @@ MPA = 1.0e6
 #: filling (a bumpless switch-over, as a setter tunes it), held until the part is solid,
 #: then reduced. Two levels over the slow and fast shots probe eq. (24) at two pressures.
 PACKING_SLOW = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (6.5 * MPA, 6.5 * MPA, 4 * MPA, 4 * MPA)}
+PACKING_MID = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (9 * MPA, 9 * MPA, 5 * MPA, 5 * MPA)}
 PACKING_FAST = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (12 * MPA, 12 * MPA, 6 * MPA, 6 * MPA)}
 
 
@@ -231,6 +234,14 @@ PLANS: tuple[LogPlan, ...] = (
         "Dry run: 50 mm/s, a fast acceleration to 160 mm/s, and a hard deceleration to 15 mm/s before the end "
         "stop, then held at 80 and 20 bar.",
     ),
+    LogPlan(
+        SERVO, "dry_run_7.mcap", "dry_run",
+        {"x_start": 0.22, "speed_positions": (0.22, 0.17, 0.09), "speed_profile": (0.02, 0.08, 0.13),
+         **_steps([0.8], [5 * MPA, 10 * MPA])},
+        "Validation only (no fitter sees it): a dry run at 20, 80 and 130 mm/s to the end stop, then held at 50 "
+        "and 100 bar.",
+        validation=True,
+    ),
     # --- melt cushion tests (paper, Fig. 9) ---------------------------------------------
     LogPlan(
         SERVO, "melt_cushion_small.mcap", "melt_cushion",
@@ -271,6 +282,18 @@ PLANS: tuple[LogPlan, ...] = (
         "with its own variable names, time in ms and its own signs; injection_B_fast.map.yaml maps it.",
         mold="B", polymer="PP", vendor=True,
     ),
+    LogPlan(
+        SERVO, "injection_A_mid.mcap", "injection", {"speed": 0.08, **PACKING_MID},
+        "Validation only (no fitter sees it): injection into mold A at 80 mm/s, packing at 90 bar hydraulic for "
+        "1.5 s, then 50 bar.",
+        mold="A", polymer="PP", validation=True,
+    ),
+    LogPlan(
+        SERVO, "injection_B_mid.mcap", "injection", {"speed": 0.08, **PACKING_MID},
+        "Validation only (no fitter sees it): injection into mold B at 80 mm/s, packing at 90 bar hydraulic for "
+        "1.5 s, then 50 bar.",
+        mold="B", polymer="PP", validation=True,
+    ),
     # --- demo-valve-01: flow-valve sweeps (thesis 6.1.3) ---------------------------------
     LogPlan(
         VALVE, "flow_valve_sweep_1.mcap", "flow_valve_sweep", {},
@@ -286,6 +309,12 @@ PLANS: tuple[LogPlan, ...] = (
         "and around saturation; then a last stroke at 6 V into the front end stop, the flow valve shut 80 ms "
         "after the stop, and 2.5 s of the trapped pressure decaying by the seal leakage. No velocity channel.",
         drop=("screw_velocity",),
+    ),
+    LogPlan(
+        VALVE, "flow_valve_sweep_3.mcap", "flow_valve_sweep", {"voltages": [2.2, 3.5, 4.8, 6.2, 7.7, 9.3]},
+        "Validation only (no fitter sees it): a flow-valve sweep at 2.2, 3.5, 4.8, 6.2, 7.7 and 9.3 V, levels "
+        "between those of the fitted sweeps.",
+        validation=True,
     ),
     # --- relief-valve steps (thesis 6.1.4.1) ---------------------------------------------
     LogPlan(
@@ -607,8 +636,9 @@ def log_rows(plan: LogPlan, log) -> str:
     elif plan.csv.get("decimal") == ",":
         fmt += ", European dialect (`;` and decimal comma)"
     meta = ", ".join(f"{k}={v}" for k, v in plan.metadata.items() if k not in ("machine",))
+    held = " (validation only)" if plan.validation else ""
     return (
-        f"### `{plan.name}`\n\n{plan.description}\n\n"
+        f"### `{plan.name}`{held}\n\n{plan.description}\n\n"
         f"- {fmt}; {meta}; {log.duration:.2f} s, seed {plan.seed}\n"
         f"- channels: {', '.join(chans)}\n"
     )

@@ -66,6 +66,8 @@ def test_both_machines_have_all_experiments_of_logs_md():
         assert any(x.startswith(n + ".") for x in names), n
     assert sum(p.experiment == "dry_run" for p in ds.PLANS) >= 3
     assert sum(p.experiment == "melt_cushion" for p in ds.PLANS) == 2
+    held = {p.name for p in ds.PLANS if p.validation}
+    assert {"flow_valve_sweep_3.mcap", "injection_A_mid.mcap", "injection_B_mid.mcap"} <= held
     assert any("2V" in n for n in names) and any("5V" in n for n in names)
 
 
@@ -80,6 +82,8 @@ def test_dataset_cards_describe_every_log():
         for p in ds.PLANS:
             if p.machine == machine:
                 assert f"### `{p.name}`" in card, p.name
+                if p.validation:
+                    assert f"### `{p.name}` (validation only)" in card, p.name
 
 
 def test_whole_collection_stays_under_20_mb():
