@@ -11,6 +11,9 @@ next to a bare `python -c pass`.
 
     python benchmarks/ingest.py              # the full 10-minute log (about a minute)
     python benchmarks/ingest.py --minutes 1  # a quick look
+    python benchmarks/ingest.py --dir /tmp/ingest --only csv   # keep and reuse the files
+
+("write s" is the time `write_log` took to make the file, 0 when it was reused.)
 """
 
 from __future__ import annotations
@@ -117,6 +120,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--minutes", type=float, default=10.0)
     ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--dir", type=Path, default=None, help="keep the logs here (and reuse them on the next run)")
+    ap.add_argument("--only", choices=("mcap", "csv"), default=None, help="one format only")
     args = ap.parse_args()
 
     from imm_ident.logs import write_log
@@ -125,14 +130,22 @@ def main() -> None:
     n = len(log["screw_position"])
     decoded = sum(c.t.nbytes + c.values.nbytes for c in log.channels.values())
     rows = []
+    formats = ("mcap", "csv") if args.only is None else (args.only,)
     with tempfile.TemporaryDirectory() as tmp:
+        where = args.dir or Path(tmp)
+        where.mkdir(parents=True, exist_ok=True)
         files = {}
-        for fmt in ("mcap", "csv"):
-            p = Path(tmp) / f"bench.{fmt}"
+        for fmt in formats:
+            p = where / f"bench_{args.minutes:g}min.{fmt}"
             t = time.perf_counter()
-            write_log(p, log)
+            if not (args.dir and p.exists()):
+                print(f"writing {p} ...", file=sys.stderr)
+                write_log(p, log)
             files[fmt] = (p, time.perf_counter() - t)
         for fmt, floor, label in (("mcap", floor_mcap, "iter_messages + json.loads"), ("csv", floor_csv, "pandas.read_csv")):
+            if fmt not in files:
+                continue
+            print(f"reading {fmt} ...", file=sys.stderr)
             p, t_write = files[fmt]
             back = ours(p)  # warm caches, and check the values
             for name, ch in log.channels.items():

@@ -99,21 +99,16 @@ def read_csv(
     channels=None,
     window=None,
 ) -> Log:
-    import pandas as pd
-
     meta, n_comment, header, first = _head(path)
     if first is None:
         raise LogError("empty file: a header but no rows", path=path)
     sep, decimal = _dialect(header, first)
-    split = header.split(sep)
-    try:  # the parser's own reading of the header (quotes, stray blanks)
-        cols = [str(c) for c in pd.read_csv(path, skiprows=n_comment, sep=sep, nrows=0, engine="c").columns]
-    except Exception:
-        cols = split
-    if len(cols) == len(split):
-        labels = [c.strip().strip('"') for c in split]
-    else:
-        labels = cols
+    import csv
+
+    # the header as a CSV parser reads it (quotes); `cols` are the exact names the
+    # parsers see, `labels` the same without stray blanks
+    cols = next(csv.reader([header], delimiter=sep))
+    labels = [c.strip().strip('"') for c in cols]
     parsed = [split_header(c) for c in labels]
     names = [n for n, _ in parsed]
     seen: dict[str, int] = {}
@@ -154,17 +149,21 @@ def read_csv(
     pl = plan(sources, cmap, wanted=channels, path=path)
     use = sorted({ti, *pl.keys})
 
-    df = _read_frame(pd, path, n_comment, sep, decimal, use, cols)
     data_line0 = n_comment + 2  # 1-based line number of the first data row
-
-    cache: dict[int, np.ndarray] = {}
+    cache: dict[int, np.ndarray] = _read_arrow(path, n_comment, sep, decimal, use, cols) or {}
+    df = None
 
     def col(i: int) -> np.ndarray:
+        nonlocal df
         if i not in cache:
+            if df is None:
+                df = _read_frame(path, n_comment, sep, decimal, use)
             cache[i] = _col(i)
         return cache[i]
 
     def _col(i: int) -> np.ndarray:
+        import pandas as pd
+
         s = df.iloc[:, use.index(i)]
         if s.dtype.kind not in "fiu":
             num = pd.to_numeric(s, errors="coerce")
@@ -181,13 +180,17 @@ def read_csv(
     if np.isnan(t_raw).any():
         r = int(np.argmax(np.isnan(t_raw)))
         raise LogError(f"line {data_line0 + r}: time is empty or not a number", path=path)
-    t_abs = t_raw * t_unit.factor
-    t0 = float(t_abs[0])
-    t = t_abs - t0
+    t0 = float(t_raw[0]) * t_unit.factor
+    t = t_raw * t_unit.factor if t_unit.factor != 1.0 else t_raw.copy()
+    t -= t0
+    cache.pop(ti, None)  # the raw time column is not needed any more
+    t_raw = None
     d = np.diff(t)
     if (d < 0).any():
         r = int(np.argmax(d < 0)) + 1
         raise LogError(f"line {data_line0 + r}: time goes backwards (non-monotonic time stamps)", path=path)
+    strictly = not (d == 0).any()
+    del d
     r0, r1 = 0, t.size  # rows of the window (t is monotonic here)
     if window is not None:
         lo, hi = window
@@ -199,7 +202,9 @@ def read_csv(
     # Which NaNs are literal "NaN" text (values) rather than blank cells (no sample)?
     text_nan: dict[int, np.ndarray] = {}
     nan_cols = [p.source.key for p in pl.channels if np.isnan(col(p.source.key)).any()]
-    if nan_cols and _NAN_TEXT.search(path.read_bytes()):
+    if nan_cols and _has_nan_text(path):
+        import pandas as pd
+
         raw = pd.read_csv(
             path, skiprows=n_comment, sep=sep, usecols=nan_cols, dtype=str, keep_default_na=False, engine="c"
         )
@@ -225,7 +230,7 @@ def read_csv(
         def where(k, sel=sel):
             return f"line {data_line0 + r0 + int(k if sel is None else sel[k])}"
 
-        ch = finish_channel(p, tw, vw, path=path, warnings=warnings, quality=quality, where=where)
+        ch = finish_channel(p, tw, vw, path=path, warnings=warnings, quality=quality, where=where, increasing=strictly)
         if ch is not None:
             out[p.name] = ch
     return Log(
@@ -239,20 +244,62 @@ def read_csv(
     )
 
 
-def _read_frame(pd, path: Path, n_comment: int, sep: str, decimal: str, use: list[int], cols: list[str]):
-    kw = dict(skiprows=n_comment, sep=sep, header=0)
+def _has_nan_text(path: Path, block: int = 1 << 22) -> bool:
+    """Does the file hold the word NaN anywhere (read in blocks, not whole)?"""
+    tail = b""
+    with open(path, "rb") as f:
+        while True:
+            b = f.read(block)
+            if not b:
+                return False
+            if _NAN_TEXT.search(tail + b):
+                return True
+            tail = b[-8:]
+
+
+def _read_arrow(path: Path, n_comment: int, sep: str, decimal: str, use: list[int], cols: list[str]):
+    """The fast path: pyarrow's multi-threaded CSV reader, only the wanted columns, as float64.
+
+    Returns {column index: float64 array} (blank cells and NaN as NaN), or None when the
+    file is not that regular (ragged rows, text in a number column, ...): the pandas path
+    then reads it and names the bad line.
+    """
+    import pyarrow as pa
+    import pyarrow.csv as pc
+
+    if len(set(cols)) != len(cols):
+        return None
+    names = [cols[i] for i in use]
+    try:
+        table = pc.read_csv(
+            path,
+            read_options=pc.ReadOptions(skip_rows=n_comment),
+            parse_options=pc.ParseOptions(delimiter=sep),
+            convert_options=pc.ConvertOptions(
+                include_columns=names,
+                column_types={n: pa.float64() for n in names},
+                decimal_point=decimal,
+            ),
+        )
+    except Exception:
+        return None
+    from imm_ident.logs.mcap_reader import _arrow_floats
+
+    columns = {i: table.column(n) for i, n in zip(use, names)}
+    del table
+    out = {}
+    for i in use:  # one column at a time, so arrow's copy is freed as we go
+        out[i] = _arrow_floats(columns.pop(i))
+    return out
+
+
+def _read_frame(path: Path, n_comment: int, sep: str, decimal: str, use: list[int]):
+    """The careful path: pandas' C parser, which names the line of a malformed row."""
+    import pandas as pd
+
+    kw = dict(skiprows=n_comment, sep=sep, header=0, usecols=use)
     if decimal != ".":
         kw["decimal"] = decimal
-    try:
-        # pyarrow's multi-threaded parser is the fast path (it takes column names, not
-        # positions); it is strict about ragged rows, where the C parser below gives the
-        # line number.
-        if len(set(cols)) == len(cols):
-            df = pd.read_csv(path, engine="pyarrow", usecols=[cols[i] for i in use], **kw)
-            return df[[cols[i] for i in use]]
-    except Exception:
-        pass
-    kw["usecols"] = use
     try:
         return pd.read_csv(path, engine="c", **kw)
     except pd.errors.ParserError as exc:

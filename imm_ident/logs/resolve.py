@@ -128,12 +128,14 @@ def finish_channel(
     where: Callable[[int], str] | None = None,
     sort: bool = False,
     quality: dict[str, dict[str, int]] | None = None,
+    increasing: bool = False,
 ) -> Channel | None:
     """Convert and check one channel; None (with a warning) when no sample is left.
 
     `t` [s] relative to the log start, `raw` as read. `where(i)` describes sample i for a
     message (a CSV line, default the time). `sort`: order by time first (MCAP, whose
     order is log_time by definition) instead of rejecting a non-monotonic time stamp.
+    `increasing`: the caller knows `t` is strictly increasing (skips that check).
     """
     name = p.name
     counts = {"nan": 0, "duplicates": 0}
@@ -160,6 +162,9 @@ def finish_channel(
         warnings.append(f"channel '{name}': dropped {n_nan} NaN sample{'s' if n_nan > 1 else ''} of {n}")
         keep = ~nan
         t, v = t[keep], v[keep]
+    if increasing:
+        t, v = _writeable(t), _writeable(v)
+        return Channel(name=name, t=t, values=v, source=p.source.label or p.source.name, unit=p.unit_text)
     d = np.diff(t)
     if sort and (d < 0).any():
         order = np.argsort(t, kind="stable")
