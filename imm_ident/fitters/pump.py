@@ -649,19 +649,23 @@ class PumpFitter:
             from imm_ident.models.pump import volumetric_efficiency
 
             for s in samples:
+                # per block: the efficiency the consumed volume asks for, against the block's mean pressure
                 pump, cons = model(p, s)
-                eta_meas = cons / pump * volumetric_efficiency(s.p_p, p0, p["eta_vol0"], p["eta_voln"], p_voln)
-                step = max(1, s.t.size // 5000)
-                ax.plot((s.p_p[::step] - p0) / 1e5, eta_meas[::step], ".", ms=1.5, label=f"{s.log} ({s.kind})")
-                axr.plot(s.t, (pump - cons) / np.maximum(pump, 1e-9), ".", ms=1)
+                eta_s = volumetric_efficiency(s.p_p, p0, p["eta_vol0"], p["eta_voln"], p_voln)
+                Q0 = block_sums(s, pump / eta_s)
+                p_b = block_sums(s, s.p_p) / block_sums(s, np.ones_like(s.p_p))
+                ax.plot((p_b - p0) / 1e5, block_sums(s, cons) / Q0, "o", ms=3, label=f"{s.log} ({s.kind})")
+                Q = block_sums(s, pump)
+                axr.plot(s.t[s.starts], (Q - block_sums(s, cons)) / Q, "o", ms=3)
             pg = np.linspace(p0, max(float(np.max(s.p_p)) for s in samples), 200)
             ax.plot((pg - p0) / 1e5, volumetric_efficiency(pg, p0, p["eta_vol0"], p["eta_voln"], p_voln), "k", lw=2, label="eq. (8) fitted")
             ax.set_xlabel("pump pressure [bar gauge]")
             ax.set_ylabel("volumetric efficiency [1]")
-            ax.set_ylim(0.8, 1.02)
+            ax.set_ylim(0.85, 1.01)
+            ax.set_title("volume balance per 0.1 s block (markers) and eq. (8)", fontsize=9)
             ax.legend(fontsize=7)
-            axr.set_xlabel("time [s]")
-            axr.set_ylabel("rel. flow residual")
+            axr.set_xlabel("time of the block [s]")
+            axr.set_ylabel("rel. volume residual")
             fig.tight_layout()
             out.append(savefig(fig, outdir / "pump_volumetric_efficiency.png"))
         if "torque" in pdata:
