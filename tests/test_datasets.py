@@ -235,8 +235,9 @@ def test_fast_injections_are_faster():
                 f = truth(p.machine)["molds"][mold]
                 t_a = x.t[np.argmax(x.values < f["fill_start"]["value"] - 1 * MM)]
                 t_b = x.t[np.argmax(x.values < f["fill_end"]["value"] + 2 * MM)]
-                dur["fast" if "fast" in p.name else "slow"] = t_b - t_a
+                dur[p.stem.rsplit("_", 1)[1]] = t_b - t_a
         assert dur["fast"] * 2.5 < dur["slow"], dur
+        assert dur["fast"] < dur["mid"] < dur["slow"], dur
 
 
 @pytest.mark.parametrize("plan", plans("relief_valve_steps"), ids=lambda p: p.name)
@@ -269,10 +270,13 @@ def test_flow_valve_sweep_spans_dead_zone_to_saturation(plan):
     log = read(plan)
     fv = truth(plan.machine)["flow_valve"]
     V = log["flow_valve_voltage"].values
-    levels = np.unique(np.round(V[V > 0], 3))
-    assert (levels < fv["dead_zone_voltage"]["value"] + 0.3).sum() >= 2
-    assert (levels > fv["saturation_voltage"]["value"]).sum() >= 1
-    assert len(levels) >= 8
     x = log["screw_position"].values
     assert np.ptp(x) > 20 * MM
     pressures_in_range(log, 200.0 * BAR)
+    levels = np.unique(np.round(V[V > 0], 3))
+    if plan.validation:  # held-out sweeps: levels between those of the fitted ones
+        assert len(levels) >= 5
+    else:
+        assert (levels < fv["dead_zone_voltage"]["value"] + 0.3).sum() >= 2
+        assert (levels > fv["saturation_voltage"]["value"]).sum() >= 1
+        assert len(levels) >= 8
