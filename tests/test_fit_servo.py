@@ -449,3 +449,23 @@ def test_bulk_modulus_bad_input(dry_logs, cushion_logs):
     del prof["friction"]
     with pytest.raises(ProfileError, match="friction.d_v.*fit friction"):
         BulkModulusFitter().fit([measured(cushion_logs[0], seed=8, drop=("melt_pressure",))], prof)
+
+
+def test_friction_offset_as_free_parameter_without_rest(dry_logs):
+    """Logs cut to the strokes (no zero-flow stretch): the starts from rest through the
+    Coulomb ramp determine the pressure offset, which is fitted as a free parameter."""
+    from imm_ident.fitters.friction import FrictionFitter
+
+    cut = []
+    for lg in dry_logs:
+        t = lg["screw_position"].t
+        v = lg["screw_velocity"].values
+        t0 = t[np.argmax(v < -1e-5)] - 0.01
+        t1 = t[np.flatnonzero(lg["screw_position"].values <= 0)[0]] + 0.3
+        m = (t > t0) & (t < t1)
+        cut.append(_log(t[m] - t0, {k: c.values[m] for k, c in lg.channels.items()}, dict(lg.metadata)))
+    res = FrictionFitter().fit([measured(lg, seed=80 + i, p_offset=0.3e5) for i, lg in enumerate(cut)], TRUTH)
+    assert "fitted as a free parameter" in " ".join(res.warnings)
+    off, err = res.metrics["cylinder_pressure_offset"], res.metrics["cylinder_pressure_offset_stderr"]
+    assert abs(off - 0.3e5) < max(3 * err, 2e3) and err < 5e3
+    assert rel(res.params["d_c"].value, 1500.0) < 0.03

@@ -352,13 +352,14 @@ def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, m
     return StrokeData(log.name, sig.t[sel], sig.v[sel], force[sel], plateaus), info
 
 
-def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None = None) -> tuple[np.ndarray, float]:
-    """d_v, d_q, d_c of eq. (2) for a fixed v_t0 by (weighted) linear least squares."""
-    X = np.column_stack([v, v * np.abs(v), np.tanh(v / v_t0)])
+def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None = None, const: bool = False) -> tuple[np.ndarray, float]:
+    """d_v, d_q, d_c of eq. (2) (and a constant) for a fixed v_t0 by linear least squares."""
+    cols = [v, v * np.abs(v), np.tanh(v / v_t0)] + ([np.ones_like(v)] if const else [])
+    X = np.column_stack(cols)
     if w is not None:
         X = X * w[:, None]
         F = F * w
-    coef = np.linalg.solve(X.T @ X + 1e-12 * np.eye(3) * np.trace(X.T @ X), X.T @ F)
+    coef = np.linalg.solve(X.T @ X + 1e-12 * np.eye(X.shape[1]) * np.trace(X.T @ X), X.T @ F)
     r = F - X @ coef
     return coef, float(np.dot(r, r))
 
@@ -394,7 +395,7 @@ class FrictionFitter:
             if info["offset"] is None:
                 warnings.append(
                     f"{log.name}: no zero-flow stretch (screw at rest off the end stop) to take the cylinder-pressure offset from"
-                    + ("; used that of the other logs" if any(i["offset"] is not None for i in infos) or len(logs) > 1 else "; a sensor offset would go into d_c")
+                    + ("; used that of the other logs" if any(i["offset"] is not None for i in infos) else "")
                 )
             if not info["strokes"]:
                 warnings.append(f"{log.name}: no injection stroke found (v_s < 0 for 0.1 s off the end stop)")
@@ -418,8 +419,11 @@ class FrictionFitter:
         # the robust search runs on a subsample; the final fit uses every sample
         stride = max(1, v.size // 3000)
         vs_, Fs_ = v[::stride], F[::stride]
+        # no zero-flow stretch in any log: the sensor's zero error becomes a free force
+        # offset c = -2 A_ci offset, kept only if the strokes determine it
+        free_offset = not any(i["offset"] is not None for i in infos)
         for vt in grid:
-            coef, c = _linear_fit(vs_, Fs_, vt)
+            coef, c = _linear_fit(vs_, Fs_, vt, const=free_offset)
             costs.append((c, vt, coef))
         costs.sort(key=lambda r: r[0])
         starts = [costs[0]] + [r for r in costs[1:] if all(abs(math.log(r[1] / s[1])) > 0.5 for s in costs[:1])][:2]
@@ -428,14 +432,17 @@ class FrictionFitter:
 
         def residual(pars, vv, FF):
             p = pars.valuesdict()
-            return FF - cylinder_friction(vv, p["d_v"], p["d_q"], p["d_c"], p["v_t0"])  # eq. (2)
+            return FF - cylinder_friction(vv, p["d_v"], p["d_q"], p["d_c"], p["v_t0"]) - p["force_offset"]  # eq. (2)
 
         def jacobian(pars, vv, FF):
             p = pars.valuesdict()
             z = vv / p["v_t0"]
             th = np.tanh(z)
-            # d(residual)/d(d_v, d_q, d_c, v_t0), in the order of the parameters
-            return -np.column_stack([vv, vv * np.abs(vv), th, p["d_c"] * (1.0 - th * th) * (-z / p["v_t0"])])
+            # d(residual)/d(d_v, d_q, d_c, v_t0[, force_offset]), the varying parameters in order
+            cols = [vv, vv * np.abs(vv), th, p["d_c"] * (1.0 - th * th) * (-z / p["v_t0"])]
+            if pars["force_offset"].vary:
+                cols.append(np.ones_like(vv))
+            return -np.column_stack(cols)
 
         def make_params(coef, vt):
             pars = lmfit.Parameters()
@@ -443,6 +450,7 @@ class FrictionFitter:
             pars.add("d_q", value=max(coef[1], 1.0), min=0.0, max=1e8)
             pars.add("d_c", value=max(coef[2], 1.0), min=0.0, max=1e7)
             pars.add("v_t0", value=vt, min=1e-5, max=max(vmax, 1e-3))
+            pars.add("force_offset", value=float(coef[3]) if free_offset else 0.0, vary=free_offset)
             return pars
 
         scale = float(np.median(np.abs(F - np.median(F)))) or 1.0
@@ -463,6 +471,22 @@ class FrictionFitter:
         keep = np.abs(res0) < self.outlier_sigma * sigma
         n_out = int((~keep).sum())
         final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
+        fitted_offset = None
+        if free_offset:
+            A_ci = constant(profile, "cylinder_area", "friction")
+            e_c = final.params["force_offset"].stderr
+            c_dc = (final.params["force_offset"].correl or {}).get("d_c", 1.0)
+            infl0 = effective_samples_factor(residual(final.params, v[keep], F[keep]))
+            if e_c is not None and np.isfinite(e_c) and e_c * math.sqrt(infl0) / (2 * A_ci) < 1e4 and abs(c_dc) < 0.995:
+                fitted_offset = (-final.params["force_offset"].value / (2 * A_ci), e_c * math.sqrt(infl0) / (2 * A_ci))
+                warnings.append(
+                    f"cylinder-pressure offset fitted as a free parameter (no zero-flow stretch): {fitted_offset[0] / 1e5:+.3f} +/- {fitted_offset[1] / 1e5:.3f} bar"
+                )
+            else:
+                pars = final.params.copy()
+                pars["force_offset"].set(value=0.0, vary=False)
+                final = lmfit.minimize(residual, pars, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
+                warnings.append("no log has a zero-flow stretch and the strokes do not determine a pressure offset: taken as zero; a sensor offset would go into d_c")
         resid = residual(final.params, v[keep], F[keep])
         inflate = effective_samples_factor(resid)
         names = ["d_v", "d_q", "d_c", "v_t0"]
@@ -497,12 +521,15 @@ class FrictionFitter:
 
         from imm_ident.models.friction import cylinder_friction
 
-        metrics = fit_metrics(F[keep], cylinder_friction(v[keep], *(vals[n] for n in names)), 4)
+        metrics = fit_metrics(F[keep], F[keep] - resid, 4 + int(fitted_offset is not None))
         metrics["n_outliers"] = n_out
         metrics["residual_correlation_samples"] = float(inflate)
         offs = [i["offset"] for i in infos if i["offset"] is not None]
         if offs:
             metrics["cylinder_pressure_offset"] = float(np.mean(offs))
+        elif fitted_offset is not None:
+            metrics["cylinder_pressure_offset"] = float(fitted_offset[0])
+            metrics["cylinder_pressure_offset_stderr"] = float(fitted_offset[1])
         segments = []
         for d, info in zip(data, infos):
             for t0, t1 in info["strokes"]:
@@ -522,7 +549,7 @@ class FrictionFitter:
             segments=tuple(segments),
             uses=("constants.cylinder_area", "constants.moving_mass", "constants.end_stop_position", "screw_position", "cylinder_pressure", "screw_velocity (optional)", "pump_speed (optional)"),
             ok=bool(final.success or final.nfev > 0) and all(np.isfinite(list(vals.values()))),
-            plot_data={"v": v, "F": F, "keep": keep, "values": vals, "plateaus": plateaus, "data": data},
+            plot_data={"v": v, "F": F - final.params["force_offset"].value, "keep": keep, "values": vals, "plateaus": plateaus, "data": data},
         )
 
     # ----------------------------------------------------------------------------------
