@@ -66,6 +66,8 @@ SERVO_SENSORS = SensorLayer(
         "pump_pressure": Sensor(noise=0.5 * BAR, span=(-5.0 * BAR, 250.0 * BAR), bits=12, offset=0.6 * BAR),
         "melt_pressure": Sensor(noise=2.5 * BAR, span=(-50.0 * BAR, 2500.0 * BAR), bits=16),
         "pump_speed": Sensor(noise=0.3 * RPM, resolution=0.1 * RPM),
+        # the controller's own set point, logged in the cycle it was computed
+        "pump_speed_setpoint": Sensor(nearest=True),
         "motor_torque": Sensor(noise=0.75, resolution=0.01, rate=250.0, phase=0.3e-3),
         "melt_temperature": Sensor(noise=0.3, resolution=0.1, rate=10.0, phase=20e-3),
     },
@@ -158,9 +160,10 @@ class LogPlan:
 SERVO = "demo-servo-01"
 VALVE = "demo-valve-01"
 
-#: Output interval of the simulators [s]: finer than the 1 kHz logging, so that the
-#: sensor layer samples at its jittered stamps by interpolation, not by holding.
-SERVO_SIM = {"dt_out": 2.5e-4, "h": 2.5e-4}
+#: Output of the simulators: the servo machine's controller runs on its 1 ms output
+#: grid (the cycle its set points are logged on); the valve machine's commands are
+#: programmed steps, its output at 5 kHz, finer than the logging.
+SERVO_SIM = {"dt_out": 1.0e-3, "h": 2.5e-4}
 VALVE_SIM = {"sample_rate": 5000.0}
 #: The machine stands still this long before each servo experiment starts [s]: the
 #: rest a real log has, where a fitter finds the zero of every sensor.

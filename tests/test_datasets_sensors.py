@@ -140,3 +140,14 @@ def test_hold_samples_a_step_command_without_intermediate_values():
     assert set(np.unique(held["flow_valve_voltage"].values)) == {0.0, 5.0}
     lerp = measure(log, SensorLayer(sensors={}, jitter=50e-6), seed=2)
     assert len(np.unique(lerp["flow_valve_voltage"].values)) > 2  # why commands need hold
+
+
+def test_nearest_takes_the_controller_cycle_value():
+    t = np.arange(1001) * 1e-3
+    sp = np.floor(t * 1000.0 + 0.5)  # one value per 1 ms cycle
+    log = Log(None, "memory", {}, {"pump_speed_setpoint": Channel("pump_speed_setpoint", t, sp)})
+    out = measure(log, SensorLayer(sensors={"pump_speed_setpoint": Sensor(nearest=True)}, jitter=30e-6), seed=4)
+    ch = out["pump_speed_setpoint"]
+    assert np.array_equal(ch.values, np.round(ch.t * 1000.0))
+    with pytest.raises(BadInput):
+        Sensor(hold=True, nearest=True)

@@ -43,6 +43,8 @@ class Sensor:
     phase : delay of this channel's clock against the base clock [s]
     hold : sample and hold (the last clean value at or before each stamp) instead of
         interpolating: for digital commands, which change in steps
+    nearest : the clean sample nearest to each stamp: a value the controller computed
+        in its own cycle (the clean log on that cycle's grid), stamped with the jitter
     """
 
     noise: float = 0.0
@@ -53,6 +55,7 @@ class Sensor:
     rate: float | None = None
     phase: float = 0.0
     hold: bool = False
+    nearest: bool = False
 
     def __post_init__(self) -> None:
         if self.noise < 0:
@@ -65,6 +68,8 @@ class Sensor:
             raise BadInput(f"sensor resolution must be > 0, got {self.resolution}")
         if self.rate is not None and not self.rate > 0:
             raise BadInput(f"sensor rate must be > 0, got {self.rate}")
+        if self.hold and self.nearest:
+            raise BadInput("a sensor samples by hold or by nearest, not both")
 
     @property
     def lsb(self) -> float | None:
@@ -157,6 +162,10 @@ def measure_channel(ch: Channel, sensor: Sensor, t: np.ndarray, rng: np.random.G
     if sensor.hold:
         i = np.searchsorted(ch.t, t, side="right") - 1
         v = ch.values[np.clip(i, 0, ch.t.size - 1)]
+    elif sensor.nearest:
+        i = np.clip(np.searchsorted(ch.t, t), 1, ch.t.size - 1)
+        i = np.where(np.abs(ch.t[i - 1] - t) <= np.abs(ch.t[i] - t), i - 1, i)
+        v = ch.values[i]
     else:
         v = np.interp(t, ch.t, ch.values)
     v = v + sensor.offset
