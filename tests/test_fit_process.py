@@ -209,15 +209,49 @@ def test_bundled_flow_index_cli(tmp_path):
     assert prof.read_bytes() == before
 
 
-@needs_dataset
-def test_bundled_filling_mold_A():
+def _bundled(mold: str, *, drop_melt: bool = False):
     from imm_ident.logs import read_log
+
+    files = [f for f in sorted(DATASET.glob(f"injection_{mold}_*")) if f.suffix in (".mcap", ".csv")]
+    lgs = [read_log(f) for f in files]
+    if drop_melt:
+        for lg in lgs:
+            lg.channels.pop("melt_pressure", None)
+    return lgs
+
+
+@needs_dataset
+@pytest.mark.parametrize("mold, drop_melt, k", [("A", False, 1.0), ("B", False, 1.0), ("A", True, 2.0)])
+def test_bundled_filling(mold, drop_melt, k):
     from imm_ident.profile import read_profile
 
     prof = read_profile(DATASET / "truth.yaml")
-    lgs = [read_log(p) for p in sorted(DATASET.glob("injection_A_*.mcap"))]
-    res = FillingFitter().fit(lgs, prof)
-    m = prof["molds"]["A"]
-    assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 0.5e-3
-    med, _ = curve_errors(res, "A")
-    assert med < 0.05
+    res = FillingFitter().fit(_bundled(mold, drop_melt=drop_melt), prof)
+    m = prof["molds"][mold]
+    assert abs(res.params["fill_start"].value - m["fill_start"]["value"]) < 0.5e-3 * k
+    assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 0.5e-3 * k
+    med, worst = curve_errors(res, mold)
+    assert med < 0.05 * k
+    assert worst < 0.15 * k
+    if drop_melt:
+        assert "force balance (1)" in res.method
+
+
+@needs_dataset
+def test_bundled_filling_cli_writes_section(tmp_path):
+    import shutil
+
+    from imm_ident.profile import read_profile
+
+    prof = tmp_path / "profile.yaml"
+    shutil.copy(DATASET / "truth.yaml", prof)
+    logs_b = [str(f) for f in sorted(DATASET.glob("injection_B_*")) if f.suffix in (".mcap", ".csv")]
+    r = subprocess.run([sys.executable, "-m", "imm_ident", "fit", "filling", *logs_b, "-p", str(prof), "--plots", str(tmp_path / "plots")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "plots" / "filling.png").exists()
+    p = read_profile(prof)
+    sec = p["molds"]["B"]
+    assert sec["fill_end"]["source"] == "fit/filling"
+    assert len(sec["r_no_x"]["y_stderr"]) == len(sec["r_no_x"]["x"])
+    assert p["fits"][-1]["subsystem"] == "filling"
+    assert "fill_end" in r.stdout and "[[Parameters]]" in r.stdout

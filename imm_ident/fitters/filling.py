@@ -538,10 +538,19 @@ class FillingFitter:
         curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
         refine = method_fe.startswith("change point")
         pack = fit_packing(preps, curve_dict, c, x_fe, free_fill_end=refine)
+        if refine and pack.get("x_fe_at_edge"):
+            # once more around where it stopped
+            x_fe = pack["x_fe"]
+            for pr in preps:
+                pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+            curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
+            pack = fit_packing(preps, curve_dict, c, x_fe, free_fill_end=True)
         if refine and pack.get("x_fe") is not None:
             x_fe = pack["x_fe"]
             sd_fe = pack.get("x_fe_stderr")
-            note_fe = None if sd_fe is not None else "singular covariance of the packing fit"
+            note_fe = None
+            if sd_fe is None:
+                note_fe = "at the edge of the search range of the packing fit" if pack.get("x_fe_at_edge") else "singular covariance of the packing fit"
             for pr in preps:
                 pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
             curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
@@ -914,6 +923,7 @@ def fit_packing(
         xp = p["x_fe"]
         out["x_fe"] = float(xp.value)
         at_bound = min(xp.value - lo_fe, hi_fe - xp.value) < 1e-3 * span
+        out["x_fe_at_edge"] = bool(at_bound)
         out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr)
         if at_bound:
             out["warnings"].append("fill end from the packing fit at the edge of its search range around the change point")
