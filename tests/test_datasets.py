@@ -280,3 +280,40 @@ def test_flow_valve_sweep_spans_dead_zone_to_saturation(plan):
         assert (levels < fv["dead_zone_voltage"]["value"] + 0.3).sum() >= 2
         assert (levels > fv["saturation_voltage"]["value"]).sum() >= 1
         assert len(levels) >= 8
+
+
+# --- realism of the recording ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("plan", ds.PLANS, ids=lambda p: p.name)
+def test_positions_are_continuous_and_clocks_jitter(plan):
+    log = read(plan)
+    x = log["screw_position"]
+    assert np.abs(np.diff(x.values)).max() < 0.5 * MM  # no jumps (pull-backs are strokes)
+    d = np.diff(x.t)
+    assert 0.99e-3 < np.median(d) < 1.01e-3 and d.std() > 5e-6 and d.min() > 0.3e-3
+
+
+def test_slower_channels_and_units_as_exported():
+    log = read(next(p for p in ds.PLANS if p.name == "injection_A_slow.mcap"))
+    assert log["motor_torque"].rate == pytest.approx(250.0, rel=0.01)
+    assert log["melt_temperature"].rate == pytest.approx(10.0, rel=0.01)
+    units = {name: ch.unit for name, ch in log.channels.items()}
+    assert units["cylinder_pressure"] == "bar" and units["screw_position"] == "mm"
+    assert units["pump_speed"] == "rpm" and units["screw_velocity"] == "mm/s"
+
+
+def test_pump_pressure_sensor_has_its_zero_error():
+    log = read(next(p for p in ds.PLANS if p.name == "dry_run_1.mcap"))
+    rest = log["pump_pressure"].values[log["pump_pressure"].t < 0.25]
+    offset = ds.SERVO_SENSORS.sensors["pump_pressure"].offset
+    assert rest.mean() == pytest.approx(offset, abs=0.1 * BAR)
+    assert abs(log["cylinder_pressure"].values[log["cylinder_pressure"].t < 0.25].mean()) < 0.05 * BAR
+
+
+def test_csv_numbers_have_fixed_decimals():
+    plan = next(p for p in ds.PLANS if p.csv.get("decimal") == ",")
+    lines = [ln for ln in (DATA / plan.path).read_text(encoding="utf-8").splitlines() if not ln.startswith("#")][1:2000]
+    for ln in lines:
+        for cell in ln.split(";"):
+            assert len(cell.split(",")[-1]) <= 6, ln
