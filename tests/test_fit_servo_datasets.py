@@ -189,3 +189,63 @@ def test_cli_bad_input_exit_2(tmp_path):
     r = run("fit", "friction", DATA / "melt_cushion_small.mcap", "-p", prof)
     assert r.returncode == 2 and "dry_run" in r.stderr
     assert prof.read_text() == text
+
+
+# ------------------------------------------------------------------------------------
+# the bundled experiments recorded at 250 Hz with doubled noise and a pressure offset
+# ------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def slow_logs():
+    """The bundled dry runs and cushions, re-recorded: 250 Hz, every sensor's noise doubled,
+    a +0.5 bar zero error on the cylinder pressure (besides the pump's +0.6 bar)."""
+    from dataclasses import replace
+    from pathlib import Path as P
+
+    datasets = pytest.importorskip("imm_ident.datasets")
+    from imm_ident.sim.sensors import SensorLayer, measure
+
+    prof = datasets.load_profile(datasets.SERVO)
+    out = []
+    for plan in datasets.PLANS:
+        if plan.machine != datasets.SERVO or plan.experiment not in ("dry_run", "melt_cushion"):
+            continue
+        layer = datasets.sensor_layer(plan)
+        sens = {k: replace(s, noise=2 * s.noise) for k, s in layer.sensors.items()}
+        sens["cylinder_pressure"] = replace(sens["cylinder_pressure"], offset=0.5e5)
+        log = measure(datasets.simulate(plan, prof), SensorLayer(sensors=sens, rate=250.0, jitter=layer.jitter, drop=layer.drop), seed=plan.seed + 1)
+        log.path = P(plan.name)
+        out.append(log)
+    return out
+
+
+def test_servo_fitters_at_250_hz_doubled_noise(truth, slow_logs):
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+    from imm_ident.fitters.friction import FrictionFitter
+    from imm_ident.fitters.pump import PumpFitter
+    from imm_ident.models.antechamber import polymer_bulk_modulus
+
+    dry = [lg for lg in slow_logs if lg.experiment == "dry_run"]
+    cush = [lg for lg in slow_logs if lg.experiment == "melt_cushion"]
+    fr = FrictionFitter().fit(dry, truth)
+    t = truth["friction"]
+    assert rel(fr.params["d_c"].value, t["d_c"]["value"]) < 0.06
+    assert rel(fr.params["v_t0"].value, t["v_t0"]["value"]) < 0.20
+    assert abs(fr.metrics["cylinder_pressure_offset"] - 0.5e5) < 0.05e5
+    # d_v and d_q: with a quarter of the samples and four times the variance their error
+    # bars are 4 x those at 1 kHz (about 5 % and 16 %): checked against those, not 6 %/20 %
+    for k in ("d_v", "d_q"):
+        assert abs(fr.params[k].value - t[k]["value"]) < 3 * fr.params[k].stderr, k
+    pu = PumpFitter().fit(dry + cush, truth)
+    tp = truth["pump"]
+    assert abs(pu.params["dead_time"].value - tp["dead_time"]["value"]) < 2e-3
+    assert abs(pu.params["eta_vol0"].value - tp["eta_vol0"]["value"]) < 0.01
+    assert abs(pu.params["eta_voln"].value - tp["eta_voln"]["value"]) < 0.01
+    assert rel(pu.params["inertia"].value, tp["inertia"]["value"]) < 0.20
+    bm = BulkModulusFitter().fit(cush, truth)
+    tb = [truth["polymers"]["PP"]["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    got = [bm.extra["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    assert rel(got[0], tb[0]) < 0.06
+    pg = np.linspace(bm.metrics["p_min"], bm.metrics["p_max"], 50)
+    assert np.max(np.abs(polymer_bulk_modulus(pg, *got) / polymer_bulk_modulus(pg, *tb) - 1)) < 0.06
