@@ -255,3 +255,34 @@ def test_bundled_filling_cli_writes_section(tmp_path):
     assert len(sec["r_no_x"]["y_stderr"]) == len(sec["r_no_x"]["x"])
     assert p["fits"][-1]["subsystem"] == "filling"
     assert "fill_end" in r.stdout and "[[Parameters]]" in r.stdout
+
+
+@functools.lru_cache(maxsize=None)
+def _simulated_250hz(mold: str):
+    """The bundled injection programs of `mold`, simulated by the project's simulator and
+    recorded at 250 Hz, with doubled sensor noise and without the melt sensor."""
+    import dataclasses
+
+    ds = pytest.importorskip("imm_ident.datasets")
+    from imm_ident.sim.sensors import measure
+
+    prof = ds.load_profile(ds.SERVO)
+    plans = [p for p in ds.PLANS if p.experiment == "injection" and p.mold == mold and not p.validation]
+    base = ds.SERVO_SENSORS
+    sensors = {k: dataclasses.replace(v, noise=2.0 * v.noise) for k, v in base.sensors.items()}
+    layer = dataclasses.replace(base, sensors=sensors, rate=250.0, drop=tuple(base.drop) + ("melt_pressure",))
+    return prof, [measure(ds.simulate(p, prof), layer, seed=100 + i) for i, p in enumerate(plans)]
+
+
+@needs_dataset
+def test_simulated_250hz_without_melt_sensor_doubled_noise():
+    prof, lgs = _simulated_250hz("A")
+    assert len(lgs) >= 2 and all("melt_pressure" not in lg for lg in lgs)
+    n = FlowIndexFitter().fit(lgs, prof).params["flow_index"].value
+    assert abs(n - prof["polymers"]["PP"]["flow_index"]["value"]) < 0.04
+    res = FillingFitter().fit(lgs, prof)
+    m = prof["molds"]["A"]
+    assert abs(res.params["fill_start"].value - m["fill_start"]["value"]) < 1.0e-3
+    assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 1.0e-3
+    med, worst = curve_errors(res, "A")
+    assert med < 0.10 and worst < 0.30
