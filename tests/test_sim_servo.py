@@ -244,3 +244,16 @@ def test_bad_inputs_are_clear():
         ServoController(speed_positions=(0.1, 0.2), speed_profile=(0.1, 0.1))
     with pytest.raises(BadInput, match="stroke"):
         simulate(m, experiment="dry_run", inputs={"pump_speed": (t, t)}, x0={"screw_position": 0.5})
+
+
+def test_fill_end_by_pressure_limit_remark4():
+    import copy
+
+    prof = copy.deepcopy(PROFILE)
+    prof["molds"]["A"]["pressure_limit"] = {"value": 4.0e7, "unit": "Pa", "source": "given"}
+    r = run_experiment(prof, "injection", mold="A", options={"speed": "slow", "switch_over": "pressure", "switch_value": 1.0e7, "t_end": 2.0})
+    t_fe = r.events["fill_end"]
+    # the melt pressure reaches the limit (400 bar gauge) before the screw reaches x_s,fe
+    assert np.interp(t_fe, r.t, gauge(r, "melt_pressure")) == pytest.approx(4.0e7, rel=5e-4)  # 1 kHz samples around it
+    assert np.interp(t_fe, r.t, r["screw_position"]) > 0.0232 + 1e-3
+    assert r.events["melt_contact"] < t_fe

@@ -234,14 +234,18 @@ def build_experiment(profile, experiment, *, mold=None, polymer=None, options=No
             raise BadInput(f"injection speed must be > 0, got {speed}")
         x_start = float(opts.pop("x_start", machine.x_sf0 + 0.005))
         margin = float(o.get("switch_margin", 0.001))
+        if np.isfinite(machine.x_sfe):
+            sw_kind, sw_value = "position", machine.x_sfe + margin
+        else:  # fill end by the pressure limit only (Remark 4): switch over there
+            sw_kind, sw_value = "melt_pressure", machine.pressure_limit - machine.p0
         c = ServoController(
             speed_positions=ctrl.pop("speed_positions", (x_start,)), speed_profile=ctrl.pop("speed_profile", (speed,)),
-            switch_over=ctrl.pop("switch_over", "position"), switch_value=ctrl.pop("switch_value", machine.x_sfe + margin),
+            switch_over=ctrl.pop("switch_over", sw_kind), switch_value=ctrl.pop("switch_value", sw_value),
             packing_times=ctrl.pop("packing_times", INJECTION["packing_times"]),
             packing_pressures=ctrl.pop("packing_pressures", INJECTION["packing_pressures"]), **ctrl,
         )
         if t_end is None:
-            x_sw = c.switch_value if c.switch_over == "position" else machine.x_sfe
+            x_sw = c.switch_value if c.switch_over == "position" else (machine.x_sfe if np.isfinite(machine.x_sfe) else machine.x_sf0 - 0.03)
             t_end = _stroke_time(c, x_start, x_sw) + 0.1 + c.packing_duration
     if opts:
         raise BadInput(f"option '{next(iter(opts))}' does not apply to experiment {experiment}")

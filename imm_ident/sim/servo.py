@@ -195,13 +195,15 @@ class ServoMachine:
             kw.update(
                 mold=mold,
                 x_sf0=_num(m, "fill_start", where),
-                x_sfe=_num(m, "fill_end", where),
+                x_sfe=_num(m, "fill_end", where) if "fill_end" in m else -math.inf,
                 r_no_x=r_no_x,
                 r_fz=_num(m, "r_fz", where),
                 t_fz1=_num(m, "t_fz1", where),
                 t_fz2=_num(m, "t_fz2", where),
                 pressure_limit=(_num(m, "pressure_limit", where) + p0) if "pressure_limit" in m else 0.0,
             )
+            if "fill_end" not in m and "pressure_limit" not in m:
+                raise ProfileError(f"missing '{where}.fill_end' (or '{where}.pressure_limit', Remark 4)")
         if polymer is not None:
             polys = _sec(profile, "polymers")
             if polymer not in polys:
