@@ -399,10 +399,10 @@ class BulkModulusFitter:
             for i0, i1 in runs(m):
                 if i1 - i0 > 5:
                     segments.append(Segment(s.log, float(s.t[i0]), float(s.t[i1 - 1]), "compression against the end stop"))
+        from imm_ident.fitters.pump import flow_metrics
+
         metrics = {
-            "rmse": float(np.sqrt(np.mean(resid**2))),
-            "nrmse": float("nan"),
-            "r2": float("nan"),
+            **{k: v for k, v in flow_metrics(comp, vals, model, keep, len(names)).items() if k in ("rmse", "nrmse", "r2")},  # volume per block [m^3]
             "n_samples": int(sum(s.t.size for s in comp)),
             "n_blocks": int(resid.size),
             "p_max": p_hi,

@@ -191,6 +191,17 @@ def block_sums(fs: FlowSamples, y: np.ndarray) -> np.ndarray:
     return np.add.reduceat(y, fs.starts) * fs.dt
 
 
+def flow_metrics(samples: list[FlowSamples], values: dict[str, float], model, keep: np.ndarray, nvarys: int) -> dict[str, float]:
+    """rmse [m^3], nrmse, r2 of the consumed volume per block against the pumped one."""
+    y, yf = [], []
+    for s in samples:
+        pump, cons = model(values, s)
+        y.append(block_sums(s, cons))
+        yf.append(block_sums(s, pump))
+    y, yf = np.concatenate(y)[keep], np.concatenate(yf)[keep]
+    return fit_metrics(y, yf, nvarys)
+
+
 def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str, vary: tuple[str, ...] = ("cylinder", "supply_line")):
     """lmfit of the block-summed volume balance for eta_vol0, eta_voln and/or the oil bulk moduli.
 
@@ -466,6 +477,8 @@ class PumpFitter:
             warnings.append("few samples with flow at high pressure: eta_voln is poorly determined (add melt_cushion logs)")
         for nme in atb:
             warnings.append(f"{nme} is at a bound of the fit ({final.params[nme].value:.4g})")
+        fm = flow_metrics(samples, final.params.valuesdict(), model, keep, len(names))
+        metrics.update({f"flow_{k}": fm[k] for k in ("rmse", "nrmse", "r2")})
         metrics["flow_blocks"] = int(resid.size)
         metrics["flow_chi2_reduced"] = float(np.sum(resid**2) / max(1, resid.size - len(names)))
         plot["flow"] = (samples, final.params.valuesdict(), p_voln, model)
@@ -487,9 +500,9 @@ class PumpFitter:
         warnings.extend(correlation_warnings(corr))
         if "torque_r2" in metrics:
             metrics.setdefault("r2", metrics["torque_r2"])
-        metrics.setdefault("rmse", metrics.get("torque_rmse", metrics.get("flow_rmse", float("nan"))))
-        metrics.setdefault("nrmse", metrics.get("torque_nrmse", float("nan")))
-        metrics.setdefault("r2", float("nan"))
+        # the headline figures: the torque fit when there is one, else the volume balance
+        for k in ("rmse", "nrmse", "r2"):
+            metrics.setdefault(k, metrics.get(f"torque_{k}", metrics[f"flow_{k}"]))
         metrics["n_samples"] = int(sum(s.t.size for s in samples))
         return FitResult(
             subsystem="pump",
