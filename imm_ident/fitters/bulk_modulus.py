@@ -53,7 +53,6 @@ from imm_ident.fitters.friction import (
     prepare,
     runs,
     savefig,
-    smooth,
 )
 
 UNITS = {"beta0": "Pa", "beta1": "1", "beta2": "1/Pa"}
