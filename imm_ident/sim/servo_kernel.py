@@ -419,8 +419,11 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
             te = t + h
             ne = n1
             xe = xsv1
-        rhs(te, yp, P, rx, ry, rm, ne, xe, at_stop, contact, filled, t_fe, r_fe, f0 if e == 0 else f1)
-        if not stage2 and e >= 1:
+        rhs(te, yp, P, rx, ry, rm, ne, xe, at_stop, contact, filled, t_fe, r_fe, f1)
+        if e == 0:
+            for i in range(5):
+                f0[i] = f1[i]
+        elif not stage2:
             j = e - 1
             for i in range(5):
                 J[i, j] = (f1[i] - f0[i]) / d
