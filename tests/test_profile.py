@@ -289,6 +289,48 @@ def test_interrupted_write_leaves_the_old_profile(servo: Path, monkeypatch):
     assert read_profile(servo)["friction"]["d_c"]["value"] == 1500.0
 
 
+def test_interrupted_whole_write_leaves_the_old_profile(servo: Path, monkeypatch):
+    before = servo.read_bytes()
+    data = read_profile(servo)
+    data["friction"]["d_c"]["value"] = 1.0
+
+    def crash(fd):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(os, "fsync", crash)
+    with pytest.raises(OSError, match="disk full"):
+        write_profile(servo, data)
+    monkeypatch.undo()
+    assert servo.read_bytes() == before
+    assert sorted(q.name for q in servo.parent.iterdir()) == ["servo.yaml"]
+
+
+def test_update_of_a_missing_profile_is_an_error(tmp_path: Path):
+    with pytest.raises(ProfileError, match="no such profile"):
+        update_profile(tmp_path / "none.yaml", ("friction",), {})
+    assert not (tmp_path / "none.yaml").exists()
+
+
+def test_write_drops_keys_not_given_and_keeps_the_other_comments(servo: Path):
+    data = read_profile(servo)
+    del data["molds"]["B"]
+    del data["polymers"]["PP"]["tait"]
+    before = servo.read_text()
+    write_profile(servo, data)
+    after = servo.read_text()
+    assert "  B:\n" not in after and "tait:" not in after and "b1:" not in after
+    kept = [c for c in comment_lines(before) if "two-domain Tait" not in c and "constant wall thickness" not in c
+            and "longer, narrower" not in c]
+    assert comment_lines(after) == kept
+    assert read_profile(servo) == data
+
+
+def test_yaml_1_1_directive_is_refused(servo: Path):
+    servo.write_text("%YAML 1.1\n---\n" + servo.read_text())
+    with pytest.raises(ProfileInvalid, match="a %YAML 1.1 directive"):
+        read_profile(servo)
+
+
 def test_write_keeps_file_mode_and_symlink(servo: Path, tmp_path: Path):
     os.chmod(servo, 0o640)
     link = tmp_path / "link.yaml"

@@ -75,7 +75,7 @@ def test_validate_incomplete_exits_1_and_says_what_is_missing(tmp_path: Path):
     assert r.stdout.count("\n") == 1
     assert "valid but incomplete for simulation" in r.stdout
     assert "missing pump (the whole section); molds.B.polymer: 'PE' is not in polymers" in r.stdout
-    suite = ET.parse(tmp_path / "j.xml").getroot()
+    suite = ET.parse(tmp_path / "j.xml").getroot().find("testsuite")
     assert suite.get("failures") == "1"
     cases = {c.get("name"): c for c in suite.iter("testcase")}
     assert cases["schema"].find("failure") is None
@@ -93,8 +93,9 @@ def test_validate_malformed_exits_2_with_the_line(tmp_path: Path):
     out = json.loads(r.stdout)
     assert out["valid"] is False and out["errors"] == [
         {"key": "relief_valve.damping_ratio.unit", "line": line, "message": "wrong unit '%': expected '1'"}]
-    suite = ET.parse(tmp_path / "j.xml").getroot()
+    suite = ET.parse(tmp_path / "j.xml").getroot().find("testsuite")
     assert suite.get("failures") == "1"
+    assert "relief_valve.damping_ratio.unit" in suite.find("testcase/failure").text
 
 
 def test_validate_json_of_a_valid_profile(tmp_path: Path):
@@ -109,7 +110,6 @@ def test_validate_json_of_a_valid_profile(tmp_path: Path):
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["--log", "x.mcap"], "not implemented yet"),
         (["--min-fit", "cylinder_pressure"], "bad --min-fit 'cylinder_pressure'"),
         (["--min-fit", "cylinder_pressure=120"], "PERCENT in 0..100"),
     ],

@@ -177,3 +177,50 @@ def test_any_float_is_spelled_for_every_reader(x: float):
     for got in (yaml.safe_load(text), float(text.replace(".inf", "inf").replace(".nan", "nan"))):
         assert type(got) is float
         assert (math.isnan(got) and math.isnan(x)) or repr(got) == repr(x)
+
+
+FLAT_SECTIONS = {
+    "servo_pump": {"constants": S.SERVO_CONSTANTS, "friction": S.SERVO_FRICTION, "pump": S.PUMP},
+    "valve": {"constants": S.VALVE_CONSTANTS, "flow_valve": S.FLOW_VALVE, "relief_valve": S.RELIEF_VALVE,
+              "friction": S.VALVE_FRICTION},
+}
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(st.data())
+def test_update_changes_only_the_keys_given(data):
+    import copy
+
+    from imm_ident.profile import ProfileInvalid, fits_record, update_profile
+
+    from test_profile import SERVO, VALVE, comment_lines
+
+    example = data.draw(st.sampled_from([SERVO, VALVE]))
+    prof = read_profile(example)
+    section = data.draw(st.sampled_from(sorted(FLAT_SECTIONS[prof["machine"]["drive"]])))
+    values = data.draw(sections(FLAT_SECTIONS[prof["machine"]["drive"]][section]))
+    record = fits_record(subsystem=section, logs=[], metrics={"rmse": 1.0, "nrmse": 0.1, "r2": 0.5, "n_samples": 10})
+    expected = copy.deepcopy(prof)
+    expected[section].update(values)
+    expected["fits"].append(record)
+    try:
+        check_plain(expected)
+    except ProfileInvalid:  # a generated value broke a cross-field rule
+        return
+    with tempfile.TemporaryDirectory() as d:
+        p = Path(d) / "p.yaml"
+        p.write_bytes(example.read_bytes())
+        update_profile(p, (section,), values, record)
+        same_typed(read_profile(p), expected)
+        same_typed(yaml.safe_load(p.read_text()), expected)
+        assert comment_lines(p.read_text()) == comment_lines(example.read_text())
+        header = example.read_text().splitlines()[:10]  # comments, schema and machine
+        assert p.read_text().splitlines()[:10] == header
+        # every line outside the section and fits is as it was
+        def outside(lines: list[str]) -> tuple[list[str], list[str]]:
+            start = lines.index(f"{section}:")
+            end = next(i for i in range(start + 1, len(lines)) if lines[i] and not lines[i].startswith((" ", "#")))
+            fits_at = next(i for i, ln in enumerate(lines) if ln.startswith("fits:"))
+            return lines[:start], lines[end:fits_at]
+
+        assert outside(p.read_text().splitlines()) == outside(example.read_text().splitlines())

@@ -251,6 +251,9 @@ def _scan_events(y: YAML, text: str) -> list[ProfileIssue]:
                 issues.append(ProfileIssue("", line, "more than one YAML document; a profile is one"))
             if getattr(ev, "tags", None):
                 issues.append(ProfileIssue("", line, "a %TAG directive; a profile holds no tags"))
+            version = getattr(ev, "version", None)
+            if version is not None and tuple(version) != (1, 2):
+                issues.append(ProfileIssue("", line, f"a %YAML {'.'.join(map(str, version))} directive; a profile is YAML 1.2"))
         elif isinstance(ev, AliasEvent):
             issues.append(ProfileIssue("", line, f"an alias (*{ev.anchor}); a profile holds no anchors or aliases"))
         elif isinstance(ev, (ScalarEvent, CollectionStartEvent)):
@@ -582,15 +585,56 @@ def _insert(mapping: CommentedMap, key: str, node: Any, order: Sequence[str]) ->
     mapping[key] = node
 
 
+def _delete(mapping: CommentedMap, key: Any) -> None:
+    """Delete `key`, keeping the comment lines around it (they belong to their neighbours).
+
+    ruamel keeps the comment lines after a value on that key (`ca.items[key][2]`, after its
+    own end-of-line comment) and sometimes the lines before a key on it (`[1]`).
+    """
+    keys = list(mapping)
+    i = keys.index(key)
+    entry = mapping.ca.items.pop(key, None)
+    del mapping[key]
+    if not entry:
+        return
+    prev = keys[i - 1] if i > 0 else None
+    nxt = keys[i + 1] if i + 1 < len(keys) else None
+    after = entry[2] if len(entry) > 2 else None
+    if after is not None:
+        lines = after.value.split("\n", 1)[1] if "\n" in after.value else ""  # drop its own eol comment
+        if lines.strip():
+            if prev is not None:
+                slot = mapping.ca.items.setdefault(prev, [None, None, None, None])
+                if slot[2] is None:
+                    after.value = "\n" + lines  # the token keeps its mark (the emitter needs it)
+                    slot[2] = after
+                else:
+                    slot[2].value = slot[2].value + lines
+            elif nxt is not None:
+                slot = mapping.ca.items.setdefault(nxt, [None, None, None, None])
+                after.value = lines
+                slot[1] = [after] + list(slot[1] or [])
+    before = entry[1] if len(entry) > 1 else None
+    if before and nxt is not None:
+        slot = mapping.ca.items.setdefault(nxt, [None, None, None, None])
+        slot[1] = list(before) + list(slot[1] or [])
+
+
 def _replace(old: Any, new: Any, *, top: bool = False) -> Any:
     """`new` in place of `old`, reusing old nodes (comments, flow style, number spelling)."""
     if isinstance(old, CommentedMap) and isinstance(new, Mapping):
         for k in [k for k in old if k not in new]:
-            del old[k]
+            _delete(old, k)
         order = S.TOP_ORDER if top else _PARAM_ORDER if _is_param(new) else _CURVE_ORDER if _is_curve(new) else tuple(new)
         for k, v in new.items():
             if k in old:
-                old[k] = _replace(old[k], v)
+                child = _replace(old[k], v)
+                if isinstance(child, CommentedMap) and not child:
+                    child = _fresh({})  # an emptied mapping: `{}`, without the comments of its keys
+                    entry = old.ca.items.get(k)
+                    if entry and len(entry) > 3:
+                        entry[3] = None
+                old[k] = child
             else:
                 _insert(old, k, _fresh(v, flow=old.fa.flow_style()), order if k in order else tuple(new))
         return old
