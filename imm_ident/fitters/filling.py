@@ -284,7 +284,7 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     return x_fe, sd, (allc, allk)
 
 
-def scan_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, x_lo: float, x_hi: float, *, tol: float, step: float = 1e-4):
+def scan_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, x_lo: float, x_hi: float, *, tol: float, step: float = 1.25e-4):
     """Fill end by the packing fit's profile over candidate fill ends in [x_lo, x_hi].
 
     For each candidate the curve r_no,x is built from the samples above it and (24) is
@@ -303,11 +303,11 @@ def scan_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, x
             for pr in preps:
                 pr.t_fe, pr.i_fe = _crossing_time(pr, xc)
             try:
-                curve, _ = build_curve(preps, xc, x_f0, tol=tol)
+                curve, _ = build_curve(preps, xc, x_f0, tol=tol, x_max=x_hi + 1.5e-3)
             except FitFailed:
                 continue
             st = [state["start"]] if state["start"] is not None else None
-            pk = fit_packing(preps, curve, c, xc, x_top=x_hi + 2e-4, starts=st, max_nfev=80)
+            pk = fit_packing(preps, curve, c, xc, x_top=x_hi + 2e-4, starts=st, max_nfev=50, max_len=0.3)
             if pk["ok"]:
                 seen_x.append(float(xc))
                 seen_c.append(pk["chisqr"])
@@ -390,12 +390,15 @@ def select_knots(bx, by, bs, *, tol: float, max_knots: int = 40) -> np.ndarray:
     return np.array(sorted(knots))
 
 
-def build_curve(preps: Sequence[Prepared], x_fe: float, x_f0: float, *, tol: float):
+def build_curve(preps: Sequence[Prepared], x_fe: float, x_f0: float, *, tol: float, x_max: float | None = None):
     """r_no,x(x) between fill end and fill start from all logs: bins, knots, pchip.
 
     Returns the profile-shaped curve mapping (x, y, interpolation) and the working data
-    (knots in ln r with stderr, bins, samples).
+    (knots in ln r with stderr, bins, samples). `x_max` [m] builds only the part below it
+    (the fill-end scan needs no more).
     """
+    if x_max is not None:
+        x_f0 = min(x_f0, x_max)
     xs, ys, ss = [], [], []
     for pr in preps:
         s = pr.sig
@@ -528,7 +531,7 @@ class FillingFitter:
                 raise FitFailed("fill end not found: too few usable samples after the filling stroke (is there a packing phase in the logs?)")
         if method_fe.startswith("change point") and len(preps) > 1:
             # with two or more logs, the packing fit's profile over the fill end decides
-            x_scan, _, _ = scan_fill_end(preps, c, x_f0, x_min + 5e-5, min(x_f0 - 2e-3, max(x_fe, x_min) + 1.5e-3), tol=self.tol)
+            x_scan, _, _ = scan_fill_end(preps, c, x_f0, x_min + 5e-5, min(x_f0 - 2e-3, max(x_fe, x_min) + 1.2e-3), tol=self.tol)
             if math.isfinite(x_scan):
                 x_fe = x_scan
                 method_fe = "change point r_no,x(x) -> r_no,t(t), then the packing fit's profile over the fill end"
@@ -914,7 +917,6 @@ def fit_packing(
     out["params"] = params
     out["chisqr"] = float(best.chisqr)
     out["start"] = (p["ln_r_fz"].value, p["t_fz1"].value, p["t_fz2"].value)
-    out["cost"] = lambda vals: float(np.sum(np.concatenate([(d[1] - model(vals, d, rx)[0]) ** 2 for d, rx in zip(data, r_fill)])))
     out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
     out["model"] = [model(v, d, rx)[0] for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
