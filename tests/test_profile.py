@@ -325,6 +325,14 @@ def test_write_drops_keys_not_given_and_keeps_the_other_comments(servo: Path):
     assert read_profile(servo) == data
 
 
+def test_tags_in_lists_and_keys_name_their_path(servo: Path):
+    text = servo.read_text().replace("y: [0.70, 0.80,", "y: [0.70, !!float 0.80,").replace("  d_v: {value", "  !k d_v: {value")
+    servo.write_text(text)
+    with pytest.raises(ProfileInvalid) as info:
+        read_profile(servo)
+    assert [(i.key, i.line) for i in info.value.issues] == [("friction.d_v", 38), ("pump.eta_hm.y[1]", 49)]
+
+
 def test_yaml_1_1_directive_is_refused(servo: Path):
     servo.write_text("%YAML 1.1\n---\n" + servo.read_text())
     with pytest.raises(ProfileInvalid, match="a %YAML 1.1 directive"):
@@ -401,11 +409,11 @@ BAD = [
     ("vapour order", "vapour_pressure_lower: {value: 2.0e+3,", "vapour_pressure_lower: {value: 3.0e+4,",
      "oil.vapour_pressure_lower", 0, "must be below vapour_pressure_upper"),
     ("valve key on a servo machine", "  d_q: {value", "  coulomb_force: {value", "friction.coulomb_force", 0, "unknown key"),
-    ("float tag", "d_c: {value: 1500.0,", "d_c: {value: !!float 1500,", "", 0, "a YAML tag (tag:yaml.org,2002:float)"),
-    ("local tag", "d_c: {value: 1500.0,", "d_c: {value: !pint 1500.0,", "", 0, "a YAML tag (!pint)"),
-    ("python tag", "d_c: {value: 1500.0,", "d_c: {value: !!python/object:os.system 1,", "", 0, "a YAML tag"),
-    ("anchor", "d_c: {value: 1500.0,", "d_c: &dc {value: 1500.0,", "", 0, "an anchor (&dc)"),
-    ("alias", "  v_t0: {value: 0.008, unit: m/s, source: given}", "  v_t0: *dc", "", 0, "an alias (*dc)"),
+    ("float tag", "d_c: {value: 1500.0,", "d_c: {value: !!float 1500,", "friction.d_c.value", 0, "a YAML tag (tag:yaml.org,2002:float)"),
+    ("local tag", "d_c: {value: 1500.0,", "d_c: {value: !pint 1500.0,", "friction.d_c.value", 0, "a YAML tag (!pint)"),
+    ("python tag", "d_c: {value: 1500.0,", "d_c: {value: !!python/object:os.system 1,", "friction.d_c.value", 0, "a YAML tag"),
+    ("anchor", "d_c: {value: 1500.0,", "d_c: &dc {value: 1500.0,", "friction.d_c", 0, "an anchor (&dc)"),
+    ("alias", "  v_t0: {value: 0.008, unit: m/s, source: given}", "  v_t0: *dc", "friction.v_t0", 0, "an alias (*dc)"),
     ("duplicate key", "  v_t0: {value: 0.008, unit: m/s, source: given}",
      "  v_t0: {value: 0.008, unit: m/s, source: given}\n  d_c: {value: 1.0, unit: N}", "", 1, "duplicate key \"d_c\""),
     ("syntax error", "d_c: {value: 1500.0, unit: N, source: given}", "d_c: {value: 1500.0, unit: N, source: given", "", 1,

@@ -32,7 +32,14 @@ from pydantic import BaseModel, ValidationError
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
-from ruamel.yaml.events import AliasEvent, CollectionStartEvent, DocumentStartEvent, ScalarEvent
+from ruamel.yaml.events import (
+    AliasEvent,
+    CollectionEndEvent,
+    CollectionStartEvent,
+    DocumentStartEvent,
+    MappingStartEvent,
+    ScalarEvent,
+)
 from ruamel.yaml.constructor import RoundTripConstructor
 from ruamel.yaml.representer import RoundTripRepresenter
 from ruamel.yaml.scalarfloat import ScalarFloat
@@ -240,9 +247,32 @@ def _line(mark: Any) -> int | None:
 
 
 def _scan_events(y: YAML, text: str) -> list[ProfileIssue]:
-    """Tags, anchors, aliases and extra documents: refused, with their line."""
+    """Tags, anchors, aliases and extra documents: refused, with their key path and line."""
     issues: list[ProfileIssue] = []
     docs = 0
+    # the key path, followed through the events: one frame per open mapping or sequence,
+    # [is_mapping, current key or index, expecting a key]
+    frames: list[list[Any]] = []
+
+    def node_path(ev: Any) -> tuple:
+        """Key path of the node that starts now (and advance the innermost frame)."""
+        if not frames:
+            return ()
+        top = frames[-1]
+        if top[0]:
+            if top[2]:  # a key: the path it opens
+                return tuple(f[1] for f in frames[:-1]) + (str(ev.value) if isinstance(ev, ScalarEvent) else "?",)
+            return tuple(f[1] for f in frames)
+        top[1] += 1
+        return tuple(f[1] for f in frames)
+
+    def node_done(ev: Any) -> None:
+        if frames and frames[-1][0]:
+            top = frames[-1]
+            if top[2]:
+                top[1] = str(ev.value) if isinstance(ev, ScalarEvent) else "?"
+            top[2] = not top[2]
+
     for ev in y.parse(text):
         line = _line(ev.start_mark)
         if isinstance(ev, DocumentStartEvent):
@@ -254,14 +284,23 @@ def _scan_events(y: YAML, text: str) -> list[ProfileIssue]:
             version = getattr(ev, "version", None)
             if version is not None and tuple(version) != (1, 2):
                 issues.append(ProfileIssue("", line, f"a %YAML {'.'.join(map(str, version))} directive; a profile is YAML 1.2"))
-        elif isinstance(ev, AliasEvent):
-            issues.append(ProfileIssue("", line, f"an alias (*{ev.anchor}); a profile holds no anchors or aliases"))
-        elif isinstance(ev, (ScalarEvent, CollectionStartEvent)):
-            if ev.anchor is not None:
-                issues.append(ProfileIssue("", line, f"an anchor (&{ev.anchor}); a profile holds no anchors or aliases"))
-            tag = ev.tag
-            if tag is not None and not (isinstance(ev, ScalarEvent) and ev.implicit == (False, True) and str(tag) == "!"):
-                issues.append(ProfileIssue("", line, f"a YAML tag ({tag}); a profile holds no tags"))
+        elif isinstance(ev, (AliasEvent, ScalarEvent, CollectionStartEvent)):
+            key = _dotted(node_path(ev))
+            if isinstance(ev, AliasEvent):
+                issues.append(ProfileIssue(key, line, f"an alias (*{ev.anchor}); a profile holds no anchors or aliases"))
+            else:
+                if ev.anchor is not None:
+                    issues.append(ProfileIssue(key, line, f"an anchor (&{ev.anchor}); a profile holds no anchors or aliases"))
+                tag = ev.tag
+                if tag is not None and not (isinstance(ev, ScalarEvent) and ev.implicit == (False, True) and str(tag) == "!"):
+                    issues.append(ProfileIssue(key, line, f"a YAML tag ({tag}); a profile holds no tags"))
+            if isinstance(ev, CollectionStartEvent):
+                frames.append([isinstance(ev, MappingStartEvent), None if isinstance(ev, MappingStartEvent) else -1, True])
+            else:
+                node_done(ev)
+        elif isinstance(ev, CollectionEndEvent):
+            frames.pop()
+            node_done(ev)
     return issues
 
 

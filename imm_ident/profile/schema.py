@@ -319,10 +319,7 @@ class _MoldBase(_Strict):
         if fs is not None and fe is not None and not fe.value < fs.value:
             raise PydanticCustomError("fill_order", "fill_end ({fe}) must lie below fill_start ({fs}): injecting moves the screw down",
                                       {"fe": fe.value, "fs": fs.value, "at": "fill_end"})
-        t1, t2 = getattr(self, "t_fz1"), getattr(self, "t_fz2")
-        if t1 is not None and t2 is not None and not t1.value <= t2.value:
-            raise PydanticCustomError("freeze_order", "t_fz1 ({a}) must not exceed t_fz2 ({b})",
-                                      {"a": t1.value, "b": t2.value, "at": "t_fz2"})
+        # eq. (24) puts no order on t_fz1 and t_fz2: either may be the longer
         return self
 
 
