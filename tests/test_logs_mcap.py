@@ -371,3 +371,26 @@ def test_files_without_indexes(tmp_path, layout):
     np.testing.assert_allclose(c.values, np.arange(10, 50), rtol=1e-14)
     np.testing.assert_allclose(c.t, np.arange(10, 50) * 1e-3, atol=1e-12)
     np.testing.assert_allclose(log["melt_temperature"].values, 473.15)
+
+
+@pytest.mark.parametrize("chunk_size, metadata", [(1 << 20, True), (3000, True), (700, False)])
+def test_bulk_writer_makes_the_bytes_of_mcaps_writer(tmp_path, chunk_size, metadata):
+    """write_log packs chunks in bulk; the file is byte for byte what mcap.writer.Writer makes."""
+    from mcap.reader import make_reader
+
+    from imm_ident.logs.writer import _write_mcap_reference
+
+    src = _demo_log(1500)
+    if not metadata:
+        src.metadata = {}
+    units = {"cylinder_pressure": "bar", "pump_speed": "rpm"}
+    fast = write_log(tmp_path / "fast.mcap", src, units=units, chunk_size=chunk_size)
+    ref = tmp_path / "ref.mcap"
+    _write_mcap_reference(ref, src, units=units, chunk_size=chunk_size)
+    assert fast.read_bytes() == ref.read_bytes()
+    with open(fast, "rb") as f:
+        r = make_reader(f, validate_crcs=True)
+        n = sum(1 for _ in r.iter_messages())
+        s = r.get_summary()
+    assert n == s.statistics.message_count == 1500 * 2 + 150 + 15
+    assert (len(s.chunk_indexes) > 5) == (chunk_size < 5000)

@@ -132,9 +132,8 @@ def _json_lines(cols: list[np.ndarray], fields: list[str]) -> list[bytes]:
     return out
 
 
-def _write_mcap(path: Path, log: Log, units, rename, chunk_size: int) -> None:
-    from mcap.writer import CompressionType, Writer
-
+def _mcap_plan(log: Log, units, rename):
+    """Per topic: (topic, fields, channel metadata, log times [ns], JSON payloads)."""
     plan = []
     for topic, names, single in _groups(log):
         fields = [rename.get(n, n) for n in names]
@@ -150,34 +149,225 @@ def _write_mcap(path: Path, log: Log, units, rename, chunk_size: int) -> None:
         t = log.channels[names[0]].t
         ns = np.int64(log.t0_ns) + np.round(np.asarray(t, dtype=np.float64) * 1e9).astype(np.int64)
         plan.append((topic, fields, meta, ns, _json_lines(cols, fields)))
+    return plan
 
+
+def _schema_json(topic: str, fields: list[str]) -> bytes:
+    schema = {"title": topic, "type": "object", "properties": {fld: {"type": "number"} for fld in fields}}
+    return json.dumps(schema).encode()
+
+
+def _schema_name(topic: str) -> str:
+    return f"imm_ident{topic.replace('/', '.')}"
+
+
+def _merged_order(plan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """All messages in log-time order (stable across topics): times, topic index, index in topic."""
+    if not plan:
+        e = np.empty(0, np.int64)
+        return e, e, e
+    all_ns = np.concatenate([p[3] for p in plan])
+    which = np.concatenate([np.full(p[3].size, i, dtype=np.int64) for i, p in enumerate(plan)])
+    idx = np.concatenate([np.arange(p[3].size) for p in plan])
+    order = np.argsort(all_ns, kind="stable")
+    return all_ns[order], which[order], idx[order]
+
+
+def _write_mcap(path: Path, log: Log, units, rename, chunk_size: int) -> None:
+    """Write MCAP in bulk; the bytes are those `mcap.writer.Writer` makes (tested).
+
+    `mcap`'s writer spends ~5 us of Python per message; here the message records of a
+    chunk are packed in one loop and the message indexes with numpy, in the very layout
+    that writer produces (schemas and channels in the first chunk, zstd level 3 chunks,
+    message indexes after each chunk, the same summary), so that a log written either way
+    is byte for byte the same file.
+    """
+    import struct
+    import zlib
+
+    import zstandard
+    from mcap.opcode import Opcode
+    from mcap.records import (
+        Channel as McapChannel,
+        Chunk,
+        ChunkIndex,
+        DataEnd,
+        Footer,
+        Header,
+        Metadata,
+        MetadataIndex,
+        Schema,
+        Statistics,
+        SummaryOffset,
+    )
+    from mcap.data_stream import RecordBuilder
+    from mcap.writer import MCAP0_MAGIC
+
+    plan = _mcap_plan(log, units, rename)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    schemas, channels = [], []
+    first_chunk = RecordBuilder()
+    for k, (topic, fields, meta, _ns, _data) in enumerate(plan):
+        sc = Schema(id=k + 1, name=_schema_name(topic), encoding="jsonschema", data=_schema_json(topic, fields))
+        ch = McapChannel(id=k + 1, topic=topic, message_encoding="json", schema_id=k + 1, metadata=meta)
+        sc.write(first_chunk)
+        ch.write(first_chunk)
+        schemas.append(sc)
+        channels.append(ch)
+    lts, which, idx = _merged_order(plan)
+    datas = [p[4] for p in plan]
+
+    with open(path, "wb") as f:
+        rb = RecordBuilder()
+        f.write(MCAP0_MAGIC)
+        Header("", "imm_ident").write(rb)
+        f.write(rb.end())
+        metadata_indexes = []
+        n_metadata = 0
+        if log.metadata:
+            offset = f.tell()
+            Metadata(name="imm_ident.experiment", metadata={str(k): str(v) for k, v in log.metadata.items()}).write(rb)
+            metadata_indexes.append(MetadataIndex(offset=offset, length=rb.count, name="imm_ident.experiment"))
+            f.write(rb.end())
+            n_metadata = 1
+
+        chunk_indexes = []
+        counts: dict[int, int] = {}
+        pack = struct.Struct("<BQHIQQ").pack
+        head = first_chunk.end()
+
+        def finalize(parts: list[bytes], n_bytes: int, index: dict[int, tuple[list, list]], t_lo: int, t_hi: int):
+            chunk_data = b"".join(parts)
+            compressed = zstandard.compress(chunk_data)
+            chunk = Chunk(
+                compression="zstd",
+                data=compressed,
+                message_start_time=t_lo,
+                message_end_time=t_hi,
+                uncompressed_crc=zlib.crc32(chunk_data),
+                uncompressed_size=len(chunk_data),
+            )
+            start = f.tell()
+            chunk.write(rb)
+            length = rb.count
+            f.write(rb.end())
+            ci = ChunkIndex(
+                message_start_time=t_lo,
+                message_end_time=t_hi,
+                chunk_start_offset=start,
+                chunk_length=length,
+                message_index_offsets={},
+                message_index_length=0,
+                compression="zstd",
+                compressed_size=len(compressed),
+                uncompressed_size=len(chunk_data),
+            )
+            mi_start = f.tell()
+            out = []
+            pos = 0
+            for cid, (times, offs) in index.items():
+                ci.message_index_offsets[cid] = mi_start + pos
+                pairs = np.empty((len(times), 2), dtype="<u8")
+                pairs[:, 0] = times
+                pairs[:, 1] = offs
+                rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 6 + 16 * len(times), cid, 16 * len(times)) + pairs.tobytes()
+                out.append(rec)
+                pos += len(rec)
+            ci.message_index_length = pos
+            f.write(b"".join(out))
+            chunk_indexes.append(ci)
+
+        parts: list[bytes] = [head]
+        count = len(head)
+        index: dict[int, tuple[list, list]] = {}
+        t_lo = t_hi = 0
+        n_in_chunk = 0
+        for lt, k, j in zip(lts.tolist(), which.tolist(), idx.tolist()):
+            cid = k + 1
+            data = datas[k][j]
+            if n_in_chunk == 0:
+                t_lo = t_hi = lt
+            else:
+                if lt < t_lo:
+                    t_lo = lt
+                if lt > t_hi:
+                    t_hi = lt
+            entry = index.get(cid)
+            if entry is None:
+                entry = index[cid] = ([], [])
+            entry[0].append(lt)
+            entry[1].append(count)
+            counts[cid] = counts.get(cid, 0) + 1
+            parts.append(pack(Opcode.MESSAGE, 22 + len(data), cid, j, lt, lt))
+            parts.append(data)
+            count += 31 + len(data)
+            n_in_chunk += 1
+            if count > chunk_size:
+                finalize(parts, count, index, t_lo, t_hi)
+                parts, count, index, n_in_chunk = [], 0, {}, 0
+        if n_in_chunk:
+            finalize(parts, count, index, t_lo, t_hi)
+
+        DataEnd(0).write(rb)
+        f.write(rb.end())
+        summary_start = f.tell()
+        sb = RecordBuilder()
+        offsets = []
+
+        def group(opcode, records):
+            g0 = sb.count
+            for r in records:
+                r.write(sb)
+            offsets.append(SummaryOffset(group_opcode=opcode, group_start=summary_start + g0, group_length=sb.count - g0))
+
+        stats = Statistics(
+            attachment_count=0,
+            channel_count=len(channels),
+            channel_message_counts=counts,
+            chunk_count=len(chunk_indexes),
+            message_count=int(lts.size),
+            metadata_count=n_metadata,
+            message_start_time=int(lts.min()) if lts.size else 0,
+            message_end_time=int(lts.max()) if lts.size else 0,
+            schema_count=len(schemas),
+        )
+        group(Opcode.SCHEMA, schemas)
+        group(Opcode.CHANNEL, channels)
+        group(Opcode.STATISTICS, [stats])
+        group(Opcode.CHUNK_INDEX, chunk_indexes)
+        group(Opcode.ATTACHMENT_INDEX, [])
+        group(Opcode.METADATA_INDEX, metadata_indexes)
+        summary_offset_start = summary_start + sb.count
+        for o in offsets:
+            o.write(sb)
+        summary = sb.end()
+        crc = zlib.crc32(summary)
+        crc = zlib.crc32(struct.pack("<BQQQ", Opcode.FOOTER, 8 + 8 + 4, summary_start, summary_offset_start), crc)
+        f.write(summary)
+        Footer(summary_start=summary_start, summary_offset_start=summary_offset_start, summary_crc=crc).write(rb)
+        f.write(rb.end())
+        f.write(MCAP0_MAGIC)
+
+
+def _write_mcap_reference(path: Path, log: Log, units=None, rename=None, chunk_size: int = 1 << 20) -> None:
+    """The same file through `mcap.writer.Writer`, message by message (the reference)."""
+    from mcap.writer import CompressionType, Writer
+
+    plan = _mcap_plan(log, units, rename or {})
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
         w = Writer(f, chunk_size=chunk_size, compression=CompressionType.ZSTD)
         w.start(profile="", library="imm_ident")
         ids = []
         for topic, fields, meta, _ns, _data in plan:
-            schema = {
-                "title": topic,
-                "type": "object",
-                "properties": {fld: {"type": "number"} for fld in fields},
-            }
-            sid = w.register_schema(name=f"imm_ident{topic.replace('/', '.')}", encoding="jsonschema",
-                                    data=json.dumps(schema).encode())
+            sid = w.register_schema(name=_schema_name(topic), encoding="jsonschema", data=_schema_json(topic, fields))
             ids.append(w.register_channel(topic=topic, message_encoding="json", schema_id=sid, metadata=meta))
         if log.metadata:
             w.add_metadata("imm_ident.experiment", {str(k): str(v) for k, v in log.metadata.items()})
-        # interleave the topics in log-time order, as a recorder would
-        all_ns = np.concatenate([p[3] for p in plan]) if plan else np.empty(0, np.int64)
-        which = np.concatenate([np.full(p[3].size, i, dtype=np.int32) for i, p in enumerate(plan)]) if plan else all_ns
-        idx = np.concatenate([np.arange(p[3].size) for p in plan]) if plan else all_ns
-        order = np.argsort(all_ns, kind="stable")
+        lts, which, idx = _merged_order(plan)
         datas = [p[4] for p in plan]
-        seq = [0] * len(plan)
-        add = w.add_message
-        for lt, k, j in zip(all_ns[order].tolist(), which[order].tolist(), idx[order].tolist()):
-            add(channel_id=ids[k], log_time=lt, data=datas[k][j], publish_time=lt, sequence=seq[k])
-            seq[k] += 1
+        for lt, k, j in zip(lts.tolist(), which.tolist(), idx.tolist()):
+            w.add_message(channel_id=ids[k], log_time=lt, data=datas[k][j], publish_time=lt, sequence=j)
         w.finish()
 
 
