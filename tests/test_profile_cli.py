@@ -124,3 +124,22 @@ def test_validate_missing_file_exits_2(tmp_path: Path):
     r = run("validate", tmp_path / "nope.yaml")
     assert r.returncode == 2
     assert r.stderr.strip() == f"error: {tmp_path / 'nope.yaml'}: no such profile"
+
+
+def test_validate_in_process_with_cli_runner(tmp_path: Path):
+    from typer.testing import CliRunner
+
+    from imm_ident.cli import app
+    from imm_ident.profile import ProfileInvalid
+
+    runner = CliRunner()
+    r = runner.invoke(app, ["validate", str(EXAMPLES / "demo-servo-01.yaml")])
+    assert r.exit_code == 0, r.output
+    assert "valid and complete for simulation (demo-servo-01, servo_pump" in r.output
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((EXAMPLES / "demo-servo-01.yaml").read_text().replace("unit: N s/m", "unit: Ns/m"))
+    r = runner.invoke(app, ["validate", str(bad)])
+    assert isinstance(r.exception, ProfileInvalid)  # cli.main turns it into exit 2
+    assert (r.exception.key, r.exception.line) == ("friction.d_v.unit", 38)
+    r = runner.invoke(app, ["schema"])
+    assert r.exit_code == 0 and json.loads(r.output) == json_schema()
