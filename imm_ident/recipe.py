@@ -34,7 +34,7 @@ from typing import Any
 
 from imm_ident.errors import RecipeError
 
-FITTERS = ("flow-valve", "relief-valve", "friction", "bulk-modulus", "pump", "flow-index", "filling")
+FITTERS = ("flow-valve", "relief-valve", "friction", "pump", "bulk-modulus", "flow-index", "filling")
 
 # what each fit needs in the profile before it runs (fitters.md, issue: friction and pump
 # before filling, flow index before r_no)
@@ -42,8 +42,8 @@ DEPENDS: dict[str, tuple[str, ...]] = {
     "flow-valve": (),
     "relief-valve": (),
     "friction": (),
-    "bulk-modulus": ("friction",),
-    "pump": ("friction", "bulk-modulus"),
+    "pump": ("friction",),
+    "bulk-modulus": ("friction", "pump"),  # the oil's modulus uses the pump's eta_vol
     "flow-index": ("friction", "bulk-modulus"),
     "filling": ("friction", "pump", "bulk-modulus", "flow-index"),
 }
@@ -96,12 +96,12 @@ class Recipe:
         order: list[str] = []
         pending = list(self.fits)
         while pending:
-            for key in pending:
-                needs = [k for k in self.fits if fitter_of(k) in DEPENDS.get(fitter_of(key), ())]
-                if all(k in order for k in needs):
-                    order.append(key)
-                    pending.remove(key)
-                    break
+            ready = [k for k in pending
+                     if all(d in order for d in self.fits if fitter_of(d) in DEPENDS.get(fitter_of(k), ()))]
+            if not ready:  # DEPENDS is acyclic; this guards against a future edit
+                raise RecipeError(f"fits depend on each other in a circle: {', '.join(pending)}", path=self.path)
+            order.append(ready[0])
+            pending.remove(ready[0])
         return order
 
 

@@ -31,6 +31,13 @@ constants:
   valve_area: {value: 8.0e-5, unit: m^2, source: given}
   ambient_pressure: {value: 101325.0, unit: Pa, source: given}
 oil:
+  # the cylinder's effective modulus: a steel chamber, nominal oil data (the paper,
+  # Sec. 4). At the end stop only the sum with the supply line's is identifiable, so the
+  # supply line's (hoses, Remark 2) is fitted against this one.
+  cylinder:
+    beta0: {value: 1.2e9, unit: Pa, source: given}
+    beta1: {value: 6.0, unit: '1', source: given}
+    beta2: {value: -2.0e-8, unit: 1/Pa, source: given}
   density: {value: 870.0, unit: kg/m^3, source: given}
   vapour_pressure_upper: {value: 2.0e+4, unit: Pa, source: given}
   vapour_pressure_lower: {value: 2.0e+3, unit: Pa, source: given}

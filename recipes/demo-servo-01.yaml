@@ -4,16 +4,17 @@ machine: {id: demo-servo-01, drive: servo_pump}
 constants: demo-servo-01.start.yaml
 fit:
   friction: [../datasets/demo-servo-01/dry_run_*.mcap]
-  bulk-modulus: [../datasets/demo-servo-01/melt_cushion_*.mcap, ../datasets/demo-servo-01/dry_run_*.mcap]
   pump: [../datasets/demo-servo-01/dry_run_*.mcap, ../datasets/demo-servo-01/melt_cushion_*.mcap]
+  bulk-modulus: [../datasets/demo-servo-01/melt_cushion_*.mcap]      # -> polymers.PP
+  bulk-modulus@oil: [../datasets/demo-servo-01/dry_run_*.mcap]       # -> oil.supply_line
   flow-index: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
   filling: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
-  filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap]
+  filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap, ../datasets/demo-servo-01/injection_B_fast.csv]
 options:
   filling@B: {mold: B}
 validate:
-  # an injection into B that the fits did not see
-  logs: [../datasets/demo-servo-01/injection_B_fast.csv]
+  # injections at a third speed that no fit saw
+  logs: [../datasets/demo-servo-01/injection_A_mid.mcap, ../datasets/demo-servo-01/injection_B_mid.mcap]
   min_fit_percent: {cylinder_pressure: 95, screw_position: 95}
 truth:
   profile: ../datasets/demo-servo-01/truth.yaml

@@ -61,7 +61,7 @@ def test_good_recipe_resolves_paths_and_globs(tree):
 def test_fit_order_respects_dependencies(tree):
     order = load_recipe(write(tree, GOOD)).fit_order()
     pos = {s: i for i, s in enumerate(order)}
-    assert pos["friction"] < pos["bulk-modulus"] < pos["pump"] < pos["filling"]
+    assert pos["friction"] < pos["pump"] < pos["bulk-modulus"] < pos["filling"]
     assert pos["flow-index"] < pos["filling"]
     assert set(order) == {"filling", "flow-index", "bulk-modulus", "friction", "pump"}
 
