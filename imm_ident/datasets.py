@@ -196,50 +196,50 @@ PLANS: tuple[LogPlan, ...] = (
     # --- demo-servo-01: dry runs (paper, Fig. 7): six staircases, 5-170 mm/s in all ------
     LogPlan(
         SERVO, "dry_run_1.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.21, 0.19, 0.15), "speed_profile": (0.005, 0.01, 0.02, 0.04),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.19, 0.17, 0.13), "speed_profile": (0.005, 0.01, 0.02, 0.04),
          **_steps([0.6, 1.2, 1.8], [2 * MPA, 6 * MPA, 10 * MPA, 14 * MPA])},
-        "Dry run (empty barrel), slow staircase: 5, 10, 20, 40 mm/s from 220 mm to the end stop, then held "
+        "Dry run (empty barrel), slow staircase: 5, 10, 20, 40 mm/s from 200 mm (the rear end of the stroke) to the end stop, then held "
         "against the stop under pressure control at 20, 60, 100 and 140 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_2.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.12), "speed_profile": (0.03, 0.07),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.11), "speed_profile": (0.03, 0.07),
          **_steps([0.5, 1.0, 1.5], [4 * MPA, 9 * MPA, 15 * MPA, 18 * MPA])},
-        "Dry run: 30 then 70 mm/s from 220 mm to the end stop, then held against the stop at 40, 90, 150 and "
+        "Dry run: 30 then 70 mm/s from 200 mm to the end stop, then held against the stop at 40, 90, 150 and "
         "180 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_3.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22,), "speed_profile": (0.17,),
+        {"x_start": 0.20, "speed_positions": (0.20,), "speed_profile": (0.17,),
          "packing_times": (0.0, 1.5, 2.0, 2.6), "packing_pressures": (1 * MPA, 16 * MPA, 16 * MPA, 4 * MPA)},
-        "Dry run: one stroke at 170 mm/s (near the top speed) from 220 mm to the end stop, then a pressure ramp "
+        "Dry run: one stroke at 170 mm/s (near the top speed) from 200 mm to the end stop, then a pressure ramp "
         "against the stop from 10 to 160 bar and back to 40 bar. No velocity channel (the controller does not "
         "export it).",
         drop=("screw_velocity",),
     ),
     LogPlan(
         SERVO, "dry_run_4.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.11), "speed_profile": (0.11, 0.06),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.10), "speed_profile": (0.11, 0.06),
          **_steps([0.8], [3 * MPA, 12 * MPA])},
-        "Dry run: 110 then 60 mm/s (a deceleration step) from 220 mm to the end stop, then held at 30 and "
+        "Dry run: 110 then 60 mm/s (a deceleration step) from 200 mm to the end stop, then held at 30 and "
         "120 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_5.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.10), "speed_profile": (0.14, 0.09),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.09), "speed_profile": (0.14, 0.09),
          **_steps([0.8], [5 * MPA, 17 * MPA])},
-        "Dry run: 140 then 90 mm/s from 220 mm to the end stop, then held at 50 and 170 bar.",
+        "Dry run: 140 then 90 mm/s from 200 mm to the end stop, then held at 50 and 170 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_6.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.12, 0.05), "speed_profile": (0.05, 0.16, 0.015),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.11, 0.045), "speed_profile": (0.05, 0.16, 0.015),
          **_steps([0.8], [8 * MPA, 2 * MPA])},
         "Dry run: 50 mm/s, a fast acceleration to 160 mm/s, and a hard deceleration to 15 mm/s before the end "
         "stop, then held at 80 and 20 bar.",
     ),
     LogPlan(
         SERVO, "dry_run_7.mcap", "dry_run",
-        {"x_start": 0.22, "speed_positions": (0.22, 0.17, 0.09), "speed_profile": (0.02, 0.08, 0.13),
+        {"x_start": 0.20, "speed_positions": (0.20, 0.16, 0.08), "speed_profile": (0.02, 0.08, 0.13),
          **_steps([0.8], [5 * MPA, 10 * MPA])},
         "Validation only (no fitter sees it): a dry run at 20, 80 and 130 mm/s to the end stop, then held at 50 "
         "and 100 bar.",
