@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from imm_ident.errors import SimulationError
 from imm_ident.logs.model import Channel
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
@@ -48,11 +49,12 @@ MM = 1.0e-3
 RPM = 1.0 / 60.0
 
 # --- sensors ----------------------------------------------------------------------
-# Sizes are those of usual data sheets (dataset cards list them with their reasons):
-# hydraulic pressure transducers 0-250 bar with 0.1-0.3 % FS noise on a 4-20 mA input
-# that reads a little below zero; a melt pressure transducer 0-2500 bar; a 1 um
-# absolute linear encoder on the screw; the servo drive's own encoder for the pump
-# speed and its current-based torque estimate over the fieldbus at 250 Hz.
+# Sizes are those of usual data sheets (the dataset cards list them with their reasons):
+# hydraulic pressure transducers 0-250 bar on a 4-20 mA input that reads a little below
+# zero (a precision one on the cylinder, an ordinary one with a zero error on the pump
+# side); a melt pressure transducer 0-2500 bar; a 1 um absolute linear encoder on the
+# screw; the servo drive's own encoder for the pump speed and its current-based torque
+# estimate over the fieldbus at 250 Hz; a nozzle thermocouple at 10 Hz.
 
 SERVO_SENSORS = SensorLayer(
     sensors={
@@ -409,7 +411,7 @@ def with_stall(log, profile: dict, program: dict, *, voltage: float, at_stop: fl
     probe = run(60.0, 61.0)
     t_stop = dict(probe.events).get("end_stop")
     if t_stop is None:
-        raise RuntimeError(f"the stall stroke at {voltage} V does not reach the front stop")
+        raise SimulationError(f"the stall stroke at {voltage} V does not reach the front stop within 60 s")
     t_off = round((t_stop + at_stop) * rate) / rate
     seg = valve.response_to_log(run(t_off, t_off + duration), log.metadata)
     t_join = float(log["screw_position"].t[-1]) + 1.0 / rate
