@@ -128,7 +128,25 @@ def test_duplicate_time_rows_are_dropped_with_a_warning(tmp_path):
     log = read_log(p)
     assert len(log["pump_speed"]) == 43
     assert log.quality["pump_speed"]["duplicates"] == 1
-    assert any("duplicate time stamp" in w for w in log.warnings)
+    assert [w for w in log.warnings if "duplicate" in w] == [
+        "time: dropped 1 row with a duplicate time stamp (kept the first of each, first at line 4)"
+    ]
+
+
+def test_many_duplicate_rows_are_an_error(tmp_path):
+    rows = [f"{(i // 2) * 0.1:.1f},{i}" for i in range(40)]
+    p = tmp_path / "dup.csv"
+    p.write_text("time [s],pump_speed\n" + "\n".join(rows) + "\n")
+    with pytest.raises(LogError, match=r"line 3: 20 of 40 rows repeat the time stamp"):
+        read_log(p)
+
+
+def test_nan_line_numbers_after_dropped_duplicates(tmp_path):
+    rows = ["0,1", "0,1"] + [f"{0.1 * i:.1f},{'nan' if i % 3 == 0 else i}" for i in range(1, 40)]
+    p = tmp_path / "dupnan.csv"
+    p.write_text("time [s],pump_speed\n" + "\n".join(rows) + "\n")
+    with pytest.raises(LogError, match=r"13 of 40 samples are NaN \(first at line 6\)"):
+        read_log(p)
 
 
 def test_subset_and_window(tmp_path):

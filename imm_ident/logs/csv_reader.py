@@ -20,7 +20,7 @@ import numpy as np
 from imm_ident.errors import LogError
 from imm_ident.logs.maps import ChannelMap
 from imm_ident.logs.model import Log
-from imm_ident.logs.resolve import Source, finish_channel, plan
+from imm_ident.logs.resolve import DUPLICATE_WARN_FRACTION, Source, finish_channel, plan
 from imm_ident.logs.units import time_unit
 
 _HEADER = re.compile(r"^\s*(?P<name>.*?)\s*(?:\[(?P<unit>[^\]]*)\])?\s*$")
@@ -189,8 +189,23 @@ def read_csv(
     if (d < 0).any():
         r = int(np.argmax(d < 0)) + 1
         raise LogError(f"line {data_line0 + r}: time goes backwards (non-monotonic time stamps)", path=path)
-    strictly = not (d == 0).any()
+    # Repeated stamps concern every column alike: dropped once, for all channels.
+    dup = d == 0
+    n_dup = int(np.count_nonzero(dup))
     del d
+    keep_rows = line_of = None
+    if n_dup:
+        if n_dup > DUPLICATE_WARN_FRACTION * t.size:
+            r = int(np.argmax(dup)) + 1
+            raise LogError(
+                f"line {data_line0 + r}: {n_dup} of {t.size} rows repeat the time stamp of the row before "
+                f"(time column too coarse?)",
+                path=path,
+            )
+        keep_rows = np.concatenate(([True], ~dup))
+        line_of = np.flatnonzero(keep_rows)
+        t = t[keep_rows]
+    del dup
     r0, r1 = 0, t.size  # rows of the window (t is monotonic here)
     if window is not None:
         lo, hi = window
@@ -210,13 +225,20 @@ def read_csv(
         )
         for i in nan_cols:
             text_nan[i] = raw.iloc[:, nan_cols.index(i)].str.strip().str.lower().eq("nan").to_numpy()
+            if keep_rows is not None:
+                text_nan[i] = text_nan[i][keep_rows]
 
     warnings = list(pl.warnings)
+    if n_dup:
+        warnings.append(
+            f"time: dropped {n_dup} row{'s' if n_dup > 1 else ''} with a duplicate time stamp "
+            f"(kept the first of each, first at line {data_line0 + int(line_of[np.argmax(np.diff(line_of) > 1)]) + 1})"
+        )
     quality: dict[str, dict[str, int]] = {}
     out = {}
     for p in pl.channels:
         i = p.source.key
-        v = col(i)
+        v = col(i) if keep_rows is None else col(i)[keep_rows]
         tw, vw = t[r0:r1], v[r0:r1]  # views: channels share the time array
         blank = np.isnan(vw)
         if i in text_nan:
@@ -228,9 +250,11 @@ def read_csv(
             sel = None
 
         def where(k, sel=sel):
-            return f"line {data_line0 + r0 + int(k if sel is None else sel[k])}"
+            row = r0 + int(k if sel is None else sel[k])
+            return f"line {data_line0 + (row if line_of is None else int(line_of[row]))}"
 
-        ch = finish_channel(p, tw, vw, path=path, warnings=warnings, quality=quality, where=where, increasing=strictly)
+        ch = finish_channel(p, tw, vw, path=path, warnings=warnings, quality=quality, where=where, increasing=True)
+        quality[p.name]["duplicates"] = n_dup
         if ch is not None:
             out[p.name] = ch
     return Log(
