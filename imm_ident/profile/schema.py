@@ -13,7 +13,6 @@ Two drives, two top-level models: `ServoProfile` (the paper's servo-pump machine
 
 from __future__ import annotations
 
-import math
 import re
 from typing import Annotated, Any, ClassVar, Literal, Optional, Union
 
@@ -480,7 +479,3 @@ def json_schema() -> dict[str, Any]:
     }
     out.update(body)
     return out
-
-
-def is_finite(x: float) -> bool:
-    return math.isfinite(x)
