@@ -20,7 +20,7 @@ import numpy as np
 from imm_ident.errors import LogError
 from imm_ident.logs.maps import ChannelMap
 from imm_ident.logs.model import Log
-from imm_ident.logs.resolve import DUPLICATE_WARN_FRACTION, Source, finish_channel, plan
+from imm_ident.logs.resolve import DUPLICATE_WARN_FRACTION, Source, arrow_floats, finish_channel, plan
 from imm_ident.logs.units import time_unit
 
 _HEADER = re.compile(r"^\s*(?P<name>.*?)\s*(?:\[(?P<unit>[^\]]*)\])?\s*$")
@@ -307,13 +307,11 @@ def _read_arrow(path: Path, n_comment: int, sep: str, decimal: str, use: list[in
         )
     except Exception:
         return None
-    from imm_ident.logs.mcap_reader import _arrow_floats
-
     columns = {i: table.column(n) for i, n in zip(use, names)}
     del table
     out = {}
     for i in use:  # one column at a time, so arrow's copy is freed as we go
-        out[i] = _arrow_floats(columns.pop(i))
+        out[i] = arrow_floats(columns.pop(i))
     return out
 
 

@@ -31,7 +31,7 @@ import numpy as np
 from imm_ident.errors import LogError
 from imm_ident.logs.maps import ChannelMap
 from imm_ident.logs.model import Log
-from imm_ident.logs.resolve import Source, finish_channel, plan
+from imm_ident.logs.resolve import Source, arrow_floats, finish_channel, plan
 
 EXPERIMENT_RECORD = "imm_ident.experiment"
 _SINGLE_FIELDS = ("data", "value")
@@ -529,26 +529,6 @@ def _decode(tp: _Topic, data: list[bytes], fields: list[str], path, first: int =
     return cols
 
 
-def _arrow_floats(col) -> np.ndarray:
-    """A float64 arrow column as numpy, nulls as NaN.
-
-    Read from the buffers: pyarrow's own `to_numpy` imports pandas (a second of start-up
-    for a command that reads one MCAP file).
-    """
-    parts = []
-    for a in col.chunks:
-        n, off = len(a), a.offset
-        validity, data = a.buffers()[:2]
-        v = np.frombuffer(data, dtype=np.float64, count=off + n)[off:] if n else np.empty(0)
-        if a.null_count:
-            bits = np.unpackbits(np.frombuffer(validity, dtype=np.uint8), bitorder="little")[off : off + n]
-            v = np.where(bits.astype(bool), v, np.nan)
-        parts.append(v)
-    if len(parts) == 1:
-        return parts[0]
-    return np.concatenate(parts) if parts else np.empty(0)
-
-
 def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path, first: int = 0) -> dict[str, np.ndarray]:
     blob = b"\n".join(data)
     if blob.count(b"\n") == len(data) - 1:  # one message per line: pyarrow's bulk reader
@@ -563,7 +543,7 @@ def _decode_json(tp: _Topic, data: list[bytes], fields: list[str], path, first: 
                 parse_options=pj.ParseOptions(explicit_schema=schema, unexpected_field_behavior="ignore"),
             )
             if table.num_rows == len(data):
-                return {f: _arrow_floats(table.column(f)) for f in fields}
+                return {f: arrow_floats(table.column(f)) for f in fields}
         except Exception:
             pass  # NaN literals, nested values, ...: the exact path below says what is wrong
     cols = {f: np.empty(len(data)) for f in fields}

@@ -201,3 +201,23 @@ def _writeable(a: np.ndarray) -> np.ndarray:
         return a
     except ValueError:
         return a.copy()
+
+
+def arrow_floats(col) -> np.ndarray:
+    """A float64 arrow column as numpy, nulls as NaN.
+
+    Read from the buffers: pyarrow's own `to_numpy` imports pandas (a second of start-up
+    for a command that reads one MCAP file).
+    """
+    parts = []
+    for a in col.chunks:
+        n, off = len(a), a.offset
+        validity, data = a.buffers()[:2]
+        v = np.frombuffer(data, dtype=np.float64, count=off + n)[off:] if n else np.empty(0)
+        if a.null_count:
+            bits = np.unpackbits(np.frombuffer(validity, dtype=np.uint8), bitorder="little")[off : off + n]
+            v = np.where(bits.astype(bool), v, np.nan)
+        parts.append(v)
+    if len(parts) == 1:
+        return parts[0]
+    return np.concatenate(parts) if parts else np.empty(0)
