@@ -31,7 +31,7 @@ import numpy as np
 from imm_ident.errors import BadInput, FitFailed, LogError
 from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.filling import prepare
-from imm_ident.fitters.melt import process_constants
+from imm_ident.fitters.melt import bulk_modulus, process_constants
 
 
 class FlowIndexFitter:
@@ -74,6 +74,7 @@ class FlowIndexFitter:
 
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
         import lmfit
+        from scipy.signal import savgol_filter
 
         if not logs:
             raise BadInput("fit flow-index needs injection logs")
@@ -110,8 +111,14 @@ class FlowIndexFitter:
                 continue
             fast = moving & (v > 0.5 * float(np.max(v[moving])))
             v_plateau = float(np.median(v[fast]))
-            disp = c.A_ac * v
-            keep = moving & (np.abs(v - v_plateau) < self.velocity_band * v_plateau) & (np.abs(disp - pr.q) < self.compression_max * disp)
+            # the compression share of the displacement flow, (dp/dt)/K / |v_s| of (21), on a
+            # heavily smoothed pressure: selecting on the noisy pointwise q_no would pick
+            # samples by their noise and bias n
+            w = max(7, int(round(0.025 / s.dt)) | 1)
+            dp_slow = savgol_filter(s.p_raw, w, 2, deriv=1, delta=s.dt) if s.p_raw.size > w else s.dp_dt
+            beta = bulk_modulus(s.p_ac, c)
+            share = np.abs(dp_slow) * (c.x_s0 + s.x_s + c.r_s * (s.p_ac + c.p0 + beta)) / beta / np.maximum(v, 1e-9)
+            keep = moving & (np.abs(v - v_plateau) < self.velocity_band * v_plateau) & (share < self.compression_max)
             idx = np.flatnonzero(keep)
             if idx.size < 3:
                 continue
