@@ -286,3 +286,18 @@ def test_simulated_250hz_without_melt_sensor_doubled_noise():
     assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 1.0e-3
     med, worst = curve_errors(res, "A")
     assert med < 0.10 and worst < 0.30
+
+
+@needs_dataset
+@pytest.mark.parametrize("drop_melt, tol", [(False, 0.02), (True, 0.04)])
+def test_bundled_flow_index_both_molds(drop_melt, tol):
+    """Molds A and B (B's fast log is the vendor CSV through its map), each and together."""
+    from imm_ident.profile import read_profile
+
+    prof = read_profile(DATASET / "truth.yaml")
+    n_true = prof["polymers"]["PP"]["flow_index"]["value"]
+    lg_a, lg_b = _bundled("A", drop_melt=drop_melt), _bundled("B", drop_melt=drop_melt)
+    for lgs in (lg_a, lg_b, lg_a + lg_b):
+        e = FlowIndexFitter().fit(lgs, prof).params["flow_index"]
+        assert abs(e.value - n_true) < tol
+        assert e.stderr is not None and e.stderr < tol / 2
