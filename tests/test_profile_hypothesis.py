@@ -142,7 +142,6 @@ def profiles(draw) -> dict:
         molds = draw(st.dictionaries(IDENT, sections(mold_spec), max_size=2))
         for m in molds.values():
             ordered(m, "fill_end", "fill_start")
-            ordered(m, "t_fz1", "t_fz2", strict=False)
             if draw(st.booleans()):
                 m["polymer"] = draw(IDENT)
         prof["molds"] = molds
