@@ -200,6 +200,8 @@ def test_replay_of_a_controller_log_reproduces_it():
     # the set point, delayed by t_dt, is the same input
     rep2 = simulate(m, experiment="injection", inputs={"pump_speed_setpoint": (log["pump_speed_setpoint"].t, log["pump_speed_setpoint"].values)}, x0={"screw_position": r["screw_position"][0]})
     assert np.max(np.abs(rep2["screw_position"] - r["screw_position"])) < 5e-5
+    np.testing.assert_allclose(rep2["pump_speed_setpoint"], log["pump_speed_setpoint"].values)
+    np.testing.assert_allclose(rep2["pump_speed"], r["pump_speed"], atol=1e-9)
 
 
 def test_response_to_log_is_canonical_and_gauge():

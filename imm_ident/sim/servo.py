@@ -547,6 +547,9 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, ja
         i = max(0, int(np.searchsorted(out_t, t_fail)) - 1)
         raise SimulationError(f"servo simulation failed at t = {t_fail:.6g} s, state (x_s, v_s, p_ci, p_p, p_ac) near {out[i, :5].tolist()}")
     events = {name: float(ev_t[i]) for i, name in enumerate(("end_stop", "release", "melt_contact", "fill_end", "switch_over", "separation")) if np.isfinite(ev_t[i])}
+    if controller is None:
+        # the set point as logged (undelayed) when it was the input; unknown otherwise
+        out[:, k.O_ND] = np.interp(out_t, replay.t_speed, replay.speed) if replay.speed_is_setpoint else np.nan
     return dict(t=out_t, out=out, events=events, h=hh)
 
 
