@@ -201,7 +201,8 @@ def test_replay_of_a_controller_log_reproduces_it():
     rep2 = simulate(m, experiment="injection", inputs={"pump_speed_setpoint": (log["pump_speed_setpoint"].t, log["pump_speed_setpoint"].values)}, x0={"screw_position": r["screw_position"][0]})
     assert np.max(np.abs(rep2["screw_position"] - r["screw_position"])) < 5e-5
     np.testing.assert_allclose(rep2["pump_speed_setpoint"], log["pump_speed_setpoint"].values)
-    np.testing.assert_allclose(rep2["pump_speed"], r["pump_speed"], atol=1e-9)
+    later = r.t >= r.t[0] + m.t_dt  # before t0 + t_dt the delayed set point is not in the log
+    np.testing.assert_allclose(rep2["pump_speed"][later], r["pump_speed"][later], atol=1e-9)
 
 
 def test_response_to_log_is_canonical_and_gauge():
