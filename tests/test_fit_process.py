@@ -266,6 +266,9 @@ def _simulated_250hz(mold: str):
     ds = pytest.importorskip("imm_ident.datasets")
     from imm_ident.sim.sensors import measure
 
+    if not all(hasattr(ds, a) for a in ("PLANS", "SERVO", "SERVO_SENSORS", "simulate", "load_profile")):
+        pytest.skip("imm_ident.datasets has no injection plans to simulate")
+
     prof = ds.load_profile(ds.SERVO)
     plans = [p for p in ds.PLANS if p.experiment == "injection" and p.mold == mold and not p.validation]
     base = ds.SERVO_SENSORS
