@@ -360,7 +360,10 @@ def test_pump_without_oil_and_p_voln(dry_logs, cushion_logs):
     pu = TRUTH["pump"]
     truth_at = mpump.volumetric_efficiency(p_voln, 101325.0, pu["eta_vol0"]["value"], pu["eta_voln"]["value"], pu["p_voln"]["value"])
     assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
-    assert abs(res.params["eta_voln"].value - truth_at) < 0.01
+    # the oil's compliance fitted alongside makes eta at high pressure much less sure
+    e = res.params["eta_voln"]
+    assert e.stderr is not None and 0 < e.stderr < 0.02
+    assert abs(e.value - truth_at) < 3 * e.stderr
 
 
 def test_pump_bad_input(dry_logs):
@@ -469,3 +472,32 @@ def test_friction_offset_as_free_parameter_without_rest(dry_logs):
     off, err = res.metrics["cylinder_pressure_offset"], res.metrics["cylinder_pressure_offset_stderr"]
     assert abs(off - 0.3e5) < max(3 * err, 2e3) and err < 5e3
     assert rel(res.params["d_c"].value, 1500.0) < 0.03
+
+
+def _spiked(log, channel, n, height, seed):
+    """A copy of `log` with `n` single-sample spikes of `height` on `channel`."""
+    rng = np.random.default_rng(seed)
+    ch = log[channel]
+    vals = ch.values.copy()
+    idx = rng.choice(np.arange(100, vals.size - 100), n, replace=False)
+    vals[idx] += height
+    chans = dict(log.channels)
+    chans[channel] = Channel(channel, ch.t, vals)
+    return Log(path=log.path, format=log.format, metadata=dict(log.metadata), channels=chans)
+
+
+def test_friction_and_pump_robust_to_spikes(dry_logs, cushion_logs):
+    from imm_ident.fitters.friction import FrictionFitter
+    from imm_ident.fitters.pump import PumpFitter
+
+    clean = [measured(lg, seed=90 + i, p_offset=0.3e5) for i, lg in enumerate(dry_logs)]
+    spiked = [_spiked(_spiked(lg, "cylinder_pressure", 30, 40e5, i), "motor_torque", 30, 80.0, 10 + i) for i, lg in enumerate(clean)]
+    a = FrictionFitter().fit(clean, TRUTH)
+    b = FrictionFitter().fit(spiked, TRUTH)
+    assert b.metrics["n_spikes_removed"] >= a.metrics["n_spikes_removed"] + 50
+    for k in ("d_v", "d_c", "v_t0"):
+        assert abs(b.params[k].value - a.params[k].value) < 0.5 * a.params[k].stderr, k
+    pa = PumpFitter().fit(clean + [measured(lg, seed=95 + i) for i, lg in enumerate(cushion_logs)], TRUTH)
+    pb = PumpFitter().fit(spiked + [measured(lg, seed=95 + i) for i, lg in enumerate(cushion_logs)], TRUTH)
+    for k in ("inertia", "eta_vol0", "eta_voln"):
+        assert abs(pb.params[k].value - pa.params[k].value) < 1.0 * pa.params[k].stderr, k

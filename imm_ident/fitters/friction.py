@@ -105,6 +105,29 @@ def smooth(y: np.ndarray, window: int, deriv: int = 0, dt: float = 1.0) -> np.nd
     return savgol_filter(y, window, order, deriv=deriv, delta=dt, mode="mirror")
 
 
+def despike(y: np.ndarray, size: int = 7, k: float = 8.0) -> tuple[np.ndarray, int]:
+    """Single-sample outliers replaced by the running median (a Hampel filter).
+
+    A sample further than k robust sigmas (of the whole signal's deviation from its
+    running median over `size` samples) from that median is a spike; a step of the
+    signal is kept, the median follows it. Returns the cleaned copy and the count.
+    """
+    from scipy.ndimage import median_filter
+
+    y = np.asarray(y, dtype=float)
+    if y.size < 3 * size:
+        return y.copy(), 0
+    med = median_filter(y, size=size, mode="nearest")
+    d = y - med
+    s = 1.4826 * float(np.median(np.abs(d)))
+    if s <= 0:  # a quantized, mostly constant signal: nothing to tell spikes by
+        return y.copy(), 0
+    bad = np.abs(d) > k * s
+    out = y.copy()
+    out[bad] = med[bad]
+    return out, int(bad.sum())
+
+
 def runs(mask: np.ndarray) -> list[tuple[int, int]]:
     """Index ranges [i0, i1) of the True runs of a boolean array."""
     m = np.concatenate(([False], np.asarray(mask, bool), [False]))
@@ -118,6 +141,9 @@ def grow(mask: np.ndarray, n: int) -> np.ndarray:
         return mask.copy()
     k = np.ones(2 * n + 1)
     return np.convolve(mask.astype(float), k, mode="same") > 0.5
+
+
+DESPIKE = ("cylinder_pressure", "pump_pressure", "melt_pressure", "motor_torque")
 
 
 @dataclass
@@ -135,6 +161,7 @@ class Signals:
     window_a: int  # samples of the smoothing window of a and of the pressures
     velocity_derived: bool
     experiment: str = ""
+    spikes: dict[str, int] | None = None  # single-sample outliers removed per channel
 
     def smooth(self, name: str, wide: bool = True, deriv: int = 0) -> np.ndarray:
         """Channel `name` smoothed; deriv=1 differentiates the smoothed signal, so that
@@ -163,7 +190,11 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
         raise LogError("fewer than 50 samples where all needed channels overlap", path=log.path)
     t = df.index.to_numpy(dtype=float)
     dt = float(np.median(np.diff(t)))
-    raw = {c: df[c].to_numpy(dtype=float) for c in df.columns}
+    raw = {}
+    spikes = {}
+    for c in df.columns:
+        # analog transducers spike (EMI, ADC glitches); encoders and set points do not
+        raw[c], spikes[c] = despike(df[c].to_numpy(dtype=float)) if c in DESPIKE else (df[c].to_numpy(dtype=float), 0)
     w = odd_window(1.0 / dt, t_v)
     wa = odd_window(1.0 / dt, t_a)
     x = smooth(raw["screw_position"], w, 0, dt) if "screw_position" in raw else None
@@ -180,7 +211,7 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     else:
         v = a = None
         derived = False
-    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment))
+    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment), spikes)
 
 
 def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2, min_time: float = 0.1) -> tuple[float | None, list[tuple[float, float]]]:
@@ -319,7 +350,7 @@ def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, m
     m_s = constant(profile, "moving_mass", "friction")
     x_stop = constant(profile, "end_stop_position", "friction") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
     sig = prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction")
-    info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt}
+    info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt, "spikes": sum((sig.spikes or {}).values())}
     found, still = zero_flow_offset(sig, "cylinder_pressure", x_stop)
     info["offset"] = found
     offset = found if found is not None else offset
@@ -523,6 +554,7 @@ class FrictionFitter:
 
         metrics = fit_metrics(F[keep], F[keep] - resid, 4 + int(fitted_offset is not None))
         metrics["n_outliers"] = n_out
+        metrics["n_spikes_removed"] = int(sum(i["spikes"] for i in infos))
         metrics["residual_correlation_samples"] = float(inflate)
         offs = [i["offset"] for i in infos if i["offset"] is not None]
         if offs:

@@ -44,6 +44,7 @@ from imm_ident.fitters.friction import (
     check_logs,
     constant,
     correlation_warnings,
+    despike,
     effective_samples_factor,
     estimate,
     fit_metrics,
@@ -360,7 +361,7 @@ def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float |
         raise FitFailed("pump: too few samples of motor_torque overlap pump_speed and pump_pressure", path=log.path)
     dt = 1.0 / rate
     w = odd_window(rate, t_s)
-    tau = smooth(np.interp(tt, tq.t, tq.values), w, 0, dt)
+    tau = smooth(despike(np.interp(tt, tq.t, tq.values))[0], w, 0, dt)
     n = smooth(np.interp(tt, n_ch.t, n_ch.values), w, 0, dt)
     dn = np.gradient(n, dt)
     dp = smooth(np.interp(tt, p_ch.t, p_ch.values), w, 0, dt) - (offsets.get("pump_pressure") or 0.0)
