@@ -280,6 +280,10 @@ def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V
     P[k.I_DPREG], P[k.I_VREG], P[k.I_PFLOOR] = dp_reg, v_reg, P_FLOOR
     P[k.I_RHOU_C] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_ci, m.p0))
     P[k.I_RHOU_P] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_p, m.p0))
+    P[k.I_OC : k.I_OC + 4] = k.liquid_inverse_constants(*m.beta_ci, m.p0)
+    P[k.I_OP : k.I_OP + 4] = k.liquid_inverse_constants(*m.beta_p, m.p0)
+    P[k.I_INVN] = 1.0 / m.n
+    P[k.I_NEXP] = 0.5 * (m.n - 1.0)
     if m.r_no_x is not None:
         rx, ry, rm = curves.curve_knots(m.r_no_x)
     else:

@@ -33,7 +33,10 @@ I_TB1 = 44  # b1..b9 at 44..52, c1 at 53
 I_TC1 = 53
 I_MOLD, I_XSF0, I_XSFE, I_PLIM, I_RFZ, I_TFZ1, I_TFZ2 = range(54, 61)
 I_DPREG, I_VREG, I_PFLOOR, I_RHOU_C, I_RHOU_P = range(61, 66)
-N_PAR = 66
+# constants of the closed-form liquid inverse (beta1^2 > 4 beta0 beta2): s, r1, A1, D0 per oil
+I_OC, I_OP = 66, 70
+I_INVN, I_NEXP = 74, 75
+N_PAR = 76
 
 # ---- controller vector layout (imm_ident.sim.controller.ServoController.pack) ---------
 C_ON, C_KPV, C_KIV, C_KPP, C_KIP, C_NMAX, C_NMIN, C_TAUMAX, C_SWKIND, C_SWVAL, C_PLIMF, C_AMAX, C_KPLIM = range(13)
@@ -49,6 +52,17 @@ O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRL
 N_OUT = 14
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
+
+
+def liquid_inverse_constants(b0, b1, b2, p0):
+    """(s, r1, A1, D0) of the closed-form liquid inverse (oil.liquid_pressure_from_density)
+    when beta1^2 > 4 beta0 beta2 and beta2 != 0; zeros otherwise (the general branches)."""
+    disc = b1 * b1 - 4.0 * b0 * b2
+    if b2 == 0.0 or disc <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
+    r1 = 2.0 * b0 / (b1 + s)
+    return s, r1, p0 + r1, b1 + s - 2.0 * b2 * r1
 
 
 @njit(cache=True)
@@ -89,10 +103,17 @@ def oil_rho_beta(p, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa):
 
 
 @njit(cache=True)
-def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u):
-    """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density."""
+def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, cr1, cA1, cD0):
+    """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
+
+    cs, cr1, cA1, cD0: the constants of the liquid inverse when beta1^2 > 4 beta0 beta2
+    (cs = 0 otherwise), computed once in `liquid_inverse_constants`.
+    """
     if rho >= rho_u:
         F = math.log(rho / rho0)
+        if cs != 0.0:
+            Em1 = math.expm1(cs * F)
+            return (Em1 * cA1 * (b1 + cs) + p0 * cD0) / (cD0 - 2.0 * b2 * Em1 * cA1)
         if b2 == 0.0:
             if b1 == 0.0:
                 return p0 + b0 * F
@@ -136,8 +157,10 @@ def oil_pressures(y, P):
     Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
     p0 = P[I_P0]
     pf = P[I_PFLOOR]
-    pci = oil_pressure(max(y[2], 0.0) / Vc, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_C])
-    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_P])
+    pci = oil_pressure(max(y[2], 0.0) / Vc, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_C],
+                       P[I_OC], P[I_OC + 1], P[I_OC + 2], P[I_OC + 3])
+    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_P],
+                      P[I_OP], P[I_OP + 1], P[I_OP + 2], P[I_OP + 3])
     return max(pci, pf), max(pp, pf)
 
 
@@ -283,12 +306,12 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
         if P[I_MOLD] > 0.0:
             rno = mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm)
             z = (pac - p0) / rno
-            q = P[I_ANO] * math.copysign(abs(z) ** (1.0 / n), z)  # eq. (23)
+            q = P[I_ANO] * math.copysign(abs(z) ** P[I_INVN], z)  # eq. (23)
         if contact:
             b = melt_beta(pac, P)
             dy[4] = b / (P[I_XS0] + x + P[I_RS] * (pac + b)) * (-v - q / P[I_AAC])  # eqs. (21)-(22)
         vr = P[I_VREG]
-        F_s = P[I_DST] * (P[I_L0] - x) * P[I_AAC] * v * (v * v + vr * vr) ** (0.5 * (n - 1.0))  # eqs. (3)-(4), regularised
+        F_s = P[I_DST] * (P[I_L0] - x) * P[I_AAC] * v * (v * v + vr * vr) ** P[I_NEXP]  # eqs. (3)-(4), regularised
     F_c = P[I_DV] * v + P[I_DQ] * v * abs(v) + P[I_DC] * math.tanh(v / P[I_VT0])  # eq. (2)
     F = P[I_AAC] * (pac - p0) - 2.0 * P[I_ACI] * (pci - p0) - (F_c + F_s)  # eq. (1)
     if at_stop:
