@@ -49,7 +49,9 @@ def test_round_trip(tmp_path, case, fmt):
     for name, ch in log.channels.items():
         b = back[name]
         assert b.unit == units[name]
-        # values pass through one conversion to the export unit and one back
-        np.testing.assert_allclose(b.values, ch.values, rtol=1e-13, atol=1e-300, err_msg=name)
+        # values pass through one conversion to the export unit and one back; an offset
+        # (degC) costs digits of the offset's size
+        atol = 1e-13 * 273.15 if units[name] == "degC" else 0.0
+        np.testing.assert_allclose(b.values, ch.values, rtol=1e-13, atol=atol, err_msg=name)
         t0 = min(c.t[0] for c in log.channels.values())
         np.testing.assert_allclose(b.t, ch.t - t0, atol=1e-9, err_msg=name)
