@@ -48,3 +48,15 @@ def test_unknown_subsystem_is_one_line_exit_2(tmp_path):
     assert r.returncode == 2
     assert "unknown subsystem 'no-such-thing'" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_fit_option_must_be_key_value(tmp_path):
+    r = run("fit", "filling", "x.mcap", "-p", str(tmp_path / "p.yaml"), "-O", "no_equals_sign")
+    assert r.returncode == 2
+    assert "bad --option 'no_equals_sign'" in r.stderr
+
+
+def test_fit_options_parse_numbers_and_booleans():
+    from imm_ident.commands.fit import parse_options
+
+    assert parse_options(["mold_volume=4.0e-5", "robust=true", "name=B"]) == {"mold_volume": 4.0e-5, "robust": True, "name": "B"}

@@ -25,6 +25,11 @@ def fit(
     polymer: Annotated[Optional[str], typer.Option("--polymer", help="Polymer id (default: from the logs' metadata).")] = None,
     mold: Annotated[Optional[str], typer.Option("--mold", help="Mold id (default: from the logs' metadata).")] = None,
     dry: Annotated[bool, typer.Option("--dry", help="Fit and report, but leave the profile as it is.")] = False,
+    option: Annotated[
+        Optional[list[str]],
+        typer.Option("--option", "-O", metavar="KEY=VALUE",
+                     help="A fitter setting (repeatable), e.g. -O mold_volume=4.0e-5 or -O pressure_limit=1.2e8 for filling."),
+    ] = None,
 ) -> int:
     """Fit one subsystem from logs and merge it into PROFILE."""
     import sys
@@ -33,7 +38,8 @@ def fit(
 
     if subsystem not in SUBSYSTEMS:
         raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(SUBSYSTEMS)})")
-    result, log_objs = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold)
+    extra = parse_options(option or [])
+    result, log_objs = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold, options=extra)
 
     from imm_ident.fitters.base import dumps, get_fitter
 
@@ -42,7 +48,7 @@ def fit(
     else:
         typer.echo(result.report())
     if plots is not None:
-        fitter = get_fitter(subsystem, **_options(polymer, mold))
+        fitter = get_fitter(subsystem, **_options(polymer, mold), **extra)
         for p in fitter.plot(result, plots):
             print(f"plot: {p}", file=sys.stderr)
     if not result.ok:
@@ -58,7 +64,28 @@ def _options(polymer: str | None, mold: str | None) -> dict:
     return {k: v for k, v in (("polymer", polymer), ("mold", mold)) if v is not None}
 
 
-def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None):
+def parse_options(items: list[str]) -> dict:
+    """`KEY=VALUE` settings; numbers become floats, true/false booleans."""
+    from imm_ident.errors import BadInput
+
+    out: dict = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        if not sep or not key.strip().isidentifier():
+            raise BadInput(f"bad --option '{item}': expected KEY=VALUE")
+        value: object = raw
+        if raw.lower() in ("true", "false"):
+            value = raw.lower() == "true"
+        else:
+            try:
+                value = float(raw)
+            except ValueError:
+                pass
+        out[key.strip()] = value
+    return out
+
+
+def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None, options=None):
     """Read inputs and run one fitter; returns (FitResult, logs). No file is written."""
     from imm_ident.fitters.base import get_fitter
     from imm_ident.logs import read_log
@@ -66,7 +93,10 @@ def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None
 
     prof = read_profile(profile)
     log_objs = [read_log(p, channel_map=channel_map) for p in logs]
-    fitter = get_fitter(subsystem, **_options(polymer, mold))
+    try:
+        fitter = get_fitter(subsystem, **_options(polymer, mold), **(options or {}))
+    except TypeError as exc:  # an option the fitter does not take
+        raise BadInput(f"fitter '{subsystem}': {exc}") from None
     return fitter.fit(log_objs, prof), log_objs
 
 
