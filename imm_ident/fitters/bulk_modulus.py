@@ -363,7 +363,14 @@ class BulkModulusFitter:
         p0 = ambient(profile)
         # the compression phases: the screw at rest against the stop, the pressure rising
         comp = [s for s in samples if s.t.size]
-        hp = sum(int(np.sum((np.abs(s.q_screw) < 1e-6) & (s.dp_ci > 1e6))) for s in comp)
+        A = constant(profile, "cylinder_area", "bulk-modulus")
+        V0 = constant(profile, "cylinder_volume_at_zero", "bulk-modulus")
+        x_stop = constant(profile, "end_stop_position", "bulk-modulus") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+
+        def at_stop(s):
+            return ((V0 - s.V_ci / 2.0) / A < x_stop + 1e-3) & (s.dp_ci > 1e6)
+
+        hp = sum(int(np.sum(at_stop(s))) for s in comp)
         if hp < 20:
             raise FitFailed("bulk-modulus (oil): no compression against the end stop in these dry runs (pump delivering, screw at the stop, pressure rising)")
         cyl = oil_poly(profile, "cylinder")
@@ -394,8 +401,7 @@ class BulkModulusFitter:
             warnings.append(f"too little excitation: the pressure against the stop reaches only {(p_hi - p0) / 1e5:.0f} bar")
         segments = []
         for s in comp:
-            m = (np.abs(s.q_screw) < 1e-6) & (s.dp_ci > 1e6)
-            for i0, i1 in runs(m):
+            for i0, i1 in runs(at_stop(s)):
                 if i1 - i0 > 5:
                     segments.append(Segment(s.log, float(s.t[i0]), float(s.t[i1 - 1]), "compression against the end stop"))
         from imm_ident.fitters.pump import flow_metrics

@@ -145,8 +145,17 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     h = sig.window_a
     ok[:h] = False
     ok[-h:] = False
+    # on the intervals between samples: differences of pressure and position are exact
+    # over an interval, speed and pressures are taken at its middle (trapezoid rule)
+    mid = lambda y: 0.5 * (y[:-1] + y[1:])  # noqa: E731
+    dp_ci = np.diff(p_ci) / sig.dt
+    dp_p = np.diff(p_p) / sig.dt
+    v = np.diff(x) / sig.dt
+    p_ci, p_p, n, x = mid(p_ci), mid(p_p), mid(n), mid(x)
+    t_mid = mid(sig.t)
+    ok = ok[:-1] & ok[1:]
     nb = max(2, int(round(t_block / sig.dt)))
-    block = np.full(sig.t.size, -1)
+    block = np.full(ok.size, -1)
     k = 0
     for i0, i1 in runs(ok):
         if i1 - i0 < max(2, nb // 4):
@@ -158,7 +167,7 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         k += nblk
     return FlowSamples(
         log.name,
-        sig.t[ok],
+        t_mid[ok],
         n[ok],
         p_p[ok],
         p_ci[ok],
