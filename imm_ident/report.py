@@ -63,6 +63,10 @@ def write_report(path: Path, outcome: Any) -> Path:
                     row += f"<td>{_num(b)}</td><td>{'&ndash;' if drift is None else f'{drift:+.2f} %'}</td>"
                 row += f"<td class='l'>{html.escape(e.note or '')}</td></tr>"
                 parts.append(row)
+            for name, d in r.nested_params().items():
+                parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td>{_num(d.get('value'))}</td><td>{_num(d.get('stderr'))}</td>"
+                             f"<td class='l'>{html.escape(str(d.get('unit', '')))}</td>" + ("<td></td><td></td>" if o.baseline else "")
+                             + f"<td class='l'>{html.escape(str(d.get('note') or ''))}</td></tr>")
             for name, c in r.curves.items():
                 parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td colspan='3'>curve, {len(c.x)} knots, "
                              f"{_num(min(c.x))}..{_num(max(c.x))} [{html.escape(c.x_unit)}]</td>"

@@ -122,6 +122,21 @@ class FitResult:
             out[name] = cur.to_profile(self.subsystem.replace("-", "_"))
         return out
 
+    def nested_params(self) -> dict[str, dict[str, Any]]:
+        """Parameter mappings nested in `extra` (`bulk_modulus.beta0`, ...), by dotted name."""
+        out: dict[str, dict[str, Any]] = {}
+
+        def walk(prefix: str, node: Any) -> None:
+            if isinstance(node, dict) and "value" in node and "unit" in node:
+                out[prefix] = node
+            elif isinstance(node, dict):
+                for k, v in node.items():
+                    walk(f"{prefix}.{k}" if prefix else str(k), v)
+
+        for k, v in self.extra.items():
+            walk(k, v)
+        return out
+
     def to_json(self) -> dict[str, Any]:
         return {
             "subsystem": self.subsystem,
@@ -154,6 +169,10 @@ class FitResult:
                 lines.append(f"    {name:<22} {e.value: .6g} +/- {e.stderr:.3g} ({rel:.2f}%) [{e.unit}]")
             else:
                 lines.append(f"    {name:<22} {e.value: .6g} +/- {'n/a' if e.stderr is None else e.stderr} [{e.unit}]" + (f"  ({e.note})" if e.note else ""))
+        for name, d in self.nested_params().items():
+            v, se = d.get("value"), d.get("stderr")
+            err = "n/a" if se is None else f"{se:.3g}"
+            lines.append(f"    {name:<22} {v: .6g} +/- {err} [{d.get('unit', '')}]" + (f"  ({d['note']})" if d.get("note") else ""))
         for name, c in self.curves.items():
             lines.append(f"    {name:<22} curve, {len(c.x)} knots over {min(c.x):.4g}..{max(c.x):.4g} [{c.x_unit}] -> [{c.y_unit}]")
         if self.correlations:
