@@ -175,16 +175,41 @@ REST = 0.3
 PULL_BACK = (0.25, 0.15)
 
 MPA = 1.0e6
-#: Packing programs of the injections: about the hydraulic pressure at the end of the
-#: filling (a bumpless switch-over, as a setter tunes it), held until the part is solid,
-#: then reduced. Two levels over the slow and fast shots probe eq. (24) at two pressures.
-PACKING_SLOW = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (6.5 * MPA, 6.5 * MPA, 4 * MPA, 4 * MPA)}
-PACKING_MID = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (9 * MPA, 9 * MPA, 5 * MPA, 5 * MPA)}
-PACKING_FAST = {"packing_times": (0.0, 1.5, 1.55, 3.0), "packing_pressures": (12 * MPA, 12 * MPA, 6 * MPA, 6 * MPA)}
+#: Packing programs of the injections (`packing` in a plan's program): after the
+#: switch-over the pressure is held at `base` x `pressure` until the fill end, then
+#: stepped up at given times after the fill end to given multiples of `pressure`, so
+#: that the flow into the freezing part (eq. (24)) shows at several pressures while it
+#: is still measurable (the first 0.2 s); held until `hold` [s] after the switch-over,
+#: then reduced to `after` [Pa, hydraulic gauge]. The fill end is found by a first run.
+PACKING_SLOW = {"packing": {"pressure": 6.5 * MPA, "base": 1.0, "steps": ((0.06, 1.3), (0.15, 1.6)), "hold": 1.5, "after": 4 * MPA}}
+PACKING_MID = {"packing": {"pressure": 9 * MPA, "base": 1.0, "steps": ((0.06, 1.25), (0.15, 1.5)), "hold": 1.5, "after": 5 * MPA}}
+PACKING_FAST = {"packing": {"pressure": 12 * MPA, "base": 1.0, "steps": ((0.06, 1.2), (0.15, 1.4)), "hold": 1.5, "after": 6 * MPA}}
+RAMP = 0.01  # [s] of each packing-pressure step
+
+
+def packing_program(run, pressure: float, base: float, steps, hold: float, after: float) -> dict:
+    """Controller options of a stepped packing program, timed on the fill end of a first run.
+
+    `run(options)` simulates with the given packing options and returns the Response.
+    """
+    probe = run({"packing_times": (0.0, hold), "packing_pressures": (base * pressure, base * pressure)})
+    t_sw = probe.events.get("switch_over")
+    t_fe = probe.events.get("fill_end")
+    if t_sw is None or t_fe is None:
+        raise SimulationError("stepped packing: the first run has no switch-over or no fill end")
+    d = max(0.0, round(float(t_fe - t_sw), 3))
+    times, levels = [0.0], [base * pressure]
+    for dt, k in steps:
+        times += [d + dt, d + dt + RAMP]
+        levels += [levels[-1], k * pressure]
+    end = max(hold, times[-1] + 0.5)
+    times += [end, end + 0.05, end + 1.5]
+    levels += [levels[-1], after, after]
+    return {"packing_times": tuple(times), "packing_pressures": tuple(levels)}
 
 
 def _steps(times: list[float], levels: list[float], ramp: float = 0.05) -> dict:
-    """A packing-pressure program of held levels: times of the steps [s], levels [Pa]."""
+    """A pressure program of held levels (dry-run end-stop holds): step times [s], levels [Pa]."""
     t, p = [0.0], [levels[0]]
     for ts, lv in zip(times, levels[1:]):
         t += [ts, ts + ramp]
@@ -266,37 +291,41 @@ PLANS: tuple[LogPlan, ...] = (
     LogPlan(
         SERVO, "injection_A_slow.mcap", "injection", {"speed": 0.03, **PACKING_SLOW},
         "Injection into mold A at 30 mm/s (about 20 % of the top speed), switch-over by position 1 mm before the "
-        "fill end, packing at 65 bar hydraulic (about 620 bar melt, the pressure at the end of the filling) for 1.5 s, then 40 bar.",
+        "fill end; packing at 65 bar hydraulic (about the pressure at the end of the filling) until the fill end, "
+        "stepped up to 85 bar 60 ms and to 104 bar 150 ms after the fill end (the flow into the freezing part at "
+        "three pressures), held to 1.5 s, then 40 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
         SERVO, "injection_A_fast.mcap", "injection", {"speed": 0.14, **PACKING_FAST},
         "Injection into mold A at 140 mm/s (near the top speed; the injection pressure limiter takes over near the "
-        "fill end), packing at 120 bar hydraulic (about 1150 bar melt) for 1.5 s, then 60 bar.",
+        "fill end); packing at 120 bar hydraulic until the fill end, stepped up to 144 bar 60 ms and to 168 bar "
+        "150 ms after it, held to 1.5 s, then 60 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
         SERVO, "injection_B_slow.mcap", "injection", {"speed": 0.03, **PACKING_SLOW},
-        "Injection into mold B at 30 mm/s, switch-over by position 1 mm before the fill end, packing at 65 bar "
-        "then 40 bar. No velocity channel.",
+        "Injection into mold B at 30 mm/s, switch-over by position 1 mm before the fill end; packing stepped as "
+        "in injection_A_slow (65, 85, 104 bar, then 40 bar). No velocity channel.",
         mold="B", polymer="PP", drop=("screw_velocity",),
     ),
     LogPlan(
         SERVO, "injection_B_fast.csv", "injection", {"speed": 0.14, **PACKING_FAST},
-        "Injection into mold B at 140 mm/s, packing at 120 bar then 60 bar. Exported as the controller's trace CSV "
+        "Injection into mold B at 140 mm/s; packing stepped as in injection_A_fast (120, 144, 168 bar, then "
+        "60 bar). Exported as the controller's trace CSV "
         "with its own variable names, time in ms and its own signs; injection_B_fast.map.yaml maps it.",
         mold="B", polymer="PP", vendor=True,
     ),
     LogPlan(
         SERVO, "injection_A_mid.mcap", "injection", {"speed": 0.08, **PACKING_MID},
-        "Validation only (no fitter sees it): injection into mold A at 80 mm/s, packing at 90 bar hydraulic for "
-        "1.5 s, then 50 bar.",
+        "Validation only (no fitter sees it): injection into mold A at 80 mm/s; packing at 90 bar "
+        "until the fill end, stepped to 113 and 135 bar 60 and 150 ms after it, then 50 bar.",
         mold="A", polymer="PP", validation=True,
     ),
     LogPlan(
         SERVO, "injection_B_mid.mcap", "injection", {"speed": 0.08, **PACKING_MID},
-        "Validation only (no fitter sees it): injection into mold B at 80 mm/s, packing at 90 bar hydraulic for "
-        "1.5 s, then 50 bar.",
+        "Validation only (no fitter sees it): injection into mold B at 80 mm/s; packing at 90 bar "
+        "until the fill end, stepped to 113 and 135 bar 60 and 150 ms after it, then 50 bar.",
         mold="B", polymer="PP", validation=True,
     ),
     # --- demo-valve-01: flow-valve sweeps (thesis 6.1.3) ---------------------------------
@@ -359,9 +388,14 @@ def simulate(plan: LogPlan, profile: dict):
     if plan.machine == SERVO:
         from imm_ident.sim import servo
 
-        resp = servo.run_experiment(
-            profile, plan.experiment, mold=plan.mold, polymer=plan.polymer, options={**SERVO_SIM, **plan.program}
-        )
+        program = dict(plan.program)
+        packing = program.pop("packing", None)
+
+        def run(extra: dict):
+            opts = {**SERVO_SIM, **program, **extra}
+            return servo.run_experiment(profile, plan.experiment, mold=plan.mold, polymer=plan.polymer, options=opts)
+
+        resp = run(packing_program(run, **packing) if packing is not None else {})
         log = servo.response_to_log(resp, plan.metadata)
         if plan.polymer is not None and "melt_temperature" not in log:
             # the melt model is the polynomial (20): the nozzle thermocouple reads the
