@@ -90,14 +90,26 @@ class Recipe:
     def fit_order(self) -> list[str]:
         """The recipe's fits ordered so that each runs after those it depends on.
 
-        A key is a fitter name, or `name@label` for a second run of the same fitter
-        (`filling@B`: the filling of another mold); dependencies go by fitter name.
+        A key is a fitter name, or `name@label` for another run of the same fitter
+        (`filling@B`: the filling of another mold; `pump@refit`: the pump again once the
+        oil is known). Dependencies go by fitter name: a key waits for the keys of the
+        fitters it needs that the recipe lists before it, or for all of them when none is
+        listed before it; otherwise the recipe's order is kept.
         """
+        keys = list(self.fits)
+
+        def needs(key: str) -> list[str]:
+            out = []
+            for fitter in DEPENDS.get(fitter_of(key), ()):
+                same = [k for k in keys if fitter_of(k) == fitter]
+                before = [k for k in same if keys.index(k) < keys.index(key)]
+                out += before or same
+            return out
+
         order: list[str] = []
-        pending = list(self.fits)
+        pending = list(keys)
         while pending:
-            ready = [k for k in pending
-                     if all(d in order for d in self.fits if fitter_of(d) in DEPENDS.get(fitter_of(k), ()))]
+            ready = [k for k in pending if all(d in order for d in needs(k))]
             if not ready:  # DEPENDS is acyclic; this guards against a future edit
                 raise RecipeError(f"fits depend on each other in a circle: {', '.join(pending)}", path=self.path)
             order.append(ready[0])

@@ -41,6 +41,10 @@ oil:
   density: {value: 870.0, unit: kg/m^3, source: given}
   vapour_pressure_upper: {value: 2.0e+4, unit: Pa, source: given}
   vapour_pressure_lower: {value: 2.0e+3, unit: Pa, source: given}
+pump:
+  # the pump data sheet's reference pressure of the volumetric efficiency (eq. (8)):
+  # eta_voln is quoted at 200 bar gauge
+  p_voln: {value: 2.01325e+7, unit: Pa, source: given}
 polymers:
   PP:
     screw_friction: {value: 5.0e+5, unit: N s^n m^-(n+3), source: given}

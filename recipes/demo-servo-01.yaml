@@ -3,10 +3,13 @@
 machine: {id: demo-servo-01, drive: servo_pump}
 constants: demo-servo-01.start.yaml
 fit:
-  friction: [../datasets/demo-servo-01/dry_run_*.mcap]
-  pump: [../datasets/demo-servo-01/dry_run_*.mcap, ../datasets/demo-servo-01/melt_cushion_*.mcap]
+  friction: ['../datasets/demo-servo-01/dry_run_[1-6].mcap']
+  pump: ['../datasets/demo-servo-01/dry_run_[1-6].mcap', ../datasets/demo-servo-01/melt_cushion_*.mcap]
   bulk-modulus: [../datasets/demo-servo-01/melt_cushion_*.mcap]      # -> polymers.PP
-  bulk-modulus@oil: [../datasets/demo-servo-01/dry_run_*.mcap]       # -> oil.supply_line
+  bulk-modulus@oil: ['../datasets/demo-servo-01/dry_run_[1-6].mcap']       # -> oil.supply_line
+  # the pump once more, now against the fitted oil: its first run had to fit the supply
+  # line's modulus alongside, which leaves eta_voln less well determined
+  pump@refit: ['../datasets/demo-servo-01/dry_run_[1-6].mcap', ../datasets/demo-servo-01/melt_cushion_*.mcap]
   flow-index: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
   filling: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
   filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap, ../datasets/demo-servo-01/injection_B_fast.csv]

@@ -96,3 +96,19 @@ def test_missing_recipe_file_is_exit_2(tmp_path):
     r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(tmp_path / "none.yaml")], capture_output=True, text=True)
     assert r.returncode == 2
     assert "no such recipe file" in r.stderr
+
+
+def test_a_rerun_keeps_its_place_after_what_it_follows(tree):
+    r = load_recipe(write(tree, """\
+        machine: {id: m1, drive: servo_pump}
+        constants: constants.yaml
+        fit:
+          filling: [logs/inj_A_slow.mcap]
+          friction: [logs/dry_run_*.mcap]
+          pump: [logs/dry_run_*.mcap]
+          bulk-modulus@oil: [logs/dry_run_*.mcap]
+          pump@refit: [logs/dry_run_*.mcap]
+    """))
+    order = r.fit_order()
+    assert order.index("friction") < order.index("pump") < order.index("bulk-modulus@oil") < order.index("pump@refit")
+    assert order.index("pump@refit") < order.index("filling")  # filling waits for every pump run

@@ -470,8 +470,11 @@ class PumpFitter:
         else:
             p_voln = p_max
             p_voln_given = False
+        # only the moduli the profile lacks are fitted alongside (a given cylinder modulus
+        # stays given: against the end stop only the sum of the two compliances shows)
         final, keep, resid, model = fit_volume_balance(
-            samples, profile, vary_eta=True, vary_oil=vary_oil, p_voln=p_voln, eta=None, oil={k: v for k, v in oil.items() if v is not None}, needed_by="pump"
+            samples, profile, vary_eta=True, vary_oil=vary_oil, p_voln=p_voln, eta=None, oil={k: v for k, v in oil.items() if v is not None}, needed_by="pump",
+            vary=tuple(k for k, v in oil.items() if v is None) or ("cylinder", "supply_line"),
         )
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)
