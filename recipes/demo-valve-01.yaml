@@ -3,12 +3,15 @@
 machine: {id: demo-valve-01, drive: valve}
 constants: demo-valve-01.start.yaml
 fit:
-  flow-valve: [../datasets/demo-valve-01/flow_valve_sweep_1.mcap]
+  # two sweeps: the second's stall under pressure excites the leakage, and the two
+  # together place the saturation voltage
+  flow-valve: [../datasets/demo-valve-01/flow_valve_sweep_1.mcap, ../datasets/demo-valve-01/flow_valve_sweep_2.mcap]
   relief-valve: [../datasets/demo-valve-01/relief_valve_steps_2V.csv, ../datasets/demo-valve-01/relief_valve_steps_5V.mcap]
-  friction: [../datasets/demo-valve-01/flow_valve_sweep_1.mcap]
+  friction: [../datasets/demo-valve-01/flow_valve_sweep_1.mcap, ../datasets/demo-valve-01/flow_valve_sweep_2.mcap]
 validate:
-  # a sweep the fits did not see
-  logs: [../datasets/demo-valve-01/flow_valve_sweep_2.mcap]
+  # a sweep the fits did not see (other plateau voltages); the true profile itself
+  # reaches 99.9 / 90 / 82 % there: the pressures' noise is a good part of their signal
+  logs: [../datasets/demo-valve-01/flow_valve_sweep_3.mcap]
   min_fit_percent: {screw_position: 95, line_pressure: 85, cylinder_pressure: 75}
 truth:
   profile: ../datasets/demo-valve-01/truth.yaml
