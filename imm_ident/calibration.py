@@ -45,6 +45,12 @@ class TruthCheck:
     tolerance: str
     passed: bool
     error_text: str
+    known: str | None = None  # the recipe says this check is known to fail, and why
+
+    @property
+    def counts(self) -> bool:
+        """Whether this check decides the machine's verdict."""
+        return self.known is None
 
 
 @dataclass
@@ -78,18 +84,21 @@ class MachineOutcome:
         return (
             self.error is None
             and all(f.ok for f in self.fits)
-            and all(t.passed for t in self.truth_checks)
+            and all(t.passed for t in self.truth_checks if t.counts)
             and all(v.passed for v in self.validations)
         )
 
     def summary(self) -> str:
         nf = sum(f.ok for f in self.fits)
         nt = sum(t.passed for t in self.truth_checks)
+        nk = sum(not t.counts and not t.passed for t in self.truth_checks)
         nv = sum(c.passed for v in self.validations for c in v.channels)
         nvt = sum(len(v.channels) for v in self.validations)
         s = f"{nf}/{len(self.fits)} fits"
         if self.truth_checks:
             s += f", {nt}/{len(self.truth_checks)} parameters within tolerance"
+            if nk:
+                s += f" ({nk} known to miss)"
         if nvt:
             s += f", {nv}/{nvt} validated channels above threshold"
         if self.error:
@@ -248,9 +257,13 @@ def calibrate_recipe(
     fitted = read_profile(work)
     if recipe.truth is not None and recipe.tolerances:
         outcome.truth_checks = check_truth(fitted, read_profile(recipe.truth), recipe.tolerances)
+        for t in outcome.truth_checks:
+            t.known = recipe.known.get(t.key)
         bad = [t for t in outcome.truth_checks if not t.passed]
         _progress(name, f"truth: {len(outcome.truth_checks) - len(bad)}/{len(outcome.truth_checks)} within tolerance"
-                  + "".join(f"\n    {t.key}: {t.error_text} (tolerance {t.tolerance})" for t in bad))
+                  + "".join(f"\n    {t.key}: {t.error_text} (tolerance {t.tolerance})" + (" known: " + t.known if t.known else "")
+                            for t in bad)
+                  + "".join(f"\n    {t.key}: known to miss, but within tolerance now" for t in outcome.truth_checks if t.known and t.passed))
 
     if recipe.validate_logs and not failed:
         from imm_ident.replay import validate_log
@@ -289,8 +302,11 @@ def junit_cases(outcome: MachineOutcome) -> list:
     for f in outcome.fits:
         cases.append(Case(outcome.machine, f"fit {f.subsystem}", f.seconds, None if f.ok else (f.error or "fit failed")))
     for t in outcome.truth_checks:
-        cases.append(Case(outcome.machine, f"truth {t.key}", 0.0,
-                          None if t.passed else f"{t.key}: error {t.error_text}, tolerance {t.tolerance}"))
+        text = f"{t.key}: error {t.error_text}, tolerance {t.tolerance}"
+        if t.known and not t.passed:
+            cases.append(Case(outcome.machine, f"truth {t.key}", 0.0, skipped=f"known to miss ({t.known}): {text}"))
+        else:
+            cases.append(Case(outcome.machine, f"truth {t.key}", 0.0, None if t.passed else text))
     for v in outcome.validations:
         if v.error:
             cases.append(Case(outcome.machine, f"validate {v.log.name}", 0.0, v.error))

@@ -20,6 +20,7 @@ validate:
 truth:                                                 # optional, for reference machines
   profile: ../datasets/demo-servo-01/truth.yaml
   tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}
+  known: {pump.dead_time: "why this check is known to fail"}   # optional: reported, not failing
 output: out/demo-servo-01.yaml
 ```
 """
@@ -50,7 +51,7 @@ DEPENDS: dict[str, tuple[str, ...]] = {
 
 _TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options"}
 _VALIDATE_KEYS = {"logs", "min_fit_percent"}
-_TRUTH_KEYS = {"profile", "tolerances"}
+_TRUTH_KEYS = {"profile", "tolerances", "known"}
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,7 @@ class Recipe:
     min_fit_percent: dict[str, float]
     truth: Path | None
     tolerances: list[Tolerance] = field(default_factory=list)
+    known: dict[str, str] = field(default_factory=dict)  # truth checks known to fail: key -> why
     output: Path | None = None
 
     @property
@@ -223,10 +225,15 @@ def load_recipe(path: str | Path) -> Recipe:
     truth_node = doc.get("truth") or {}
     for key in truth_node:
         if key not in _TRUTH_KEYS:
-            raise _err(path, f"unknown key 'truth.{key}' (allowed: profile, tolerances)", _line(truth_node, key))
+            raise _err(path, f"unknown key 'truth.{key}' (allowed: profile, tolerances, known)", _line(truth_node, key))
     truth = _paths(path, truth_node, "profile", truth_node["profile"])[0] if truth_node.get("profile") else None
     tol_node = truth_node.get("tolerances") or {}
     tolerances = [_tolerance(path, tol_node, str(k), v) for k, v in tol_node.items()]
+    known_node = truth_node.get("known") or {}
+    for k in known_node:
+        if str(k) not in tol_node:
+            raise _err(path, f"truth.known '{k}' is not one of the tolerances", _line(known_node, k))
+    known = {str(k): str(v) for k, v in known_node.items()}
 
     output = None
     if doc.get("output"):
@@ -243,5 +250,6 @@ def load_recipe(path: str | Path) -> Recipe:
         min_fit_percent=min_fit,
         truth=truth,
         tolerances=tolerances,
+        known=known,
         output=output,
     )

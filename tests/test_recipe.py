@@ -112,3 +112,14 @@ def test_a_rerun_keeps_its_place_after_what_it_follows(tree):
     order = r.fit_order()
     assert order.index("friction") < order.index("pump") < order.index("bulk-modulus@oil") < order.index("pump@refit")
     assert order.index("pump@refit") < order.index("filling")  # filling waits for every pump run
+
+
+def test_known_failures_must_name_a_tolerance(tree):
+    bad = GOOD.replace("      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}",
+                       "      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}\n      known: {friction.d_q: not excited}")
+    with pytest.raises(RecipeError) as exc:
+        load_recipe(write(tree, bad))
+    assert "truth.known 'friction.d_q' is not one of the tolerances" in str(exc.value)
+    good = GOOD.replace("      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}",
+                        "      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}\n      known: {friction.d_c: seal wear}")
+    assert load_recipe(write(tree, good)).known == {"friction.d_c": "seal wear"}

@@ -87,3 +87,15 @@ def test_report_renders_in_headless_chromium(tmp_path):
     assert m, r.stdout[:2000]
     assert m.group(1) == m.group(2) == "2"
     assert re.search(r'data-verdict="PASS:', r.stdout)
+
+
+def test_a_known_miss_is_shown_but_does_not_fail(tmp_path):
+    o = outcome(tmp_path)
+    o.truth_checks.append(TruthCheck("molds.A.t_fz1", 0.01, 0.05, "10 %", False, "-80 %", known="not excited"))
+    assert o.passed
+    text = write_report(tmp_path / "report.html", o).read_text()
+    assert "known to miss: not excited" in text
+    case = [c for c in junit_cases(o) if c.name == "truth molds.A.t_fz1"][0]
+    assert case.failure is None and "not excited" in case.skipped
+    o.truth_checks[-1].known = None
+    assert not o.passed
