@@ -88,15 +88,17 @@ class FlowSamples:
     """Samples of the volume balance of pump, supply line and cylinder (one log).
 
     `block` numbers consecutive stretches of `t_block` seconds inside the runs where the
-    pump delivers; the fit compares the balance summed over each block, which turns the
-    pressure derivatives into pressure differences over the block (their noise no longer
-    grows with the sample rate).
+    pump delivers or takes oil back; the fit compares the balance summed over each block,
+    which turns the pressure derivatives into pressure differences over the block (their
+    noise no longer grows with the sample rate). `p_p` is the supply line's pressure the
+    balance uses: the cylinder pressure plus the valve drop (13a) when `supply` says so
+    (the cylinder transducer is the quieter one), else the pump pressure transducer.
     """
 
     log: str
     t: np.ndarray
-    n: np.ndarray  # pump speed [rev/s]
-    p_p: np.ndarray  # pump pressure [Pa abs], offset removed
+    n: np.ndarray  # pump speed [rev/s], negative when the pump takes oil back
+    p_p: np.ndarray  # supply line pressure [Pa abs], offset removed
     p_ci: np.ndarray  # cylinder pressure [Pa abs], offset removed
     dp_p: np.ndarray  # [Pa/s]
     dp_ci: np.ndarray  # [Pa/s]
@@ -104,18 +106,56 @@ class FlowSamples:
     V_ci: np.ndarray  # 2 (V_ci0 - A_ci x_s) [m^3]
     block: np.ndarray  # block number of each sample
     dt: float
-    sigma_p: tuple[float, float]  # white noise of cylinder, pump pressure [Pa]
+    sigma_p: tuple[float, float]  # white noise of cylinder pressure and of p_p as used [Pa]
     kind: str
     offsets: dict[str, float | None]
+    supply: str = "pump_pressure"  # where p_p comes from
+    drop_ratio: float | None = None  # measured valve drop / drop of (13a) with the constants
 
     @property
     def starts(self) -> np.ndarray:
         return np.flatnonzero(np.diff(self.block, prepend=-1))
 
+    @property
+    def correlated(self) -> bool:
+        """p_p comes from the cylinder transducer: both pressure noises are one."""
+        return self.supply != "pump_pressure"
+
+    def block_runs(self, keep: np.ndarray | None = None) -> list[np.ndarray]:
+        """Blocks (indices) in runs of contiguous blocks: the end of one is the start of
+        the next, so they share the pressure noise at their common end."""
+        st = self.starts
+        kb = np.ones(st.size, bool) if keep is None else np.asarray(keep, bool)
+        gap = np.ones(st.size, bool)
+        if st.size > 1:
+            gap[1:] = np.diff(self.t)[st[1:] - 1] > 1.5 * self.dt
+        out, cur = [], []
+        for k in range(st.size):
+            if (gap[k] or not kb[k]) and cur:
+                out.append(np.array(cur))
+                cur = []
+            if kb[k]:
+                cur.append(k)
+        if cur:
+            out.append(np.array(cur))
+        return out
+
+
+def valve_drop_coefficient(profile: dict[str, Any]) -> float | None:
+    """k of the valve drop p_p - p_ci = k Q |Q| [Pa s^2/m^6], eq. (13a) fully open, or None."""
+    c = profile.get("constants") or {}
+    try:
+        aA = float(c["valve_contraction"]["value"]) * float(c["valve_area"]["value"])
+        rho = float(profile["oil"]["density"]["value"]) if has_parameter(profile, ("oil", "density")) else 870.0
+    except (KeyError, TypeError, ValueError):
+        return None
+    return rho / (2.0 * aA * aA) if aA > 0 else None
+
 
 def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: float = 1.0, offsets: dict[str, float] | None = None, t_block: float = 0.1) -> FlowSamples:
-    """The volume-balance samples of one dry run or melt cushion log (pump delivering)."""
+    """The volume-balance samples of one dry run or melt cushion log (pump running)."""
     from imm_ident.fitters.segments import noise_sigma
+    from imm_ident.models.oil import bulk_modulus
 
     A = constant(profile, "cylinder_area", needed_by)
     V0 = constant(profile, "cylinder_volume_at_zero", needed_by)
@@ -123,28 +163,48 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     constant(profile, "pump_displacement", needed_by)
     x_stop = constant(profile, "end_stop_position", needed_by) if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
     p0 = ambient(profile)
-    sig = prepare(log, ["screw_position", "cylinder_pressure", "pump_pressure", "pump_speed"], ["screw_velocity"], needed_by, t_a=0.005)
+    sig = prepare(log, ["screw_position", "cylinder_pressure", "pump_pressure", "pump_speed"], ["screw_velocity", "servo_valve_opening"], needed_by, t_a=0.005)
     offs: dict[str, float | None] = {}
     for ch in ("cylinder_pressure", "pump_pressure"):
         found, _ = zero_flow_offset(sig, ch, x_stop)
         offs[ch] = found if found is not None else (offsets or {}).get(ch)
     # light smoothing only: the block sums below do the averaging
     p_ci = sig.smooth("cylinder_pressure") - (offs["cylinder_pressure"] or 0.0) + p0
-    p_p = sig.smooth("pump_pressure") - (offs["pump_pressure"] or 0.0) + p0
-    dp_ci = sig.smooth("cylinder_pressure", deriv=1)
-    dp_p = sig.smooth("pump_pressure", deriv=1)
+    p_pm = sig.smooth("pump_pressure") - (offs["pump_pressure"] or 0.0) + p0
     n = sig.smooth("pump_speed")
     # the screw volume from the position (an encoder): summed over a block it is a
     # position difference, with less noise than a summed velocity signal
-    v = sig.smooth("screw_position", deriv=1)
     x = sig.smooth("screw_position")
-    # the pump delivers, the screw does not move back, no cavitation
-    v_slow = smooth(v, odd_window(1.0 / sig.dt, 0.05), 0, sig.dt)
-    n_slow = smooth(n, odd_window(1.0 / sig.dt, 0.05), 0, sig.dt)
-    ok = (n_slow > n_min) & (v_slow < 5e-4) & (p_ci > p0 - 0.5e5) & (p_p > p0 - 0.5e5) & ~grow(v_slow > 1e-3, odd_window(1.0 / sig.dt, 0.05))
+    v = np.gradient(x, sig.dt)
+    w50 = odd_window(1.0 / sig.dt, 0.05)
+    v_slow = smooth(v, w50, 0, sig.dt)
+    n_slow = smooth(n, w50, 0, sig.dt)
+    # the pump delivers with the screw not moving back (a pull-back fills the return
+    # chamber, which the model leaves out), or it takes oil back from a chamber under
+    # pressure (the melt of a cushion pushing the screw back is in the model); no cavitation
+    forward = (n_slow > n_min) & (v_slow < 5e-4) & ~grow(v_slow > 1e-3, w50)
+    back = (n_slow < -n_min) & (p_ci > p0 + 5e5)
+    ok = (forward | back) & (p_ci > p0 - 0.5e5) & (p_pm > p0 - 0.5e5)
     h = sig.window_a
     ok[:h] = False
     ok[-h:] = False
+    s_ci, s_pm = noise_sigma(sig.raw["cylinder_pressure"]), noise_sigma(sig.raw["pump_pressure"])
+    # the supply line's pressure: the cylinder's plus the drop across the open valve
+    # (13a) for the valve flow of the cylinder balance (12), when the profile gives the
+    # valve and the cylinder's modulus; its transducer is the quieter one
+    k_sv = valve_drop_coefficient(profile)
+    cyl = oil_poly(profile, "cylinder")
+    p_p, supply, ratio, s_pp = p_pm, "pump_pressure", None, s_pm
+    if k_sv is not None and cyl is not None:
+        Vc = 2.0 * (V0 - A * x)
+        q_sv = -2.0 * A * v + Vc / bulk_modulus(p_ci, *cyl) * np.gradient(smooth(p_ci, odd_window(1.0 / sig.dt, 0.01), 0, sig.dt), sig.dt)
+        x_sv = np.clip(sig.raw["servo_valve_opening"], 0.05, 1.0) if "servo_valve_opening" in sig.raw else 1.0
+        drop = k_sv * q_sv * np.abs(q_sv) / x_sv**2
+        # the measured difference confirms the drop where it is clear
+        hi = ok & (np.abs(drop) > 5.0 * s_pm)
+        if int(hi.sum()) > 100:
+            ratio = float(np.dot(drop[hi], (p_pm - p_ci)[hi]) / np.dot(drop[hi], drop[hi]))
+        p_p, supply, s_pp = p_ci + drop, "cylinder_pressure + valve drop (13a)", s_ci
     # on the intervals between samples: differences of pressure and position are exact
     # over an interval, speed and pressures are taken at its middle (trapezoid rule)
     mid = lambda y: 0.5 * (y[:-1] + y[1:])  # noqa: E731
@@ -177,9 +237,11 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         2.0 * (V0 - A * x[ok]),
         block[ok],
         sig.dt,
-        (noise_sigma(sig.raw["cylinder_pressure"]), noise_sigma(sig.raw["pump_pressure"])),
+        (s_ci, s_pp),
         str(log.experiment),
         offs,
+        supply,
+        ratio,
     )
 
 
@@ -191,7 +253,8 @@ def flow_model(fs: FlowSamples, V_p: float, V_th: float, p0: float, eta: tuple[f
     eta_vol = volumetric_efficiency(fs.p_p, p0, *eta)  # eq. (8)
     r_ci = density_ratio(fs.p_ci, beta_ci, p0)
     r_p = density_ratio(fs.p_p, beta_p, p0)
-    pump = V_th * fs.n * eta_vol / r_ci  # eq. (7) at the tank density, as volume at rho_ci
+    # eq. (7): the upstream density, the tank's when delivering, the supply line's back
+    pump = V_th * fs.n * eta_vol * np.where(fs.n >= 0.0, 1.0, r_p) / r_ci
     cons = fs.q_screw + fs.V_ci / bulk_modulus(fs.p_ci, *beta_ci) * fs.dp_ci  # eq. (12)
     cons = cons + (r_p / r_ci) * V_p / bulk_modulus(fs.p_p, *beta_p) * fs.dp_p  # eq. (14)
     return pump, cons
@@ -215,11 +278,21 @@ def flow_metrics(samples: list[FlowSamples], values: dict[str, float], model, ke
 def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str, vary: tuple[str, ...] = ("cylinder", "supply_line")):
     """lmfit of the block-summed volume balance for eta_vol0, eta_voln and/or the oil bulk moduli.
 
-    Each block's residual, (pumped - consumed volume) / pumped volume, is weighted by its
-    expected noise: the pressure noise at the block ends times the compliance, and a
-    floor of the speed noise.
+    First a robust fit (soft_l1) of each block's relative residual, (pumped - consumed
+    volume) / pumped volume, weighted by its expected noise, for the start and the outlier
+    cut. Then generalised least squares of the kept blocks: contiguous blocks share the
+    pressure reading at their common end, so the errors of their sums are correlated (a
+    pressure error at a block end is as much too much in one block as too little in the
+    next); the residuals are whitened with the Cholesky factor of that covariance, run by
+    run. Treated as independent, those errors cost a factor 2-3 in the standard error of
+    eta_voln when the supply line's modulus is fitted alongside.
+
+    Returns (lmfit result, kept blocks, whitened residuals of the kept blocks, model).
     """
     import lmfit
+    from scipy.linalg import cholesky, solve_triangular
+
+    from imm_ident.models.oil import bulk_modulus
 
     V_p = constant(profile, "supply_line_volume", needed_by)
     V_th = constant(profile, "pump_displacement", needed_by)
@@ -243,18 +316,21 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
             (p["supply_line_beta0"], p["supply_line_beta1"], p["supply_line_beta2"]),
         )
 
-    # expected noise of each block's relative residual (fixed, from the start values)
-    from imm_ident.models.oil import bulk_modulus
-
+    # expected noise (fixed, from the start values): the pressure noise at each block end
+    # times the compliance, and a floor of the speed noise per block
     p_start = pars.valuesdict()
-    sig_blocks = []
+    sig_blocks, ends_noise, floors = [], [], []
     for s in samples:
         pump, _ = model(p_start, s)
-        Q = block_sums(s, pump)
-        Cc = s.V_ci[s.starts] / bulk_modulus(s.p_ci[s.starts], p_start["cylinder_beta0"], p_start["cylinder_beta1"], 0.0)
-        Cp = V_p / bulk_modulus(s.p_p[s.starts], p_start["supply_line_beta0"], p_start["supply_line_beta1"], 0.0)
-        sv = np.sqrt(2.0) * np.hypot(Cc * s.sigma_p[0], Cp * s.sigma_p[1])
-        sig_blocks.append(np.hypot(sv / np.maximum(Q, 1e-12), 2e-4))
+        Q = np.abs(block_sums(s, pump))
+        Cc = s.V_ci / bulk_modulus(s.p_ci, p_start["cylinder_beta0"], p_start["cylinder_beta1"], 0.0)
+        Cp = V_p / bulk_modulus(s.p_p, p_start["supply_line_beta0"], p_start["supply_line_beta1"], 0.0)
+        e = (Cc * s.sigma_p[0] + Cp * s.sigma_p[1]) if s.correlated else np.hypot(Cc * s.sigma_p[0], Cp * s.sigma_p[1])
+        st = s.starts
+        last = np.r_[st[1:], s.t.size] - 1
+        ends_noise.append((e[st], e[last]))
+        floors.append(2e-4 * Q)
+        sig_blocks.append(np.hypot(np.sqrt(2.0) * e[st] / np.maximum(Q, 1e-12), 2e-4))
     sig_all = np.concatenate(sig_blocks)
 
     def residual(pars, keep=None):
@@ -263,7 +339,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         for s in samples:
             pump, cons = model(p, s)
             Q = block_sums(s, pump)
-            out.append((Q - block_sums(s, cons)) / np.maximum(Q, 1e-12))
+            out.append((Q - block_sums(s, cons)) / np.maximum(np.abs(Q), 1e-12))
         r = np.concatenate(out) / sig_all
         return r if keep is None else r[keep]
 
@@ -275,15 +351,44 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
                 alt[f"{cav}_beta0"].set(value=min(alt[f"{cav}_beta0"].value * f, 4.9e9))
             starts.append(alt)
     best, best_c = None, np.inf
-    for st in starts:
-        r = lmfit.minimize(residual, st, method="least_squares", loss="soft_l1", f_scale=2.0)
+    for st_ in starts:
+        r = lmfit.minimize(residual, st_, method="least_squares", loss="soft_l1", f_scale=2.0)
         c = float(np.sum(np.sqrt(1.0 + residual(r.params) ** 2 / 4.0)))
         if c < best_c:
             best, best_c = r, c
     z = residual(best.params)
     keep = np.abs(z - np.median(z)) < 5.0 * max(1.0, 1.4826 * float(np.median(np.abs(z - np.median(z)))))
-    final = lmfit.minimize(residual, best.params, kws={"keep": keep}, method="leastsq")
-    resid = residual(final.params, keep)
+
+    # generalised least squares of the kept blocks, run by run
+    offs = np.cumsum([0] + [s.starts.size for s in samples])
+    whiten = []
+    for i, s in enumerate(samples):
+        kb = keep[offs[i] : offs[i + 1]]
+        e_st, e_end = ends_noise[i]
+        mats = []
+        for g in s.block_runs(kb):
+            m = g.size
+            # the end of block j is the start of block j + 1 within a run
+            se = np.r_[e_st[g], e_end[g[-1]]]
+            cov = np.diag(se[:-1] ** 2 + se[1:] ** 2 + floors[i][g] ** 2)
+            if m > 1:
+                off = -se[1:-1] ** 2
+                cov[np.arange(m - 1), np.arange(1, m)] = off
+                cov[np.arange(1, m), np.arange(m - 1)] = off
+            mats.append((g, cholesky(cov, lower=True)))
+        whiten.append(mats)
+
+    def residual_gls(pars):
+        p = pars.valuesdict()
+        out = []
+        for s, mats in zip(samples, whiten):
+            pump, cons = model(p, s)
+            d = block_sums(s, pump) - block_sums(s, cons)
+            out.extend(solve_triangular(L, d[g], lower=True) for g, L in mats)
+        return np.concatenate(out) if out else np.zeros(0)
+
+    final = lmfit.minimize(residual_gls, best.params, method="leastsq")
+    resid = residual_gls(final.params)
     return final, keep, resid, model
 
 
@@ -458,10 +563,10 @@ class PumpFitter:
             raise FitFailed("pump: no samples with the pump delivering (pump_speed > 1 rev/s) in the logs")
         oil = {c: oil_poly(profile, c) for c in ("cylinder", "supply_line")}
         vary_oil = any(v is None for v in oil.values())
-        if vary_oil:
-            warnings.append("profile has no oil.cylinder / oil.supply_line bulk moduli: fitted jointly with linear bulk moduli (not written; `imm-ident fit bulk-modulus` writes them)")
-        else:
+        if not vary_oil:
             uses += ["oil.cylinder", "oil.supply_line"]
+        elif oil["cylinder"] is not None:
+            uses.append("oil.cylinder")
         p_max = max(float(np.max(s.p_p)) for s in samples)
         if has_parameter(profile, ("pump", "p_voln")):
             p_voln = float(profile["pump"]["p_voln"]["value"])
@@ -480,6 +585,34 @@ class PumpFitter:
         infl = effective_samples_factor(resid)
         errs, c2, atb = lmfit_report(final, names, infl)
         corr.update({k: v for k, v in c2.items() if k[0].startswith("eta") and k[1].startswith("eta")} if not vary_oil else c2)
+        supply = sorted({s.supply for s in samples})
+        metrics["flow_supply_pressure_from_cylinder"] = float(np.mean([s.correlated for s in samples]))
+        ratios = [s.drop_ratio for s in samples if s.drop_ratio is not None]
+        if ratios:
+            # the measured pump-cylinder pressure difference against the valve drop (13a)
+            metrics["valve_drop_ratio"] = float(np.median(ratios))
+            if abs(metrics["valve_drop_ratio"] - 1.0) > 0.2:
+                warnings.append(f"the measured pressure drop across the open valve is {metrics['valve_drop_ratio']:.2f} times that of (13a) with constants.valve_contraction and valve_area: check them (the supply line's pressure is taken as the cylinder's plus that drop)")
+        if vary_oil:
+            # the moduli fitted alongside are reported, not written (`imm-ident fit
+            # bulk-modulus` writes the oil section)
+            vals = final.params.valuesdict()
+            fitted = [c for c in ("cylinder", "supply_line") if oil[c] is None]
+            for cav in fitted:
+                for k in ("beta0", "beta1"):
+                    nm = f"{cav}_{k}"
+                    metrics[f"{cav}.{k}"] = float(vals[nm])
+                    if errs.get(nm) is not None:
+                        metrics[f"{cav}.{k}.stderr"] = float(errs[nm])
+            txt = "; ".join(
+                f"oil.{cav}: beta0 = {vals[cav + '_beta0']:.4g} Pa" + (f" +/- {errs[cav + '_beta0']:.2g}" if errs.get(cav + "_beta0") else "")
+                + f", beta1 = {vals[cav + '_beta1']:.3g}" + (f" +/- {errs[cav + '_beta1']:.2g}" if errs.get(cav + "_beta1") else "")
+                for cav in fitted
+            )
+            warnings.append(f"profile lacks {' and '.join('oil.' + c for c in fitted)}: fitted jointly with eta_vol (linear in pressure), not written (`imm-ident fit bulk-modulus` writes the oil section): {txt}")
+            if "eta_voln" in names and "supply_line_beta1" in names and ("eta_voln", "supply_line_beta1") in c2:
+                metrics["corr_eta_voln_supply_line_beta1"] = float(c2[("eta_voln", "supply_line_beta1")])
+        uses.append("pump_pressure" if supply == ["pump_pressure"] else "constants.valve_contraction, constants.valve_area (valve drop (13a))")
         for nme in ("eta_vol0", "eta_voln"):
             params[nme] = estimate(final.params[nme].value, "1", errs[nme], nme in atb)
         params["p_voln"] = Estimate(p_voln, "Pa", None, "given" if p_voln_given else "put at the highest pump pressure reached; eq. (8) has only two free parameters")
