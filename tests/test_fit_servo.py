@@ -366,6 +366,42 @@ def test_pump_without_oil_and_p_voln(dry_logs, cushion_logs):
     assert abs(e.value - truth_at) < 3 * e.stderr
 
 
+def test_pump_fits_the_supply_line_alongside(dry_logs, cushion_logs):
+    """The cylinder's modulus given, the supply line's not: fitted with eta_vol, reported."""
+    from imm_ident.fitters.pump import PumpFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["oil"]["supply_line"]
+    logs = [measured(lg, seed=60 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
+    res = PumpFitter().fit(logs, prof)
+    pu = TRUTH["pump"]
+    assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
+    assert abs(res.params["eta_voln"].value - pu["eta_voln"]["value"]) < 0.005
+    # the supply line's pressure is taken from the (quieter) cylinder transducer and the
+    # valve drop (13a), which the measured pump pressure confirms
+    assert res.metrics["flow_supply_pressure_from_cylinder"] == 1.0
+    assert abs(res.metrics["valve_drop_ratio"] - 1.0) < 0.1
+    tb = [TRUTH["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1")]
+    got = [res.metrics[f"supply_line.{k}"] for k in ("beta0", "beta1")]
+    pg = np.linspace(1.1e6, 1.5e7, 20)
+    assert np.max(np.abs((got[0] + got[1] * pg) / (tb[0] + tb[1] * pg) - 1)) < 0.05
+    assert any("oil.supply_line" in w and "beta0 =" in w for w in res.warnings)
+    assert "supply_line_beta0" not in res.params  # reported, not written
+    assert abs(res.metrics["corr_eta_voln_supply_line_beta1"]) < 0.95
+
+
+def test_pump_without_valve_constants_uses_the_pump_pressure(dry_logs, cushion_logs):
+    from imm_ident.fitters.pump import PumpFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["constants"]["valve_area"]
+    logs = [measured(lg, seed=70 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
+    res = PumpFitter().fit(logs, prof)
+    assert res.metrics["flow_supply_pressure_from_cylinder"] == 0.0
+    assert "valve_drop_ratio" not in res.metrics
+    assert abs(res.params["eta_voln"].value - TRUTH["pump"]["eta_voln"]["value"]) < 0.005
+
+
 def test_pump_bad_input(dry_logs):
     from imm_ident.fitters.pump import PumpFitter
 

@@ -79,6 +79,38 @@ def test_pump_on_bundled_logs(truth, dry, cushions):
     assert abs(res.metrics["pump_pressure_offset"] - 0.6e5) < 0.1e5
 
 
+def test_pump_and_supply_line_from_the_starting_profile(truth, dry, cushions):
+    """The batch calibration's chain (recipes/demo-servo-01.yaml): the profile gives the
+    cylinder's modulus but not the supply line's. `pump` fits the supply line alongside
+    eta_vol (reported, not written); `bulk-modulus` then fits it from the dry runs with
+    the pump's eta_vol."""
+    import copy
+
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+    from imm_ident.fitters.pump import PumpFitter
+    from imm_ident.models.oil import bulk_modulus
+
+    prof = copy.deepcopy(truth)
+    del prof["oil"]["supply_line"]
+    res = PumpFitter().fit(dry + cushions, prof)
+    pu = truth["pump"]
+    assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
+    assert abs(res.params["eta_voln"].value - pu["eta_voln"]["value"]) < 0.005
+    # honest error bar, and the two are told apart (correlation below 0.95)
+    e = res.params["eta_voln"]
+    assert abs(e.value - pu["eta_voln"]["value"]) < 4 * e.stderr
+    assert abs(res.metrics["corr_eta_voln_supply_line_beta1"]) < 0.95
+    tb = [truth["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    pg = np.linspace(1.1e6, 2.15e7, 50)
+    got = [res.metrics["supply_line.beta0"], res.metrics["supply_line.beta1"], 0.0]
+    assert np.max(np.abs(bulk_modulus(pg, *got) / bulk_modulus(pg, *tb) - 1)) < 0.05
+    for k in ("eta_vol0", "eta_voln"):
+        prof["pump"][k] = {"value": res.params[k].value, "unit": "1"}
+    oil = BulkModulusFitter().fit(dry, prof)
+    sl = [oil.extra["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    assert np.max(np.abs(bulk_modulus(pg, *sl) / bulk_modulus(pg, *tb) - 1)) < 0.05
+
+
 def test_polymer_bulk_modulus_on_bundled_cushions(truth, cushions):
     from imm_ident.fitters.bulk_modulus import BulkModulusFitter
     from imm_ident.models.antechamber import polymer_bulk_modulus
