@@ -111,6 +111,7 @@ class FlowSamples:
     offsets: dict[str, float | None]
     supply: str = "pump_pressure"  # where p_p comes from
     drop_ratio: float | None = None  # measured valve drop / drop of (13a) with the constants
+    from_ci: np.ndarray | None = None  # per sample: p_p from the cylinder transducer
 
     @property
     def starts(self) -> np.ndarray:
@@ -118,8 +119,15 @@ class FlowSamples:
 
     @property
     def correlated(self) -> bool:
-        """p_p comes from the cylinder transducer: both pressure noises are one."""
+        """p_p comes from the cylinder transducer (somewhere in this log)."""
         return self.supply != "pump_pressure"
+
+    def end_noise(self, Cc: np.ndarray, Cp: np.ndarray) -> np.ndarray:
+        """Volume noise [m^3] of the compressions at each sample from the pressure noise:
+        one transducer for both volumes where p_p comes from the cylinder's."""
+        one = Cc * self.sigma_p[0] + Cp * self.sigma_p[0]
+        two = np.hypot(Cc * self.sigma_p[0], Cp * self.sigma_p[1])
+        return two if self.from_ci is None else np.where(self.from_ci, one, two)
 
     def block_runs(self, keep: np.ndarray | None = None) -> list[np.ndarray]:
         """Blocks (indices) in runs of contiguous blocks: the end of one is the start of
@@ -194,7 +202,7 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     # valve and the cylinder's modulus; its transducer is the quieter one
     k_sv = valve_drop_coefficient(profile)
     cyl = oil_poly(profile, "cylinder")
-    p_p, supply, ratio, s_pp = p_pm, "pump_pressure", None, s_pm
+    p_p, supply, ratio = p_pm, "pump_pressure", None
     if k_sv is not None and cyl is not None:
         Vc = 2.0 * (V0 - A * x)
         q_sv = -2.0 * A * v + Vc / bulk_modulus(p_ci, *cyl) * np.gradient(smooth(p_ci, odd_window(1.0 / sig.dt, 0.01), 0, sig.dt), sig.dt)
@@ -204,7 +212,12 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         hi = ok & (np.abs(drop) > 5.0 * s_pm)
         if int(hi.sum()) > 100:
             ratio = float(np.dot(drop[hi], (p_pm - p_ci)[hi]) / np.dot(drop[hi], drop[hi]))
-        p_p, supply, s_pp = p_ci + drop, "cylinder_pressure + valve drop (13a)", s_ci
+        # where the drop is large (fast strokes, the oscillations against the stop) its
+        # estimate is less sure than the pump transducer: the measured pump pressure there
+        use = np.abs(drop) < max(2.0 * s_pm, 0.2e5)
+        p_p, supply, from_ci = np.where(use, p_ci + drop, p_pm), "cylinder_pressure + valve drop (13a)", use
+    else:
+        from_ci = np.zeros(p_ci.size, bool)
     # on the intervals between samples: differences of pressure and position are exact
     # over an interval, speed and pressures are taken at its middle (trapezoid rule)
     mid = lambda y: 0.5 * (y[:-1] + y[1:])  # noqa: E731
@@ -212,6 +225,7 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     dp_p = np.diff(p_p) / sig.dt
     v = np.diff(x) / sig.dt
     p_ci, p_p, n, x = mid(p_ci), mid(p_p), mid(n), mid(x)
+    from_ci = from_ci[:-1] & from_ci[1:]
     t_mid = mid(sig.t)
     ok = ok[:-1] & ok[1:]
     nb = max(2, int(round(t_block / sig.dt)))
@@ -237,11 +251,12 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         2.0 * (V0 - A * x[ok]),
         block[ok],
         sig.dt,
-        (s_ci, s_pp),
+        (s_ci, s_pm),
         str(log.experiment),
         offs,
         supply,
         ratio,
+        from_ci[ok],
     )
 
 
@@ -325,7 +340,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         Q = np.abs(block_sums(s, pump))
         Cc = s.V_ci / bulk_modulus(s.p_ci, p_start["cylinder_beta0"], p_start["cylinder_beta1"], 0.0)
         Cp = V_p / bulk_modulus(s.p_p, p_start["supply_line_beta0"], p_start["supply_line_beta1"], 0.0)
-        e = (Cc * s.sigma_p[0] + Cp * s.sigma_p[1]) if s.correlated else np.hypot(Cc * s.sigma_p[0], Cp * s.sigma_p[1])
+        e = s.end_noise(Cc, Cp)
         st = s.starts
         last = np.r_[st[1:], s.t.size] - 1
         ends_noise.append((e[st], e[last]))
