@@ -17,10 +17,17 @@ From dry runs (and melt cushion tests, which reach high pressure at low flow):
                                             + rho_p/rho_ci V_p/beta_p dp_p/dt
 
    Low-pressure strokes give eta_vol0; the end-stop compression and melt cushion tests,
-   at high pressure, give eta_voln. The bulk moduli come from the profile's `oil`
-   section; without one, linear bulk moduli are fitted jointly (not written: that is
-   `imm-ident fit bulk-modulus`). Eq. (8) has two free parameters: with p_voln not
-   given, p_voln is put at the highest pump pressure reached and eta_voln fitted there.
+   at high pressure, give eta_voln. The pump taking oil back (n_p < 0, a cushion's
+   release) counts too, with the supply line's density in (7). The supply line's
+   pressure is the cylinder's (the quieter transducer) plus the valve drop (13a) where
+   that drop is small. Blocks that share a pressure reading at their common end are
+   fitted by generalised least squares. The bulk moduli come from the profile's `oil`
+   section; a modulus it lacks is fitted jointly, linear in pressure, and reported in
+   the metrics and a warning (not written: that is `imm-ident fit bulk-modulus`). Against
+   the end stop only eta_vol/C is seen; the melt cushions, where the screw moves at high
+   pressure, separate eta_vol from the supply line's compliance. Eq. (8) has two free
+   parameters: with p_voln not given, p_voln is put at the highest pump pressure reached
+   and eta_voln fitted there.
 3. Drive torque (10) with (9) and (11):
        tau_el = 2 pi J_p dn_p/dt + V_th (p_p - p_t) / (2 pi eta_hm(p_p - p_t)) + sgn(n_p) d_c_mot + n_p d_v_mot
    gives J_p, d_c_mot, d_v_mot and the eta_hm curve (knots over the pressures reached).
