@@ -22,7 +22,9 @@ Two sections, chosen by the logs given (the fit command writes one section per r
 - **dry_run logs (no melt cushion) -> `oil`**: the effective bulk moduli (Remark 2) of
   `cylinder` and `supply_line`, from the volume balance (7), (12), (14) of the phases
   where the pump compresses the oil against the end stop (and every other delivering
-  stretch), with the pump's volumetric efficiency (8) from the profile (`fit pump`).
+  stretch, the pump taking oil back included), with the pump's volumetric efficiency
+  (8) from the profile (`fit pump`); the same samples and generalised least squares as
+  `fit pump` (imm_ident.fitters.pump.fit_volume_balance).
   Against the end stop both volumes see nearly the same pressure, so only their sum is
   determined: the cylinder's modulus is taken from the profile (a steel chamber, close
   to the oil's own), the supply line's (flexible hoses) is fitted. Melt cushion logs,
@@ -413,6 +415,11 @@ class BulkModulusFitter:
             "p_max": p_hi,
         }
         metrics.update({f"{k}_offset": v for k, v in mean_off.items()})
+        # the supply line's pressure: the cylinder's plus the valve drop (13a) where small
+        metrics["flow_supply_pressure_from_cylinder"] = float(np.mean([s.correlated for s in comp]))
+        ratios = [s.drop_ratio for s in comp if s.drop_ratio is not None]
+        if ratios:
+            metrics["valve_drop_ratio"] = float(np.median(ratios))
         _show_nested(metrics, "supply_line", sl)
         return FitResult(
             subsystem="bulk-modulus",
