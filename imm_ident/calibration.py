@@ -321,9 +321,14 @@ def junit_cases(outcome: MachineOutcome) -> list:
 
 def _run_one(args: tuple) -> tuple[str, Any, str | None, int]:
     """Worker for parallel batches: returns (recipe, outcome or None, error text, exit)."""
+    from dataclasses import replace
+
     recipe, out_dir, baseline, plots = args
     try:
         o = calibrate_recipe(recipe, out_dir=out_dir, baseline=baseline, plots=plots)
+        for f in o.fits:  # the figures are drawn; what a plot needed need not cross processes
+            if f.result is not None:
+                f.result = replace(f.result, plot_data=None)
         return recipe, o, None, 0 if o.passed else 1
     except ImmIdentError as exc:
         return recipe, None, str(exc), exc.exit_code

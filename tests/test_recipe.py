@@ -123,3 +123,22 @@ def test_known_failures_must_name_a_tolerance(tree):
     good = GOOD.replace("      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}",
                         "      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}\n      known: {friction.d_c: seal wear}")
     assert load_recipe(write(tree, good)).known == {"friction.d_c": "seal wear"}
+
+
+def test_outcome_of_a_worker_process_pickles(tmp_path):
+    """--jobs N sends each machine's outcome back from its process."""
+    import pickle
+
+    from imm_ident.calibration import FitOutcome, MachineOutcome
+    from imm_ident.fitters.base import Estimate, FitResult
+
+    def local_model(x):  # what fitters keep for their plots: not picklable
+        return x
+
+    o = MachineOutcome("m", tmp_path / "r.yaml", tmp_path / "p.yaml")
+    res = FitResult("pump", ("pump",), {"inertia": Estimate(0.02, "kg m^2", 1e-4)}, plot_data={"model": local_model})
+    o.fits = [FitOutcome("pump", [], True, 0.1, res)]
+    from dataclasses import replace
+
+    o.fits[0].result = replace(o.fits[0].result, plot_data=None)
+    assert pickle.loads(pickle.dumps(o)).fits[0].result.params["inertia"].value == 0.02
