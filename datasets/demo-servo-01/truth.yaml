@@ -17,7 +17,7 @@ constants:
   cylinder_volume_at_zero: {value: 1.4e-3, unit: m^3, source: given}
   # pump outlet block, hose and valve manifold, about 1.5 l
   supply_line_volume: {value: 1.5e-3, unit: m^3, source: given}
-  # 40 cm^3/rev internal gear pump: 50 rev/s gives about 150 mm/s screw speed
+  # 40 cm^3/rev internal gear pump: 50 rev/s gives about 160 mm/s screw speed
   pump_displacement: {value: 4.0e-5, unit: m^3/rev, source: given}
   # screw, pistons and crosshead
   moving_mass: {value: 120.0, unit: kg, source: given}

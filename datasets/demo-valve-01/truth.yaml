@@ -13,7 +13,7 @@ constants:
   supply_pressure: {value: 1.9e+7, unit: Pa, source: given}
   # 15 ft (4.6 m) of 1/2 in line plus fittings and filter (thesis 6.3.2, Table 1)
   line_volume: {value: 6.0e-4, unit: m^3, source: given}
-  # two cylinders together, about 50 mm bore each
+  # two cylinders together, about 36 mm bore each
   actuator_area: {value: 2.0e-3, unit: m^2, source: given}
   # 0.15 m stroke of A_a plus 0.1 l dead volume
   actuator_volume_at_zero: {value: 4.0e-4, unit: m^3, source: given}
@@ -22,7 +22,7 @@ constants:
   ambient_pressure: {value: 101325.0, unit: Pa, source: given}
 flow_valve:
   # manufacturer's curve shape: dead zone below 1.71 V, about linear over 3-8 V,
-  # wide open above 9.1 V; 12 l/min at saturation into an open-air stroke
+  # wide open above 9.1 V; about 9 l/min at saturation into an open-air stroke
   dead_zone_voltage: {value: 1.71, unit: V, source: given}
   saturation_voltage: {value: 9.1, unit: V, source: given}
   flow_coefficient:
