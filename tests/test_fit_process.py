@@ -120,7 +120,7 @@ def test_filling_recovers_curve_fill_start_and_end(mold, kind, k):
 
 
 PACKING_B_XFAIL = pytest.mark.xfail(
-    reason="mold B's r_fz/t_fz1 ridge: their standard errors (about 20 %) exceed issue 8's 15 %/10 % on these logs (see docs/fitters-process.md)",
+    reason="mold B's r_fz/t_fz1 ridge: their standard errors (about 20 %) exceed issue 8's 15 %/10 %; a pass depends on the noise draw (see docs/fitters-process.md)",
     strict=False,
 )
 

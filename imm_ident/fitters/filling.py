@@ -399,7 +399,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
             seen[key] = math.inf
             return math.inf
         st = [state["start"]] if state["start"] is not None else None
-        pk = fit_packing(preps, curve, c, xc, starts=st, max_nfev=80, max_len=0.4, free_r_fe=True)
+        pk = fit_packing(preps, curve, c, xc, starts=st, max_nfev=60, max_len=0.4, free_r_fe=True)
         val = pk["chisqr"] / max(pk["n"], 1) if pk["ok"] else math.inf
         npts[key] = int(pk["n"])
         nlogs[key] = int(pk["n_logs"])
@@ -410,7 +410,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
 
     x_lo_all = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps) + 5e-5
     if span is not None:
-        grid = [round(float(x), 7) for x in np.arange(span[1], span[0], -step) if x > x_lo_all]
+        grid = sorted(round(float(x), 7) for x in np.arange(span[1], span[0], -step) if x > x_lo_all)
     else:
         grid = sorted({round(float(x), 7) for xc in centres if math.isfinite(xc) for x in xc + np.arange(-half, half + 1e-9, step) if x > x_lo_all})
     for x in grid:
