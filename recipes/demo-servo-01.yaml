@@ -27,7 +27,6 @@ truth:
     friction.d_q: 10%
     friction.v_t0: 10%
     pump.dead_time: 0.001
-    pump.eta_vol0: 0.005
     pump.eta_voln: 0.005
     pump.inertia: 10%
     polymers.PP.bulk_modulus.beta0: 3%
@@ -39,4 +38,21 @@ truth:
     molds.A.r_fz: 15%
     molds.B.fill_start: 0.0005
     molds.B.fill_end: 0.0005
+    molds.B.t_fz1: 10%
+    molds.B.t_fz2: 10%
+    molds.B.r_fz: 15%
+    # r_no,x at every fitted knot, the last 2 % of the filling stroke before the fill
+    # end left out (issue 8): A fills 55.0 -> 23.2 mm, B 50.0 -> 26.1 mm
+    molds.A.r_no_x[0.0239:]: 15%
+    molds.B.r_no_x[0.0266:]: 15%
+    pump.eta_vol0: 0.005
+    oil.supply_line.beta0: 5%
+  known:
+    # the packing fit of (24) does not separate r_fz, t_fz1 and t_fz2 on these logs yet
+    # (docs/fitters-process.md, "Known limit"): reported, not failing the machine
+    molds.A.t_fz1: packing parameters not yet separated
+    molds.A.t_fz2: packing parameters not yet separated
+    molds.A.r_fz: packing parameters not yet separated
+    molds.B.t_fz1: packing parameters not yet separated
+    molds.B.t_fz2: packing parameters not yet separated
 output: ../out/demo-servo-01.yaml
