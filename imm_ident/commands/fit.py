@@ -65,24 +65,10 @@ def _options(polymer: str | None, mold: str | None) -> dict:
 
 
 def parse_options(items: list[str]) -> dict:
-    """`KEY=VALUE` settings; numbers become floats, true/false booleans."""
-    from imm_ident.errors import BadInput
+    """`KEY=VALUE` fitter settings (values read as YAML: numbers, booleans, text)."""
+    from imm_ident.commands import parse_key_values
 
-    out: dict = {}
-    for item in items:
-        key, sep, raw = item.partition("=")
-        if not sep or not key.strip().isidentifier():
-            raise BadInput(f"bad --option '{item}': expected KEY=VALUE")
-        value: object = raw
-        if raw.lower() in ("true", "false"):
-            value = raw.lower() == "true"
-        else:
-            try:
-                value = float(raw)
-            except ValueError:
-                pass
-        out[key.strip()] = value
-    return out
+    return parse_key_values(items)
 
 
 def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None, options=None):

@@ -70,20 +70,9 @@ def simulate(
 
 def parse_options(items: list[str]) -> dict[str, Any]:
     """`KEY=VALUE` strings to a dict, the value read as YAML (numbers, lists, mappings)."""
-    from imm_ident.errors import BadInput
+    from imm_ident.commands import parse_key_values
 
-    out: dict[str, Any] = {}
-    for item in items:
-        key, sep, text = item.partition("=")
-        if not sep or not key.strip():
-            raise BadInput(f"--option '{item}': expected KEY=VALUE")
-        import yaml
-
-        try:
-            out[key.strip()] = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            raise BadInput(f"--option '{item}': the value is not YAML ({str(exc).splitlines()[0]})") from None
-    return out
+    return parse_key_values(items)
 
 
 def parse_units(text: str | None, channels: list[str]) -> dict[str, str] | None:

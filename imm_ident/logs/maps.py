@@ -58,15 +58,16 @@ class ChannelMap:
 
 
 def _load_yaml(path: Path) -> Any:
-    import yaml
+    from ruamel.yaml import YAML
+    from ruamel.yaml.error import YAMLError
 
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise LogError(f"cannot read: {exc.strerror or exc}", path=path) from None
     try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
+        return YAML(typ="safe", pure=True).load(text)
+    except YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" (line {mark.line + 1})" if mark is not None else ""
         raise LogError(f"not valid YAML{where}: {getattr(exc, 'problem', exc)}", path=path) from None
