@@ -324,38 +324,6 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
 
 
 @njit(cache=True)
-def _solve5(A, b, n):
-    """In-place Gaussian elimination with partial pivoting (A n x n, b length n)."""
-    for k in range(n):
-        piv = k
-        amax = abs(A[k, k])
-        for i in range(k + 1, n):
-            if abs(A[i, k]) > amax:
-                amax = abs(A[i, k])
-                piv = i
-        if piv != k:
-            for j in range(n):
-                tmp = A[k, j]
-                A[k, j] = A[piv, j]
-                A[piv, j] = tmp
-            tmp = b[k]
-            b[k] = b[piv]
-            b[piv] = tmp
-        akk = A[k, k]
-        for i in range(k + 1, n):
-            f = A[i, k] / akk
-            if f != 0.0:
-                for j in range(k + 1, n):
-                    A[i, j] -= f * A[k, j]
-                b[i] -= f * b[k]
-    for k in range(n - 1, -1, -1):
-        s = b[k]
-        for j in range(k + 1, n):
-            s -= A[k, j] * b[j]
-        b[k] = s / A[k, k]
-
-
-@njit(cache=True)
 def _lu(A, n, perm):
     for k in range(n):
         perm[k] = k
