@@ -110,14 +110,11 @@ class MachineOutcome:
 
 
 def _value(profile: dict | None, key: str) -> Any:
-    node: Any = profile
-    for part in key.split("."):
-        if not isinstance(node, dict) or part not in node:
-            return None
-        node = node[part]
-    if isinstance(node, dict) and "value" in node:
-        return node["value"]
-    return node
+    """A parameter's value (or a curve, or any other node) at a dotted key path."""
+    from imm_ident.profile.check import get_dotted
+
+    node = get_dotted(profile, key)
+    return node["value"] if isinstance(node, dict) and "value" in node else node
 
 
 def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance]) -> list[TruthCheck]:
@@ -351,7 +348,3 @@ def fmt_outcome(o: MachineOutcome) -> str:
     lines.append(f"  profile: {o.profile_path if all(f.ok for f in o.fits) else '(not written: a fit failed)'}")
     lines.append(f"  report:  {o.report_path}")
     return "\n".join(lines)
-
-
-def finite(v: float | None) -> bool:
-    return v is not None and math.isfinite(v)

@@ -37,7 +37,8 @@ MOLD_REQUIRED = ("fill_start", "r_no_x", "r_fz", "t_fz1", "t_fz2")
 POLYMER_REQUIRED = ("flow_index", *(f"bulk_modulus.{b}" for b in _BULK), "screw_stiffness", "screw_friction")
 
 
-def _get(d: Any, dotted: str) -> Any:
+def get_dotted(d: Any, dotted: str) -> Any:
+    """The node at a dotted key path (`molds.A.fill_end`), None where it is absent."""
     for part in dotted.split("."):
         if not isinstance(d, Mapping) or d.get(part) is None:
             return None
@@ -58,13 +59,13 @@ def missing_for_simulation(profile: Mapping[str, Any]) -> list[str]:
         if profile.get(section) is None:
             missing.append(f"{section} (the whole section)")
             continue
-        missing.extend(f"{section}.{n}" for n in names if _get(profile[section], n) is None)
+        missing.extend(f"{section}.{n}" for n in names if get_dotted(profile[section], n) is None)
     polymers = profile.get("polymers") or {}
     needed_polymers: list[str] = []
     for mold_id, mold in (profile.get("molds") or {}).items():
         where = f"molds.{mold_id}"
-        missing.extend(f"{where}.{n}" for n in MOLD_REQUIRED if _get(mold, n) is None)
-        if _get(mold, "fill_end") is None and _get(mold, "pressure_limit") is None:
+        missing.extend(f"{where}.{n}" for n in MOLD_REQUIRED if get_dotted(mold, n) is None)
+        if get_dotted(mold, "fill_end") is None and get_dotted(mold, "pressure_limit") is None:
             missing.append(f"{where}.fill_end (or pressure_limit, Remark 4)")
         poly = mold.get("polymer")
         if poly is None:
@@ -74,5 +75,5 @@ def missing_for_simulation(profile: Mapping[str, Any]) -> list[str]:
         elif poly not in needed_polymers:
             needed_polymers.append(poly)
     for poly in needed_polymers:
-        missing.extend(f"polymers.{poly}.{n}" for n in POLYMER_REQUIRED if _get(polymers[poly], n) is None)
+        missing.extend(f"polymers.{poly}.{n}" for n in POLYMER_REQUIRED if get_dotted(polymers[poly], n) is None)
     return missing
