@@ -182,7 +182,10 @@ def validate_log(profile: dict, log: Any, *, min_fit: dict[str, float] | None = 
 
 
 def _unit(name: str) -> str:
-    return {"screw_position": "m", "screw_velocity": "m/s", "motor_torque": "N m"}.get(name, "Pa" if name in PRESSURES else "")
+    """The SI unit of a canonical channel (logs.md)."""
+    from imm_ident.logs.units import SI_UNIT, channel_kind
+
+    return SI_UNIT.get(channel_kind(name) or "", "")
 
 
 def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, outdir: Path) -> list[Path]:
