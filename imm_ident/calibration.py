@@ -35,6 +35,7 @@ class FitOutcome:
     result: Any = None
     error: str | None = None
     plots: list[Path] = field(default_factory=list)
+    plot_error: str | None = None
 
 
 @dataclass
@@ -239,9 +240,9 @@ def calibrate_recipe(
             if plots:
                 try:
                     fo.plots = list(fitter.plot(result, plot_dir / sub))
-                except Exception as exc:  # a plot must not fail the calibration
-                    result_warn = f"plot failed: {type(exc).__name__}: {exc}"
-                    fo.error = (fo.error + "; " if fo.error else "") + result_warn if not fo.ok else fo.error
+                except Exception as exc:  # a figure must not fail the fit: say so instead
+                    fo.plot_error = f"plot failed: {type(exc).__name__}: {exc}"
+                    _progress(name, f"fit {sub}: {fo.plot_error}")
         except ImmIdentError as exc:
             fo = FitOutcome(sub, paths, False, time.perf_counter() - t0, error=str(exc))
         except Exception as exc:  # a bug in one fitter fails this machine only

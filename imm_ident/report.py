@@ -76,6 +76,8 @@ def write_report(path: Path, outcome: Any) -> Path:
                 parts.append("<p>" + ", ".join(f"{html.escape(k)} = {_num(v)}" for k, v in r.metrics.items()) + "</p>")
             for w in r.warnings:
                 parts.append(f"<p class='warn'>warning: {html.escape(w)}</p>")
+        if f.plot_error:
+            parts.append(f"<p class='warn'>{html.escape(f.plot_error)}</p>")
         for p in f.plots:
             parts.append(_img(p))
         parts.append("</section>")

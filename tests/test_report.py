@@ -99,3 +99,10 @@ def test_a_known_miss_is_shown_but_does_not_fail(tmp_path):
     assert case.failure is None and "not excited" in case.skipped
     o.truth_checks[-1].known = None
     assert not o.passed
+
+
+def test_a_failed_figure_is_shown_and_does_not_fail_the_fit(tmp_path):
+    o = outcome(tmp_path)
+    o.fits[0].plot_error = "plot failed: ValueError: no data"
+    assert o.passed
+    assert "plot failed: ValueError: no data" in write_report(tmp_path / "report.html", o).read_text()
