@@ -65,44 +65,7 @@ def liquid_inverse_constants(b0, b1, b2, p0):
     return s, r1, p0 + r1, b1 + s - 2.0 * b2 * r1
 
 
-@njit(cache=True)
-def _liquid_log_density(p, b0, b1, b2, p0):
-    # ln(rho/rho0) = int_p0^p dp'/beta(p'), eq. (6); twin of oil.compressibility_integral
-    if b2 == 0.0:
-        if b1 == 0.0:
-            return (p - p0) / b0
-        return math.log1p(b1 * (p - p0) / (b0 + b1 * p0)) / b1
-    disc = b1 * b1 - 4.0 * b0 * b2
-    if disc > 0.0:
-        s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
-        r1 = 2.0 * b0 / (b1 + s)
-        return (math.log1p((p - p0) / (p0 + r1)) - math.log1p(2.0 * b2 * (p - p0) / (2.0 * b2 * p0 + b1 + s))) / s
-    if disc < 0.0:
-        q = math.sqrt(-disc)
-        return 2.0 / q * (math.atan((2.0 * b2 * p + b1) / q) - math.atan((2.0 * b2 * p0 + b1) / q))
-    return 2.0 / (2.0 * b2 * p0 + b1) - 2.0 / (2.0 * b2 * p + b1)
-
-
-@njit(cache=True)
-def oil_rho_beta(p, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa):
-    """(rho, beta) of the three-region oil model; twin of imm_ident.models.oil.oil_properties."""
-    if p >= pvu:
-        return rho0 * math.exp(_liquid_log_density(p, b0, b1, b2, p0)), b0 + b1 * p + b2 * p * p
-    rho_G = rhogl * (p / pvl) ** (1.0 / kappa)
-    if p <= pvl:
-        return rho_G, kappa * p
-    rho_L = rho0 * math.exp(_liquid_log_density(p, b0, b1, b2, p0))
-    beta_L = b0 + b1 * p + b2 * p * p
-    w = pvu - pvl
-    s = (pvu - p) / w
-    a = s * s * (3.0 - 2.0 * s)
-    da = -6.0 * s * (1.0 - s) / w
-    rho = (1.0 - a) * rho_L + a * rho_G
-    drho = (1.0 - a) * rho_L / beta_L + a * rho_G / (kappa * p) + da * (rho_G - rho_L)
-    return rho, rho / drho
-
-
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, cr1, cA1, cD0):
     """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
 
@@ -118,14 +81,7 @@ def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, c
             if b1 == 0.0:
                 return p0 + b0 * F
             return p0 + (b0 + b1 * p0) * math.expm1(b1 * F) / b1
-        disc = b1 * b1 - 4.0 * b0 * b2
-        if disc > 0.0:
-            s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
-            r1 = 2.0 * b0 / (b1 + s)
-            A1 = p0 + r1
-            D0 = b1 + s - 2.0 * b2 * r1
-            Em1 = math.expm1(s * F)
-            return (Em1 * A1 * (b1 + s) + p0 * D0) / (D0 - 2.0 * b2 * Em1 * A1)
+        disc = b1 * b1 - 4.0 * b0 * b2  # > 0 (with b2 != 0) is the cs branch above
         if disc < 0.0:
             q = math.sqrt(-disc)
             return (q * math.tan(0.5 * q * F + math.atan((2.0 * b2 * p0 + b1) / q)) - b1) / (2.0 * b2)
@@ -136,7 +92,41 @@ def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, c
     hi = pvu
     x = pvl + (rho - rhogl) / (rho_u - rhogl) * (pvu - pvl)
     for _ in range(60):
-        r, beta = oil_rho_beta(x, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa)
+        # (r, beta) of the oil at x, as imm_ident.models.oil.oil_properties: the
+        # liquid's ln(rho/rho0) = int_p0^x dp/beta(p), eq. (6), as
+        # oil.compressibility_integral, blended with the gas in the mixture region
+        if b2 == 0.0:
+            if b1 == 0.0:
+                F = (x - p0) / b0
+            else:
+                F = math.log1p(b1 * (x - p0) / (b0 + b1 * p0)) / b1
+        elif cs != 0.0:
+            F = (math.log1p((x - p0) / (p0 + cr1)) - math.log1p(2.0 * b2 * (x - p0) / (2.0 * b2 * p0 + b1 + cs))) / cs
+        else:
+            disc = b1 * b1 - 4.0 * b0 * b2
+            if disc < 0.0:
+                q = math.sqrt(-disc)
+                F = 2.0 / q * (math.atan((2.0 * b2 * x + b1) / q) - math.atan((2.0 * b2 * p0 + b1) / q))
+            else:
+                F = 2.0 / (2.0 * b2 * p0 + b1) - 2.0 / (2.0 * b2 * x + b1)
+        rho_L = rho0 * math.exp(F)
+        beta_L = b0 + b1 * x + b2 * x * x
+        if x >= pvu:
+            r = rho_L
+            beta = beta_L
+        else:
+            rho_G = rhogl * (x / pvl) ** (1.0 / kappa)
+            if x <= pvl:
+                r = rho_G
+                beta = kappa * x
+            else:
+                w = pvu - pvl
+                sw = (pvu - x) / w
+                a = sw * sw * (3.0 - 2.0 * sw)
+                da = -6.0 * sw * (1.0 - sw) / w
+                r = (1.0 - a) * rho_L + a * rho_G
+                drho = (1.0 - a) * rho_L / beta_L + a * rho_G / (kappa * x) + da * (rho_G - rho_L)
+                beta = r / drho
         if r < rho:
             lo = x
         else:
@@ -151,7 +141,7 @@ def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, c
     return x
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def oil_pressures(y, P):
     """(p_ci, p_p) [Pa] from the oil masses y[2], y[3] and the chamber volume at y[0]."""
     Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
@@ -164,7 +154,7 @@ def oil_pressures(y, P):
     return max(pci, pf), max(pp, pf)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hermite(xk, yk, mk, x):
     """Profile curve at x (held at the ends); twin of imm_ident.models.curves.hermite_eval."""
     n = xk.size
@@ -189,28 +179,7 @@ def hermite(xk, yk, mk, x):
     return (2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo] + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1]
 
 
-@njit(cache=True)
-def series_at(tq, T, V, cnt):
-    """Piecewise-linear series (value, slope) at tq, held at the ends (slope 0 there)."""
-    if cnt == 0:
-        return 0.0, 0.0
-    if tq <= T[0]:
-        return V[0], 0.0
-    if tq >= T[cnt - 1]:
-        return V[cnt - 1], 0.0
-    lo = 0
-    hi = cnt - 1
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        if T[mid] <= tq:
-            lo = mid
-        else:
-            hi = mid
-    sl = (V[lo + 1] - V[lo]) / (T[lo + 1] - T[lo])
-    return V[lo] + sl * (tq - T[lo]), sl
-
-
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def series_hint(tq, T, V, cnt, hint):
     """`series_at` with a starting index (inputs are read forward in time): (value, slope, index)."""
     if cnt == 0:
@@ -228,44 +197,7 @@ def series_hint(tq, T, V, cnt, hint):
     return V[lo] + sl * (tq - T[lo]), sl, lo
 
 
-@njit(cache=True)
-def melt_beta(pac, P):
-    if P[I_MELT] == 2.0:
-        # Tait (17)-(19) through (6): beta = -v / (dv/dp); twin of antechamber.tait_bulk_modulus
-        T = P[I_TAC]
-        b1 = P[I_TB1]
-        b2 = P[I_TB1 + 1]
-        b3 = P[I_TB1 + 2]
-        b4 = P[I_TB1 + 3]
-        b5 = P[I_TB1 + 4]
-        b6 = P[I_TB1 + 5]
-        b7 = P[I_TB1 + 6]
-        b8 = P[I_TB1 + 7]
-        b9 = P[I_TB1 + 8]
-        c1 = P[I_TC1]
-        v0 = b1 + b2 * (T - b5)
-        B = b3 * math.exp(-b4 * (T - b5))
-        vT = 0.0
-        if T <= b5 + b6 * pac:
-            vT = b7 * math.exp(b8 * (T - b5) - b9 * pac)
-        v = v0 * (1.0 - c1 * math.log1p(pac / B)) + vT
-        dv = -v0 * c1 / (B + pac) - b9 * vT
-        return -v / dv
-    return P[I_BA0] + P[I_BA1] * pac + P[I_BA2] * pac * pac  # eq. (20)
-
-
-@njit(cache=True)
-def mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm):
-    if filled:
-        dt = t - t_fe
-        e = dt / P[I_TFZ2]
-        if e > 600.0:
-            e = 600.0
-        return (r_fe + P[I_RFZ] * (1.0 - math.exp(-dt / P[I_TFZ1]))) * math.exp(e)  # eq. (24)
-    return hermite(rx, ry, rm, x)  # r_no,x, eq. (25)
-
-
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy):
     """dy/dt of the state (x_s, v_s, m_ci, m_p, p_ac); returns F_tot [N] of eq. (1).
 
@@ -301,14 +233,42 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     F_s = 0.0
     dy[4] = 0.0
     if P[I_MELT] > 0.0:
-        n = P[I_N]
         q = 0.0
         if P[I_MOLD] > 0.0:
-            rno = mold_resistance(x, t, filled, t_fe, r_fe, P, rx, ry, rm)
+            if filled:
+                dt = t - t_fe
+                e = dt / P[I_TFZ2]
+                if e > 600.0:
+                    e = 600.0
+                rno = (r_fe + P[I_RFZ] * (1.0 - math.exp(-dt / P[I_TFZ1]))) * math.exp(e)  # eq. (24)
+            else:
+                rno = hermite(rx, ry, rm, x)  # r_no,x, eq. (25)
             z = (pac - p0) / rno
             q = P[I_ANO] * math.copysign(abs(z) ** P[I_INVN], z)  # eq. (23)
         if contact:
-            b = melt_beta(pac, P)
+            if P[I_MELT] == 2.0:
+                # Tait (17)-(19) through (6): beta = -v / (dv/dp); twin of antechamber.tait_bulk_modulus
+                T = P[I_TAC]
+                b1 = P[I_TB1]
+                b2 = P[I_TB1 + 1]
+                b3 = P[I_TB1 + 2]
+                b4 = P[I_TB1 + 3]
+                b5 = P[I_TB1 + 4]
+                b6 = P[I_TB1 + 5]
+                b7 = P[I_TB1 + 6]
+                b8 = P[I_TB1 + 7]
+                b9 = P[I_TB1 + 8]
+                c1 = P[I_TC1]
+                v0 = b1 + b2 * (T - b5)
+                B = b3 * math.exp(-b4 * (T - b5))
+                vT = 0.0
+                if T <= b5 + b6 * pac:
+                    vT = b7 * math.exp(b8 * (T - b5) - b9 * pac)
+                vs = v0 * (1.0 - c1 * math.log1p(pac / B)) + vT
+                dv = -v0 * c1 / (B + pac) - b9 * vT
+                b = -vs / dv
+            else:
+                b = P[I_BA0] + P[I_BA1] * pac + P[I_BA2] * pac * pac  # eq. (20)
             dy[4] = b / (P[I_XS0] + x + P[I_RS] * (pac + b)) * (-v - q / P[I_AAC])  # eqs. (21)-(22)
         vr = P[I_VREG]
         F_s = P[I_DST] * (P[I_L0] - x) * P[I_AAC] * v * (v * v + vr * vr) ** P[I_NEXP]  # eqs. (3)-(4), regularised
@@ -323,36 +283,9 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     return F
 
 
-@njit(cache=True)
-def _lu(A, n, perm):
-    for k in range(n):
-        perm[k] = k
-    for k in range(n):
-        piv = k
-        amax = abs(A[k, k])
-        for i in range(k + 1, n):
-            if abs(A[i, k]) > amax:
-                amax = abs(A[i, k])
-                piv = i
-        if piv != k:
-            for j in range(n):
-                tmp = A[k, j]
-                A[k, j] = A[piv, j]
-                A[piv, j] = tmp
-            tp = perm[k]
-            perm[k] = perm[piv]
-            perm[piv] = tp
-        akk = A[k, k]
-        for i in range(k + 1, n):
-            A[i, k] /= akk
-            f = A[i, k]
-            if f != 0.0:
-                for j in range(k + 1, n):
-                    A[i, j] -= f * A[k, j]
-
-
-@njit(cache=True)
-def _lusolve(LU, perm, b, out, n):
+@njit(cache=True, error_model="numpy")
+def _lusolve(LU, perm, b, out):
+    n = b.size
     for i in range(n):
         out[i] = b[perm[i]]
     for i in range(n):
@@ -367,7 +300,7 @@ def _lusolve(LU, perm, b, out, n):
         out[i] = s / LU[i, i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, J, W, perm, scale, jstate):
     """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
 
@@ -402,9 +335,33 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
                     for j in range(5):
                         W[i, j] = -GAMMA * h * J[i, j]
                     W[i, i] += 1.0
-                _lu(W, 5, perm)
+                # LU with partial pivoting, in place
+                for kk in range(5):
+                    perm[kk] = kk
+                for kk in range(5):
+                    piv = kk
+                    amax = abs(W[kk, kk])
+                    for i in range(kk + 1, 5):
+                        if abs(W[i, kk]) > amax:
+                            amax = abs(W[i, kk])
+                            piv = i
+                    if piv != kk:
+                        for j in range(5):
+                            tmp = W[kk, j]
+                            W[kk, j] = W[piv, j]
+                            W[piv, j] = tmp
+                        tp = perm[kk]
+                        perm[kk] = perm[piv]
+                        perm[piv] = tp
+                    akk = W[kk, kk]
+                    for i in range(kk + 1, 5):
+                        W[i, kk] /= akk
+                        f = W[i, kk]
+                        if f != 0.0:
+                            for j in range(kk + 1, 5):
+                                W[i, j] -= f * W[kk, j]
                 jstate[1] = h
-            _lusolve(W, perm, f0, k1, 5)
+            _lusolve(W, perm, f0, k1)
             for i in range(5):
                 yp[i] = y[i] + h * k1[i]
             te = t + h
@@ -421,7 +378,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
     jstate[0] = 0.0
     for i in range(5):
         f1[i] -= 2.0 * k1[i]
-    _lusolve(W, perm, f1, k2, 5)
+    _lusolve(W, perm, f1, k2)
     for i in range(5):
         ynew[i] = y[i] + h * (1.5 * k1[i] + 0.5 * k2[i])
     if at_stop:
@@ -432,12 +389,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
             ynew[i] = 0.0  # an empty volume (m = 0) or p_ac = 0; never reached in practice
 
 
-@njit(cache=True)
-def _force(t, y, P, rx, ry, rm, n_p, xsv, contact, filled, t_fe, r_fe, tmp):
-    return rhs(t, y, P, rx, ry, rm, n_p, xsv, True, contact, filled, t_fe, r_fe, tmp)
-
-
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
     """Event functions; an event fires where its g goes from > 0 to <= 0 (nan: inactive)."""
     p0 = P[I_P0]
@@ -446,7 +398,7 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, 
     if not at_stop:
         g[EV_END_STOP] = y[0] - P[I_XSTOP]
     else:
-        g[EV_RELEASE] = -_force(t, y, P, rx, ry, rm, n_p, xsv, contact, filled, t_fe, r_fe, tmp)
+        g[EV_RELEASE] = -rhs(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, filled, t_fe, r_fe, tmp)
     if P[I_MELT] > 0.0:
         if contact:
             # the screw retracts from a decompressed melt: contact lost
@@ -469,7 +421,7 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, 
             g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[4]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_prev, u_prev, Tc):
     """One controller tick: returns (n_d, new integrator, new speed reference).
 
@@ -511,7 +463,7 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
         if not limited:
             new_integ = integ + C[C_KIV] * e * Tc
     else:
-        pref, _ = series_at(t - t_sw, pk_t, pk_p, pk_t.size)
+        pref, _, _ = series_hint(t - t_sw, pk_t, pk_p, pk_t.size, int(0))
         pref += p0
         e = pref - pci
         n_cmd = C[C_KPP] * e + integ
@@ -542,15 +494,7 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
     return n_cmd, new_integ, u_ref
 
 
-@njit(cache=True)
-def _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d):
-    # the pressure PI starts from the current set point: integrator = n_d - Kp e
-    pref, _ = series_at(t - t_sw, pk_t, pk_p, pk_t.size)
-    pci, _ = oil_pressures(y, P)
-    return n_d - C[C_KPP] * (pref + P[I_P0] - pci)
-
-
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def simulate_kernel(
     P, rx, ry, rm, ex, ey, em,
     np_T, np_V, np_cnt, sv_T, sv_V,
@@ -568,8 +512,10 @@ def simulate_kernel(
     g0 = np.empty(N_EV)
     g_valid = False
     g_fresh = False
-    hn = 0
-    hs = 0
+    # (int(), bool() below: variables of one type from the start, so that every
+    # callee is compiled for one signature, not once more for a literal constant)
+    hn = int(0)
+    hs = int(0)
     gt = np.empty(N_EV)
     tmp = np.empty(5)
     work = np.empty((5, 5))
@@ -581,13 +527,13 @@ def simulate_kernel(
     ctrl_on = C[C_ON] > 0.0
     tdt = P[I_TDT]
     Tc = h * sub
-    at_stop = at_stop0
+    at_stop = bool(at_stop0)
     contact = P[I_MELT] > 0.0 and y[0] <= P[I_XSF0]
     x_c = P[I_XSF0]
-    filled = False
+    filled = bool(False)
     t_fe = np.inf
     r_fe = 0.0
-    ctrl_mode = 0
+    ctrl_mode = int(0)
     t_sw = np.inf
     integ = 0.0
     u_ref = 0.0
@@ -723,14 +669,13 @@ def simulate_kernel(
                 if math.isnan(ev_t[kev]):
                     ev_t[kev] = t
                 # event actions
+                switch = kev == EV_SWITCH
                 if kev == EV_END_STOP:
                     y[0] = P[I_XSTOP]
                     y[1] = 0.0  # kinetic energy dissipated, eq. (5)
                     at_stop = True
                     if ctrl_on and ctrl_mode == 0 and C[C_SWKIND] == SW_END_STOP:
-                        ctrl_mode = 1
-                        t_sw = t
-                        integ = _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d)
+                        switch = True
                         ev_t[EV_SWITCH] = t
                 elif kev == EV_RELEASE:
                     at_stop = False
@@ -745,8 +690,12 @@ def simulate_kernel(
                     filled = True
                     t_fe = t
                     r_fe = hermite(rx, ry, rm, y[0])
-                elif kev == EV_SWITCH:
+                if switch:
+                    # to packing; the pressure PI starts from the current set point:
+                    # integrator = n_d - Kp e
                     ctrl_mode = 1
                     t_sw = t
-                    integ = _bumpless(t, t_sw, y, P, C, pk_t, pk_p, n_d)
+                    pref, _, _ = series_hint(t - t_sw, pk_t, pk_p, pk_t.size, int(0))
+                    pci, _ = oil_pressures(y, P)
+                    integ = n_d - C[C_KPP] * (pref + P[I_P0] - pci)
     return 0, t
