@@ -24,6 +24,8 @@ Scheme, step h (docs/models-valve.md, "Integration"):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -42,6 +44,10 @@ S_X, S_V, S_PL, S_PA, S_PR, S_WR = range(6)
 # --- output signals -----------------------------------------------------------------------
 O_X, O_V, O_PL, O_PA, O_PR, O_VF, O_VR, O_QP, O_Q2, O_FF, O_STUCK, O_FIXED = range(12)
 N_OUT = 12
+
+# --- slots of `ptr` (integrate's search positions in the series and curves) --------------
+PTR_F, PTR_R, PTR_P, PTR_PK, PTR_RD, H_PROF, H_FF, H_KV, H_RC = range(9)
+N_PTR = 9
 
 # --- event codes --------------------------------------------------------------------------
 EV_BREAKAWAY, EV_STICK, EV_CONTACT, EV_END_STOP = 1, 2, 3, 4
@@ -64,19 +70,19 @@ def series_slopes(t, v):
     return s
 
 
-@njit(cache=True, error_model="numpy")
-def _curve(xk, yk, mk, ik, x, hint):
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+def _curve(xk, yk, mk, ik, x, hint, j):
     """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py).
 
-    ik[i] = 1 / (xk[i+1] - xk[i]), computed once by the caller (`curve_arrays`); hint[0]
-    is the interval of the last call (0 <= hint[0] <= n - 2).
+    ik[i] = 1 / (xk[i+1] - xk[i]), computed once by the caller (`curve_arrays`); hint[j]
+    is the interval of the last call (0 <= hint[j] <= n - 2).
     """
     n = xk.size
     if n == 1 or x <= xk[0]:
         return yk[0]
     if x >= xk[n - 1]:
         return yk[n - 1]
-    lo = hint[0]
+    lo = hint[j]
     if not (xk[lo] <= x < xk[lo + 1]):
         # not in the interval of the last call (inputs move slowly): bisect
         lo = 0
@@ -87,9 +93,9 @@ def _curve(xk, yk, mk, ik, x, hint):
                 lo = mid
             else:
                 hi = mid
-        hint[0] = lo
+        hint[j] = lo
     s = (x - xk[lo]) * ik[lo]
-    if np.isnan(mk[0]):
+    if math.isnan(mk[0]):
         return yk[lo] + s * (yk[lo + 1] - yk[lo])
     h = xk[lo + 1] - xk[lo]
     s2 = s * s
@@ -98,20 +104,20 @@ def _curve(xk, yk, mk, ik, x, hint):
             + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1])
 
 
-@njit(cache=True, error_model="numpy")
-def _seek(tk, t, ptr):
-    """Index i with tk[i] <= t < tk[i+1] (tk[0] < t < tk[-1]); ptr[0] only moves forward."""
-    i = ptr[0]
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+def _seek(tk, t, ptr, j):
+    """Index i with tk[i] <= t < tk[i+1] (tk[0] < t < tk[-1]); ptr[j] only moves forward."""
+    i = ptr[j]
     if tk[i] > t:
         i = 0
     while tk[i + 1] <= t:
         i += 1
-    ptr[0] = i
+    ptr[j] = i
     return i
 
 
-@njit(cache=True, error_model="numpy")
-def _linear(tk, vk, sk, t, ptr):
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+def _linear(tk, vk, sk, t, ptr, j):
     """Sampled series at t, linear between samples, held outside (a logged input).
 
     sk[i] = (vk[i+1] - vk[i]) / (tk[i+1] - tk[i]), computed once by the caller.
@@ -121,22 +127,22 @@ def _linear(tk, vk, sk, t, ptr):
         return vk[0]
     if t >= tk[n - 1]:
         return vk[n - 1]
-    i = _seek(tk, t, ptr)
+    i = _seek(tk, t, ptr, j)
     return vk[i] + (t - tk[i]) * sk[i]
 
 
-@njit(cache=True, error_model="numpy")
-def _held(tk, vk, t, ptr):
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+def _held(tk, vk, t, ptr, j):
     """Sampled series at t, each sample held until the next (a controller's output)."""
     n = tk.size
     if t <= tk[0]:
         return vk[0]
     if t >= tk[n - 1]:
         return vk[n - 1]
-    return vk[_seek(tk, t, ptr)]
+    return vk[_seek(tk, t, ptr, j)]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def _event(ev_t, ev_code, n_ev, t, code):
     """Record an event (as many as the buffers hold; the count goes on)."""
     if n_ev < ev_t.size:
@@ -145,17 +151,17 @@ def _event(ev_t, ev_code, n_ev, t, code):
     return n_ev + 1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def _orifice_step(r, hk):
     """Root of d = r - hk sgn(d) sqrt|d| (backward Euler of the orifice, 6.13): sqrt|d|, sgn."""
-    u = 0.5 * (-hk + np.sqrt(hk * hk + 4.0 * abs(r)))
+    u = 0.5 * (-hk + math.sqrt(hk * hk + 4.0 * abs(r)))
     return u, (1.0 if r >= 0.0 else -1.0)
 
 
 @njit(cache=True, error_model="numpy")
 def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc_m, rc_i,
               in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, prof_i, ff_k, ff_v, ff_i,
-              pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code):
+              pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code, ptr, lin_prof, lin_ff, state):
     """Advance the machine n_steps of h from t0; fill `out` every `decim` steps.
 
     Curves come as (x, y, slopes, 1/dx) arrays (`curve_arrays`), sampled series as
@@ -165,6 +171,10 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
     Returns (status, i_step, n_events, state): status 0 ok, 1 non-finite state,
     2 ram beyond the rear (actuator volume gone); i_step where it stopped.
     `fixed0`: 0 free ram, 1 against the mold (reduced orifice), 2 at the front stop.
+    Work arrays come from the caller (an allocation here would compile numpy's
+    allocators with the kernel): ptr (N_PTR,) int64 zeros, the search positions of the
+    series and curves; lin_prof, lin_ff: nan of prof_x's and ff_k's size (the slopes of
+    a linear curve); state (6,), the state where it stopped.
     """
     p_sup = par[P_SUP]
     inv_Cl = par[BETA] / par[V_L]
@@ -183,20 +193,20 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
     wr = y0[S_WR]
     stuck = stuck0
     fixed = fixed0
-    n_ev = 0
-    ptr_f = np.zeros(1, np.int64)
-    ptr_r = np.zeros(1, np.int64)
-    ptr_p = np.zeros(1, np.int64)
-    ptr_pk = np.zeros(1, np.int64)
-    ptr_rd = np.zeros(1, np.int64)
-    lin_prof = np.full(prof_x.size, np.nan)
-    lin_ff = np.full(ff_k.size, np.nan)
+    n_ev = int(0)
     vf_last = np.nan
-    h_prof = np.zeros(1, np.int64)
-    h_ff = np.zeros(1, np.int64)
-    h_kv = np.zeros(1, np.int64)
-    h_rc = np.zeros(1, np.int64)
     vr_last = np.nan
+    # the slots of ptr as int variables: a literal constant as argument would compile
+    # each helper once per slot
+    j_ptr_f = int(PTR_F)
+    j_ptr_r = int(PTR_R)
+    j_ptr_p = int(PTR_P)
+    j_ptr_pk = int(PTR_PK)
+    j_ptr_rd = int(PTR_RD)
+    j_h_prof = int(H_PROF)
+    j_h_ff = int(H_FF)
+    j_h_kv = int(H_KV)
+    j_h_rc = int(H_RC)
     kv = 0.0
     p_set = 0.0
     # closed loop: the controller's commands are kept as a zero-order-hold series so that
@@ -216,7 +226,6 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
     qp = 0.0
     q2 = 0.0
     ff = 0.0
-    state = np.empty(6)
     status = 0
     i = 0
     for i in range(n_steps + 1):
@@ -228,12 +237,12 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                     u_f = ctl[C_V_IDLE]
                     u_r = ctl[C_VR_INJ]
                 elif fixed == 0:
-                    vset = _curve(prof_x, prof_v, lin_prof, prof_i, x, h_prof)
+                    vset = _curve(prof_x, prof_v, lin_prof, prof_i, x, ptr, j_h_prof)
                     dp = p_sup - pl
                     if dp < 1.0:
                         dp = 1.0
-                    kneed = (A * abs(vset) + par[C_1] * (pa - p0)) / np.sqrt(dp)
-                    u_ff = _curve(ff_k, ff_v, lin_ff, ff_i, kneed, h_ff)
+                    kneed = (A * abs(vset) + par[C_1] * (pa - p0)) / math.sqrt(dp)
+                    u_ff = _curve(ff_k, ff_v, lin_ff, ff_i, kneed, ptr, j_h_ff)
                     e = v - vset  # > 0: slower than wanted (v less negative)
                     u_f = u_ff + ctl[C_KP] * e + ctl[C_KI] * integ
                     if u_f > 10.0:
@@ -245,31 +254,31 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                     u_r = ctl[C_VR_INJ]
                 else:
                     u_f = ctl[C_VF_PACK]
-                    u_r = _linear(pack_t, pack_vr, pack_s, in_t[k_ctl] - t_contact, ptr_pk)
+                    u_r = _linear(pack_t, pack_vr, pack_s, in_t[k_ctl] - t_contact, ptr, j_ptr_pk)
                 in_vf[k_ctl] = u_f
                 in_vr[k_ctl] = u_r
                 k_ctl += 1
         # --- commands at the valves, through the line delay (6.3) ---------------------
         if closed_loop:
-            vf_d = _held(in_t, in_vf, t - par[TAU], ptr_f)
-            vr_d = _held(in_t, in_vr, t - par[TAU_R], ptr_rd)
+            vf_d = _held(in_t, in_vf, t - par[TAU], ptr, j_ptr_f)
+            vr_d = _held(in_t, in_vr, t - par[TAU_R], ptr, j_ptr_rd)
         else:
-            vf_d = _linear(in_t, in_vf, in_sf, t - par[TAU], ptr_f)
-            vr_d = _linear(in_t, in_vr, in_sr, t - par[TAU_R], ptr_rd)
+            vf_d = _linear(in_t, in_vf, in_sf, t - par[TAU], ptr, j_ptr_f)
+            vr_d = _linear(in_t, in_vr, in_sr, t - par[TAU_R], ptr, j_ptr_rd)
         if vf_d != vf_last:
             vf_last = vf_d
             if vf_d <= par[DZ]:
                 kv = 0.0  # dead zone, 6.2
             else:
                 vc = vf_d if vf_d < par[SAT] else par[SAT]
-                kv = _curve(kv_x, kv_y, kv_m, kv_i, vc, h_kv)
+                kv = _curve(kv_x, kv_y, kv_m, kv_i, vc, ptr, j_h_kv)
                 if kv < 0.0:
                     kv = 0.0
         if vr_d != vr_last:
             vr_last = vr_d
-            p_set = _curve(rc_x, rc_y, rc_m, rc_i, vr_d, h_rc) + p0  # calibration is gauge
+            p_set = _curve(rc_x, rc_y, rc_m, rc_i, vr_d, ptr, j_h_rc) + p0  # calibration is gauge
         dps = p_sup - pl
-        qp = kv * np.sqrt(dps) if dps > 0.0 else 0.0  # 6.2
+        qp = kv * math.sqrt(dps) if dps > 0.0 else 0.0  # 6.2
         p_max = pr if pr < par[P_RMAX] else par[P_RMAX]
         if p_max < p0:
             p_max = p0
@@ -277,15 +286,15 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
         # --- output ----------------------------------------------------------------------
         if i % decim == 0:
             j = i // decim
-            if not (np.isfinite(pl) and np.isfinite(pa) and np.isfinite(v) and np.isfinite(x)):
+            if not (math.isfinite(pl) and math.isfinite(pa) and math.isfinite(v) and math.isfinite(x)):
                 status = 1
                 break
             if closed_loop:
-                vf_now = _held(in_t, in_vf, t, ptr_p)
-                vr_now = _held(in_t, in_vr, t, ptr_r)
+                vf_now = _held(in_t, in_vf, t, ptr, j_ptr_p)
+                vr_now = _held(in_t, in_vr, t, ptr, j_ptr_r)
             else:
-                vf_now = _linear(in_t, in_vf, in_sf, t, ptr_p)
-                vr_now = _linear(in_t, in_vr, in_sr, t, ptr_r)
+                vf_now = _linear(in_t, in_vf, in_sf, t, ptr, j_ptr_p)
+                vr_now = _linear(in_t, in_vr, in_sr, t, ptr, j_ptr_r)
             out[j, O_X] = x
             out[j, O_V] = v
             out[j, O_PL] = pl
@@ -317,7 +326,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                 ff = sg * F_c
                 v = (fd - ff) / m * (1.0 - th) * h
                 stuck = False
-                n_ev = _event(ev_t, ev_code, n_ev, t - (1.0 - th) * h, EV_BREAKAWAY)
+                n_ev = _event(ev_t, ev_code, n_ev, t - (1.0 - th) * h, int(EV_BREAKAWAY))
             else:
                 v = 0.0
         if fixed == 0 and not stuck:
@@ -334,7 +343,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                 v_new = 0.0
                 stuck = True
                 ff = fd
-                n_ev = _event(ev_t, ev_code, n_ev, t + h, EV_STICK)
+                n_ev = _event(ev_t, ev_code, n_ev, t + h, int(EV_STICK))
             v = v_new
         x_new = x + h * v
         if fixed == 0 and x_new <= par[X_CONTACT]:
@@ -346,7 +355,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
             v = (x_new - x) / h  # volume change of this step, then at rest
             fixed = 1 if par[X_CONTACT] > 0.0 else 2
             t_contact = t + th * h
-            n_ev = _event(ev_t, ev_code, n_ev, t_contact, EV_CONTACT if fixed == 1 else EV_END_STOP)
+            n_ev = _event(ev_t, ev_code, n_ev, t_contact, int(EV_CONTACT if fixed == 1 else EV_END_STOP))
         x = x_new
         if x > par[X_REAR]:
             status = 2

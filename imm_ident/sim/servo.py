@@ -550,6 +550,7 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, ja
     status, t_fail = k.simulate_kernel(
         P, rx, ry, rm, ex, ey, em, np_T, np_V, int(np_cnt), sv_T, sv_V,
         C, vp_x, vp_v, pk_t, pk_p, y0, float(t0), int(n_out), int(sub), float(hh), bool(at_stop0), out, out_t, ev_t, ev_tol, _SCALE, int(jac_every),
+        np.zeros((3, 5)), np.zeros((2, k.N_EV)), np.zeros((3, 5, 5)), np.zeros(2), np.zeros(5, dtype=np.int64),
     )
     if status != 0:
         i = max(0, int(np.searchsorted(out_t, t_fail)) - 1)

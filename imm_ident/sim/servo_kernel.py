@@ -65,7 +65,7 @@ def liquid_inverse_constants(b0, b1, b2, p0):
     return s, r1, p0 + r1, b1 + s - 2.0 * b2 * r1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, cr1, cA1, cD0):
     """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
 
@@ -154,7 +154,7 @@ def oil_pressures(y, P):
     return max(pci, pf), max(pp, pf)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def hermite(xk, yk, mk, x):
     """Profile curve at x (held at the ends); twin of imm_ident.models.curves.hermite_eval."""
     n = xk.size
@@ -179,7 +179,7 @@ def hermite(xk, yk, mk, x):
     return (2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo] + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def series_hint(tq, T, V, cnt, hint):
     """`series_at` with a starting index (inputs are read forward in time): (value, slope, index)."""
     if cnt == 0:
@@ -283,9 +283,9 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     return F
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def _lusolve(LU, perm, b, out):
-    n = b.size
+    n = LU.shape[0]
     for i in range(n):
         out[i] = b[perm[i]]
     for i in range(n):
@@ -300,7 +300,7 @@ def _lusolve(LU, perm, b, out):
         out[i] = s / LU[i, i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, J, W, perm, scale, jstate):
     """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
 
@@ -335,18 +335,20 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
                     for j in range(5):
                         W[i, j] = -GAMMA * h * J[i, j]
                     W[i, i] += 1.0
-                # LU with partial pivoting, in place
-                for kk in range(5):
+                # LU with partial pivoting, in place (n from the shape: no unrolled copy of
+                # the loops, which only slowed the compilation)
+                n = W.shape[0]
+                for kk in range(n):
                     perm[kk] = kk
-                for kk in range(5):
+                for kk in range(n):
                     piv = kk
                     amax = abs(W[kk, kk])
-                    for i in range(kk + 1, 5):
+                    for i in range(kk + 1, n):
                         if abs(W[i, kk]) > amax:
                             amax = abs(W[i, kk])
                             piv = i
                     if piv != kk:
-                        for j in range(5):
+                        for j in range(n):
                             tmp = W[kk, j]
                             W[kk, j] = W[piv, j]
                             W[piv, j] = tmp
@@ -354,11 +356,11 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
                         perm[kk] = perm[piv]
                         perm[piv] = tp
                     akk = W[kk, kk]
-                    for i in range(kk + 1, 5):
+                    for i in range(kk + 1, n):
                         W[i, kk] /= akk
                         f = W[i, kk]
                         if f != 0.0:
-                            for j in range(kk + 1, 5):
+                            for j in range(kk + 1, n):
                                 W[i, j] -= f * W[kk, j]
                 jstate[1] = h
             _lusolve(W, perm, f0, k1)
@@ -389,7 +391,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
             ynew[i] = 0.0  # an empty volume (m = 0) or p_ac = 0; never reached in practice
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
     """Event functions; an event fires where its g goes from > 0 to <= 0 (nan: inactive)."""
     p0 = P[I_P0]
@@ -421,7 +423,7 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, 
             g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[4]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
 def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_prev, u_prev, Tc):
     """One controller tick: returns (n_d, new integrator, new speed reference).
 
@@ -500,30 +502,34 @@ def simulate_kernel(
     np_T, np_V, np_cnt, sv_T, sv_V,
     C, vp_x, vp_v, pk_t, pk_p,
     y0, t0, n_out, sub, h, at_stop0, out, out_t, ev_t, ev_tol, scale, jac_every,
+    vec, gev, mat, jstate, perm,
 ):
     """Integrate from t0 over n_out - 1 output intervals of `sub` steps of h each.
 
     Returns (status, t_fail): status 0 ok, 1 non-finite state at t_fail.
     np_T/np_V hold the pump speed input (delay already applied); in controller mode
     (C[C_ON] = 1) the controller appends its set points there as it runs.
+    Work arrays come from the caller (an allocation here would compile numpy's
+    allocators with the kernel): vec (3, 5), gev (2, N_EV), mat (3, 5, 5), jstate (2,)
+    zeros, perm (5,) int64.
     """
-    y = y0.copy()
-    ytry = np.empty(5)
-    g0 = np.empty(N_EV)
+    y = vec[0]
+    for i in range(5):
+        y[i] = y0[i]
+    ytry = vec[1]
+    tmp = vec[2]
+    g0 = gev[0]
+    gt = gev[1]
+    work = mat[0]
+    J = mat[1]
+    W = mat[2]
     g_valid = False
     g_fresh = False
     # (int(), bool() below: variables of one type from the start, so that every
     # callee is compiled for one signature, not once more for a literal constant)
     hn = int(0)
     hs = int(0)
-    gt = np.empty(N_EV)
-    tmp = np.empty(5)
-    work = np.empty((5, 5))
-    J = np.zeros((5, 5))
-    W = np.empty((5, 5))
-    jstate = np.zeros(2)
     n_since_jac = 0
-    perm = np.empty(5, dtype=np.int64)
     ctrl_on = C[C_ON] > 0.0
     tdt = P[I_TDT]
     Tc = h * sub

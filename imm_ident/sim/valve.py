@@ -321,12 +321,16 @@ class ValveMachine:
         pt, pr_ = pack if pack is not None else (z1, z1)
         _, _, _, p_i = k.curve_arrays((px, pv, px))
         _, _, _, f_i = k.curve_arrays((fk, fv, fk))
+        # one type for every array argument (C-contiguous, writeable float64): a strided or
+        # read-only input would otherwise compile the kernel a second time
+        in_t, in_vf, in_vr = (np.require(a, dtype=np.float64, requirements="CW") for a in (in_t, in_vf, in_vr))
         sf = np.zeros(in_t.size) if closed else k.series_slopes(in_t, in_vf)
         sr = np.zeros(in_t.size) if closed else k.series_slopes(in_t, in_vr)
         status, i_stop, n_ev, state = k.integrate(
             float(t_start), float(dt), n_steps, decim, self._par(dt, x_contact), *kv, *rcal,
             in_t, in_vf, in_vr, sf, sr, ctl, px, pv, p_i, fk, fv, f_i, pt, pr_, k.series_slopes(pt, pr_),
-            np.asarray(y0, dtype=float), bool(stuck), int(fixed), out, ev_t, ev_c,
+            np.array(y0, dtype=np.float64), bool(stuck), int(fixed), out, ev_t, ev_c,
+            np.zeros(k.N_PTR, dtype=np.int64), np.full(px.size, np.nan), np.full(fk.size, np.nan), np.zeros(6),
         )
         if status != 0:
             p0 = self.ambient_pressure
