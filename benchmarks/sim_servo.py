@@ -6,7 +6,9 @@ at 1 kHz), as validation replays logs.
 
 Measured in the same run:
 - fast: the compiled ROS2 kernel (imm_ident.sim.servo, solver="fast"), warm, median of
-  --repeat runs; wall time and process CPU time;
+  --repeat runs; wall time and process CPU time; at the replay default (h = 1 ms,
+  Jacobian every 4 steps), at the controller default h = 0.5 ms (the datasets are
+  made so) and at h = 0.25 ms;
 - baseline: the same model as a plain-Python right-hand side (imm_ident.sim.servo.
   python_rhs, written with imm_ident.models) under scipy.integrate.solve_ivp(method="BDF"),
   rtol 1e-6, events as terminal events with restarts;
@@ -14,7 +16,7 @@ Measured in the same run:
   deviation of both;
 - cold start: a fresh interpreter that imports the simulator and runs the cycle once
   (numba cache warm); with --compile also with an empty numba cache (first run after
-  install or after a change of the kernel).
+  install or after a change of the kernel); wall and CPU time of the child.
 
 Prints a table; docs/models-servo.md quotes it.
 """
@@ -75,6 +77,7 @@ def deviation(a, b):
 COLD = r"""
 import time, sys, json
 t0 = time.perf_counter()
+c0 = time.process_time()
 import numpy as np
 sys.path.insert(0, {root!r})
 from imm_ident.sim.servo import ServoMachine, simulate
@@ -86,7 +89,7 @@ inputs = {{"pump_speed": (d["t"], d["n"]), "servo_valve_opening": (d["t"], d["xs
 t1 = time.perf_counter()
 r = simulate(m, experiment="injection", inputs=inputs)
 t2 = time.perf_counter()
-print(json.dumps({{"total": t2 - t0, "import": t1 - t0, "first_run": t2 - t1}}))
+print(json.dumps({{"total": t2 - t0, "import": t1 - t0, "first_run": t2 - t1, "cpu": time.process_time() - c0}}))
 """
 
 
@@ -112,7 +115,7 @@ def main() -> int:
     ap.add_argument("--compile", action="store_true", help="also time a cold start with an empty numba cache")
     args = ap.parse_args()
 
-    from imm_ident.sim.servo import H_DEFAULT, ServoMachine, simulate
+    from imm_ident.sim.servo import H_DEFAULT, H_REPLAY, ServoMachine, simulate
 
     profile = load_profile()
     machine = ServoMachine.from_profile(profile, mold="A")
@@ -121,8 +124,10 @@ def main() -> int:
 
     rows = []
     fast, w_fast, c_fast = timed(lambda: run(), args.repeat)
-    rows.append(("fast (ROS2, h = %.2g ms, default)" % (1e3 * H_DEFAULT), w_fast, c_fast, fast))
-    fine, w_fine, c_fine = timed(lambda: run(h=2.5e-4, jac_every=4), args.repeat)
+    rows.append(("fast (ROS2, h = %.2g ms, replay default)" % (1e3 * H_REPLAY), w_fast, c_fast, fast))
+    half, w_half, c_half = timed(lambda: run(h=H_DEFAULT), args.repeat)
+    rows.append(("fast (ROS2, h = %.2g ms)" % (1e3 * H_DEFAULT), w_half, c_half, half))
+    fine, w_fine, c_fine = timed(lambda: run(h=2.5e-4), args.repeat)
     rows.append(("fast (ROS2, h = 0.25 ms)", w_fine, c_fine, fine))
     bases = []
     for rtol in (1e-3, 1e-4, 1e-6):
@@ -145,15 +150,15 @@ def main() -> int:
 
     sim_t = float(fast.t[-1] - fast.t[0])
     print(f"servo-pump injection cycle, mold A: {sim_t:.1f} s simulated, inputs at 1 kHz, output at 1 kHz")
-    print(f"{'solver':42s} {'wall [ms]':>10s} {'cpu [ms]':>9s} {'x real time':>11s} {'base/cpu':>9s} {'max dx [um]':>11s} {'max dp_ci [bar]':>15s} {'max dp_ac [bar]':>15s}")
+    print(f"{'solver':42s} {'wall [ms]':>10s} {'cpu [ms]':>9s} {'x real (cpu)':>12s} {'base/cpu':>9s} {'max dx [um]':>11s} {'max dp_ci [bar]':>15s} {'max dp_ac [bar]':>15s}")
     for name, w, c, r in rows:
         dev = deviation(r, ref) if ref is not None else (float("nan"),) * 3
-        print(f"{name:42s} {1e3 * w:10.1f} {1e3 * c:9.1f} {sim_t / w:11.0f} {c_base / c:9.1f} {dev[0]:11.2f} {dev[1]:15.3f} {dev[2]:15.2f}")
-    print("base/cpu: cpu time of the cheapest BDF run at least as accurate as the default fast run, over the row's cpu time")
+        print(f"{name:42s} {1e3 * w:10.1f} {1e3 * c:9.1f} {sim_t / c:12.0f} {c_base / c:9.1f} {dev[0]:11.2f} {dev[1]:15.3f} {dev[2]:15.2f}")
+    print("x real (cpu): simulated time over cpu time; base/cpu: cpu time of the cheapest BDF run at least as accurate as the default fast run (in dx and dp_ci), over the row's cpu time")
     print("baseline right-hand side evaluations: " + ", ".join(f"rtol {bb[0]:.0e}: {bb[1].meta.get('nfev')}" for bb in bases))
-    print(f"cold start, numba cache warm: {cold['total']:.2f} s (imports {cold['import']:.2f} s, first run {cold['first_run']:.2f} s)")
+    print(f"cold start, numba cache warm: {cold['total']:.2f} s wall, {cold['cpu']:.2f} s cpu (imports {cold['import']:.2f} s, first run {cold['first_run']:.2f} s)")
     if cold_c is not None:
-        print(f"cold start, empty numba cache (compiles): {cold_c['total']:.2f} s (first run {cold_c['first_run']:.2f} s)")
+        print(f"cold start, empty numba cache (compiles): {cold_c['total']:.2f} s wall, {cold_c['cpu']:.2f} s cpu (first run {cold_c['first_run']:.2f} s)")
     # a rough load indicator: the same pure-Python loop that takes ~0.05 s on an idle core
     c = time.process_time()
     s = 0

@@ -260,3 +260,34 @@ def test_fill_end_by_pressure_limit_remark4():
     assert np.interp(t_fe, r.t, gauge(r, "melt_pressure")) == pytest.approx(4.0e7, rel=5e-4)  # 1 kHz samples around it
     assert np.interp(t_fe, r.t, r["screw_position"]) > 0.0232 + 1e-3
     assert r.events["melt_contact"] < t_fe
+
+
+# --- compiled once, replay default -------------------------------------------------------
+def test_kernel_is_compiled_for_one_signature(mold_a):
+    # a strided, read-only log channel and a controller run reach the kernel with the same
+    # argument types: a second signature would compile the whole kernel again (seconds)
+    r = run_experiment(PROFILE, "injection", mold="A", options={"speed": "slow", "t_end": 0.3})
+    t = np.repeat(r.t, 2)[::2]
+    n = np.repeat(r["pump_speed"], 2)[::2]
+    n.flags.writeable = False
+    assert not n.flags.c_contiguous
+    simulate(mold_a, experiment="injection", inputs={"pump_speed": (t, n)}, x0={"screw_position": r["screw_position"][0]})
+    assert len(k.simulate_kernel.signatures) == 1
+    # helpers called only from inside the kernel: at most one signature each (none when
+    # the kernel came from numba's cache, one when it was compiled in this process)
+    for helper in (k.ros2_step, k._event_values, k._controller, k.series_hint, k.hermite, k.oil_pressure, k._lusolve):
+        assert len(helper.signatures) <= 1, helper
+
+
+def test_replay_default_step_and_its_accuracy(mold_a):
+    r = run_experiment(PROFILE, "injection", mold="A", options={"speed": "slow", "t_end": 2.0})
+    log = response_to_log(r)
+    rep = simulate(mold_a, experiment="injection", inputs=log)
+    fine = simulate(mold_a, experiment="injection", inputs=log, h=servo.H_DEFAULT, jac_every=servo.JAC_EVERY)
+    assert rep.meta["h"] == servo.H_REPLAY and fine.meta["h"] == servo.H_DEFAULT
+    assert r.meta["h"] == servo.H_DEFAULT  # under a controller: the step the datasets were made with
+    # the 1 ms replay stays within the error budget of docs/models-servo.md (about 12 um and
+    # 0.35 bar from a tight reference over a whole cycle; 0.5 ms is about half of that)
+    assert np.max(np.abs(rep["screw_position"] - fine["screw_position"])) < 2e-5
+    assert np.max(np.abs(rep["cylinder_pressure"] - fine["cylinder_pressure"])) < 0.6e5
+    assert abs(rep.events["fill_end"] - fine.events["fill_end"]) < 1e-4

@@ -223,3 +223,19 @@ def test_divergence_says_where():
         m._run(0.0, 0.5, in_t=t, in_vf=vf, in_vr=vr, y0=y0, stuck=True, fixed=0, x_contact=0.0, dt=1e-4, decim=10)
     with pytest.raises(BadInput, match="initial pressures"):
         m.simulate(t, vf, vr, x0=0.1, cylinder_pressure0=np.nan)
+
+
+def test_kernel_is_compiled_for_one_signature():
+    # a strided, read-only input and a controller run reach the kernel with the same
+    # argument types: a second signature would compile it again (seconds)
+    from imm_ident.sim import _valve_kernel as k
+
+    run_experiment(PROFILE, "injection", options={"duration": 0.3})
+    t = np.repeat(np.linspace(0.0, 0.3, 301), 2)[::2]
+    vf = np.repeat(np.full(301, 5.0), 2)[::2]
+    vf.flags.writeable = False
+    assert not vf.flags.c_contiguous
+    machine().simulate(t, vf, np.full(301, 10.0), x0=0.14)
+    assert len(k.integrate.signatures) == 1
+    for helper in (k._curve, k._seek, k._linear, k._held, k._event, k._orifice_step):
+        assert len(helper.signatures) <= 1, helper

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any, Mapping
 
 import numpy as np
@@ -41,7 +42,14 @@ OIL_TEMPERATURE = 313.15
 DP_REG = 1.0e3
 V_REG = 1.0e-4
 P_FLOOR = 1.0e-3
+# Step length of the fast solver: 0.5 ms under a controller (the datasets are made so),
+# 1 ms in a replay of logged inputs (validation); the finite-difference Jacobian is
+# refreshed every JAC_AGE of simulated time (every 8 steps of 0.5 ms, 4 of 1 ms).
+# docs/models-servo.md ("Benchmark") gives the accuracy of both against a tight
+# reference.
 H_DEFAULT = 5.0e-4
+H_REPLAY = 1.0e-3
+JAC_AGE = 4.0e-3
 JAC_EVERY = 8
 
 
@@ -247,7 +255,23 @@ class ServoMachine:
         return antechamber.polymer_bulk_modulus(p_ac, *self.beta_ac)
 
     def r_no_x_at(self, x):
-        return curves.evaluate_curve(self.r_no_x, x)
+        out = curves.hermite_eval(*self.r_no_x_knots, x)  # curves.evaluate_curve, knots kept
+        return float(out) if np.ndim(out) == 0 else out
+
+    def eta_hm_at(self, dp):
+        """eta_hm at the pump's pressure rise dp [Pa] (eq. (9)), the curve's knots kept."""
+        out = curves.hermite_eval(*self.eta_hm_knots, dp)
+        return float(out) if np.ndim(out) == 0 else out
+
+    # knots of the profile curves, computed once per machine (a replay would otherwise
+    # spend a tenth of its time on them)
+    @cached_property
+    def r_no_x_knots(self):
+        return curves.curve_knots(self.r_no_x)
+
+    @cached_property
+    def eta_hm_knots(self):
+        return curves.curve_knots(self.eta_hm)
 
 
 def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V_REG) -> tuple[np.ndarray, ...]:
@@ -285,10 +309,10 @@ def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V
     P[k.I_INVN] = 1.0 / m.n
     P[k.I_NEXP] = 0.5 * (m.n - 1.0)
     if m.r_no_x is not None:
-        rx, ry, rm = curves.curve_knots(m.r_no_x)
+        rx, ry, rm = m.r_no_x_knots
     else:
         rx, ry, rm = np.zeros(1), np.ones(1), np.full(1, np.nan)
-    ex, ey, em = curves.curve_knots(m.eta_hm)
+    ex, ey, em = m.eta_hm_knots
     return P, rx, ry, rm, ex, ey, em
 
 
@@ -405,8 +429,8 @@ def simulate(
     dt_out: float = 1.0e-3,
     x0: Mapping | None = None,
     solver: str = "fast",
-    h: float = H_DEFAULT,
-    jac_every: int = JAC_EVERY,
+    h: float | None = None,
+    jac_every: int | None = None,
     rtol: float = 1e-6,
     atol: Mapping | None = None,
     dp_reg: float = DP_REG,
@@ -430,9 +454,10 @@ def simulate(
         cylinder_pressure, pump_pressure, melt_pressure [Pa gauge]
     solver : 'fast' (compiled ROS2) or a solve_ivp method ('BDF', 'Radau', 'LSODA';
         replay only)
-    h : step length of the fast solver [s] (rounded down to divide dt_out)
+    h : step length of the fast solver [s] (rounded down to divide dt_out); default
+        H_DEFAULT (0.5 ms) with a controller, H_REPLAY (1 ms) in a replay
     jac_every : the fast solver's finite-difference Jacobian is refreshed every this
-        many steps (and after every event)
+        many steps (and after every event); default: every JAC_AGE (4 ms) of steps
     rtol, atol : tolerances of the scipy solvers
     """
     if experiment not in EXPERIMENTS:
@@ -445,6 +470,8 @@ def simulate(
         raise BadInput(f"a {experiment} experiment needs a polymer")
     if (inputs is None) == (controller is None):
         raise BadInput("give exactly one of inputs (replay) or controller")
+    if h is None:
+        h = H_DEFAULT if controller is not None else H_REPLAY
     if dt_out <= 0 or h <= 0:
         raise BadInput("dt_out and h must be > 0")
     replay = None
@@ -519,6 +546,8 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, ja
     P, rx, ry, rm, ex, ey, em = pack_parameters(m, dp_reg=dp_reg, v_reg=v_reg)
     sub = max(1, int(math.ceil(dt_out / h - 1e-9)))
     hh = dt_out / sub
+    if jac_every is None:
+        jac_every = max(1, int(round(JAC_AGE / hh)))
     sv_T, sv_V = _valve_arrays(replay)
     if controller is not None:
         C, vp_x, vp_v, pk_t, pk_p = controller.pack()
@@ -693,7 +722,7 @@ def _response(m: ServoMachine, raw: dict, meta: dict, controller) -> Response:
     x, v, pci, pp, pac = (o[:, i] for i in range(5))
     n_p = o[:, k.O_NP]
     dn = o[:, k.O_DNP]
-    eta_hm = curves.evaluate_curve(m.eta_hm, pp - m.p0)
+    eta_hm = m.eta_hm_at(pp - m.p0)
     tau = pump.drive_torque(dn, n_p, pp, m.p0, m.V_th, eta_hm, m.J_p, m.d_c_mot, m.d_v_mot)  # eq. (10) rearranged
     filled = o[:, k.O_FILLED] > 0.5
     q_no = np.zeros_like(t)
