@@ -376,7 +376,11 @@ def test_pump_fits_the_supply_line_alongside(dry_logs, cushion_logs):
     res = PumpFitter().fit(logs, prof)
     pu = TRUTH["pump"]
     assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
-    assert abs(res.params["eta_voln"].value - pu["eta_voln"]["value"]) < 0.005
+    # two dry runs and two cushions leave eta_voln correlated with the supply line's
+    # modulus (-0.9): its error bar is 0.7 points, and the truth lies within three
+    e = res.params["eta_voln"]
+    assert e.stderr is not None and e.stderr < 0.01
+    assert abs(e.value - pu["eta_voln"]["value"]) < 3 * e.stderr
     # the supply line's pressure is taken from the (quieter) cylinder transducer and the
     # valve drop (13a), which the measured pump pressure confirms
     assert res.metrics["flow_supply_pressure_from_cylinder"] == 1.0
@@ -537,3 +541,60 @@ def test_friction_and_pump_robust_to_spikes(dry_logs, cushion_logs):
     pb = PumpFitter().fit(spiked + [measured(lg, seed=95 + i) for i, lg in enumerate(cushion_logs)], TRUTH)
     for k in ("inertia", "eta_vol0", "eta_voln"):
         assert abs(pb.params[k].value - pa.params[k].value) < 1.0 * pa.params[k].stderr, k
+
+
+# ------------------------------------------------------------------------------------
+# shared helpers: the Hampel filter, pooled zero readings, the torque's lead
+# ------------------------------------------------------------------------------------
+
+
+def test_despike_keeps_ramp_corners_and_peaks():
+    """A 250 Hz pressure step (3 bar a sample) with an overshoot peak two samples wide:
+    nothing is a spike; single spikes on it, on the ramp and on the flat, are."""
+    from imm_ident.fitters.friction import despike
+
+    rng = np.random.default_rng(0)
+    k = np.arange(2000)
+    y = np.where(k < 1000, 0.0, np.minimum((k - 1000) * 3.2e5, 40e5))
+    y = y + 3e5 * np.exp(-0.5 * ((k - 1014) / 1.2) ** 2)  # overshoot at the ramp's end
+    y = y + rng.normal(0.0, 0.1e5, k.size)
+    out, n = despike(y)
+    assert n == 0 and np.array_equal(out, y)
+    spiked = y.copy()
+    at = [300, 1005, 1500]
+    spiked[at] += 40e5
+    out, n = despike(spiked)
+    assert n == 3
+    assert np.max(np.abs(out[at] - y[at])) < 1e5
+
+
+def test_pool_offsets_one_zero_or_each_its_own():
+    from imm_ident.fitters.friction import ZeroReading, pool_offsets
+
+    rng = np.random.default_rng(1)
+    reads = [ZeroReading(f"log{i}", 0.5e5 + rng.normal(0, 2e3), 2e3, 50, ((0.0, 0.2),)) for i in range(6)]
+    po = pool_offsets(reads + [None])
+    assert po.consistent and po.n_readings == 6
+    assert abs(po.stderr - 2e3 / np.sqrt(6)) < 1.0
+    assert len(set(po.per_log)) == 1 and po.per_log[-1] == po.value  # all logs share it
+    assert abs(po.value - 0.5e5) < 4 * po.stderr
+    # a zero that moved by 0.1 bar between logs: each keeps its own
+    drift = reads[:3] + [ZeroReading(r.log, r.value + 0.1e5, r.stderr, r.n, r.stretches) for r in reads[3:]]
+    po = pool_offsets(drift)
+    assert not po.consistent
+    assert po.per_log == tuple(r.value for r in drift)
+    assert pool_offsets([None, None]) is None
+
+
+def test_friction_pools_the_offset_and_carries_its_error(dry_logs):
+    """Each log's own zero reading scatters with the noise; the logs share one offset,
+    whose error goes into the parameters' error bars (d_c above all)."""
+    from imm_ident.fitters.friction import FrictionFitter
+
+    logs = [measured(lg, seed=110 + i, rate=250.0, noise=2.0, p_offset=0.3e5) for i, lg in enumerate(dry_logs)]
+    res = FrictionFitter().fit(logs, TRUTH)
+    assert res.metrics["cylinder_pressure_offset_logs"] == 2
+    e = res.metrics["cylinder_pressure_offset_stderr"]
+    assert 0 < e < 0.05e5
+    assert abs(res.metrics["cylinder_pressure_offset"] - 0.3e5) < 4 * e
+    assert not any("disagree" in w for w in res.warnings)

@@ -77,6 +77,11 @@ def test_pump_on_bundled_logs(truth, dry, cushions):
     assert np.max(np.abs(evaluate_curve((c.x, c.y, c.interpolation), xs) - evaluate_curve(pu["eta_hm"], xs))) < 0.01
     # the pump-pressure transducer's zero error (+0.6 bar, dataset card) is found
     assert abs(res.metrics["pump_pressure_offset"] - 0.6e5) < 0.1e5
+    # the motor friction (no tolerance in issue 7) within three of its error bars; the
+    # drive's held torque leads the speed by part of its 1 ms cycle
+    for k in ("d_c_mot", "d_v_mot"):
+        assert abs(res.params[k].value - pu[k]["value"]) < 3 * res.params[k].stderr, k
+    assert 0.2e-3 < res.metrics["torque_lead"] < 1.0e-3
 
 
 def test_pump_and_supply_line_from_the_starting_profile(truth, dry, cushions):
@@ -267,9 +272,13 @@ def test_servo_fitters_at_250_hz_doubled_noise(truth, slow_logs):
     assert rel(fr.params["d_c"].value, t["d_c"]["value"]) < 0.06
     assert rel(fr.params["v_t0"].value, t["v_t0"]["value"]) < 0.20
     assert abs(fr.metrics["cylinder_pressure_offset"] - 0.5e5) < 0.05e5
-    # d_v and d_q: with a quarter of the samples and four times the variance their error
-    # bars are 4 x those at 1 kHz (about 5 % and 16 %): checked against those, not 6 %/20 %
-    for k in ("d_v", "d_q"):
+    assert abs(fr.metrics["cylinder_pressure_offset"] - 0.5e5) < 3 * fr.metrics["cylinder_pressure_offset_stderr"]
+    assert rel(fr.params["d_v"].value, t["d_v"]["value"]) < 0.06
+    assert rel(fr.params["d_q"].value, t["d_q"]["value"]) < 0.20
+    # the error bars are honest (they carry the pooled offset's error too), and at this
+    # noise 6 % is only about 1.4 of d_v's: a quarter of the samples with four times the
+    # variance make them four times those at 1 kHz
+    for k in ("d_v", "d_q", "d_c"):
         assert abs(fr.params[k].value - t[k]["value"]) < 3 * fr.params[k].stderr, k
     pu = PumpFitter().fit(dry + cush, truth)
     tp = truth["pump"]
@@ -284,9 +293,18 @@ def test_servo_fitters_at_250_hz_doubled_noise(truth, slow_logs):
     assert np.max(np.abs(polymer_bulk_modulus(pg, *got) / polymer_bulk_modulus(pg, *tb) - 1)) < 0.06
 
 
-@pytest.mark.xfail(strict=False, reason="known: at 250 Hz with doubled noise eta_voln of the bundled experiments comes out 0.7-1.5 points low (2-3 error bars), depending on the noise; see docs/fitters-servo.md, Known limits")
-def test_eta_voln_at_250_hz(truth, slow_logs):
+def test_eta_voln_and_motor_friction_at_250_hz(truth, slow_logs):
+    """eta_voln within twice its tolerance (it came out 0.7-1.5 points low while the
+    Hampel filter cut the corners of the compression steps); the motor friction, which
+    the torque's clock and the pump transducer's noise biased by +40 to +57 % (d_v_mot),
+    within three of its error bars."""
     from imm_ident.fitters.pump import PumpFitter
 
     pu = PumpFitter().fit(slow_logs, truth)
-    assert abs(pu.params["eta_voln"].value - truth["pump"]["eta_voln"]["value"]) < 0.01
+    tp = truth["pump"]
+    e = pu.params["eta_voln"]
+    assert abs(e.value - tp["eta_voln"]["value"]) < 0.01
+    assert abs(e.value - tp["eta_voln"]["value"]) < 3 * e.stderr
+    for k in ("d_c_mot", "d_v_mot"):
+        assert abs(pu.params[k].value - tp[k]["value"]) < 3 * pu.params[k].stderr, k
+    assert abs(pu.metrics["pump_pressure_offset"] - 0.6e5) < 3 * pu.metrics["pump_pressure_offset_stderr"]

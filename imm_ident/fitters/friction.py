@@ -106,11 +106,22 @@ def smooth(y: np.ndarray, window: int, deriv: int = 0, dt: float = 1.0) -> np.nd
 
 
 def despike(y: np.ndarray, size: int = 7, k: float = 8.0) -> tuple[np.ndarray, int]:
-    """Single-sample outliers replaced by the running median (a Hampel filter).
+    """Single-sample outliers replaced from their neighbours (a Hampel filter that keeps
+    the signal's own corners and peaks).
 
-    A sample further than k robust sigmas (of the whole signal's deviation from its
-    running median over `size` samples) from that median is a spike; a step of the
-    signal is kept, the median follows it. Returns the cleaned copy and the count.
+    A sample is a spike when it lies further than k robust sigmas (of the whole signal's
+    deviation from its running median over `size` samples) from that median *and*
+    outside, by as much, the range of what its neighbours say: the medians of the
+    `size` // 2 samples before and after it, and the straight lines through the two
+    samples on either side, extrapolated to it. The second test keeps what a slow
+    logging rate makes sharp: at 250 Hz a pressure step of 40 bar over 50 ms moves 3 bar
+    a sample and its overshoot peaks within two samples; both are that far from the
+    running median, but they lie between their neighbours or on the lines through them.
+    Replacing them (the running median alone) cut the corners and peaks of the
+    compression steps against the end stop, at random with the noise, and biased
+    eta_voln by -1 point. A spike is replaced by the mean of the two neighbour medians.
+    Two adjacent spikes vouch for each other and are left to the robust fits. Returns
+    the cleaned copy and the count.
     """
     from scipy.ndimage import median_filter
 
@@ -123,9 +134,22 @@ def despike(y: np.ndarray, size: int = 7, k: float = 8.0) -> tuple[np.ndarray, i
     if s <= 0:  # a quantized, mostly constant signal: nothing to tell spikes by
         return y.copy(), 0
     bad = np.abs(d) > k * s
+    bad[:2] = bad[-2:] = False
+    if not bad.any():
+        return y.copy(), 0
+    h = max(1, size // 2)
+    i = np.flatnonzero(bad)
+    pad = np.pad(y, h, mode="edge")
+    win = np.lib.stride_tricks.sliding_window_view(pad, h)
+    # medians of the h samples before and after each candidate (itself excluded)
+    left = np.median(win[i], axis=1)
+    right = np.median(win[i + h + 1], axis=1)
+    near = np.stack([left, right, y[i - 1], y[i + 1], 2 * y[i - 1] - y[i - 2], 2 * y[i + 1] - y[i + 2]])
+    outside = np.maximum(near.min(axis=0) - y[i], y[i] - near.max(axis=0))
+    spike = outside > k * s
     out = y.copy()
-    out[bad] = med[bad]
-    return out, int(bad.sum())
+    out[i[spike]] = 0.5 * (left[spike] + right[spike])
+    return out, int(spike.sum())
 
 
 def runs(mask: np.ndarray) -> list[tuple[int, int]]:
@@ -179,22 +203,31 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     of `screw_position` (Savitzky-Golay over `t_v` seconds); acceleration and the
     pressures are smoothed over `t_a` seconds.
     """
+    from dataclasses import replace
+
     log.require(*required, needed_by=f"`imm-ident fit {needed_by}`")
     names = list(dict.fromkeys([*required, *[c for c in optional if c in log]]))
     rate = max(log[c].rate for c in required)
     if not math.isfinite(rate) or rate <= 0:
         raise LogError(f"channel '{required[0]}' has too few samples", path=log.path)
-    df = log.resample(rate=rate, channels=names)
+    # analog transducers spike (EMI, ADC glitches); encoders and set points do not. On
+    # the channel's own samples: resampling a jittered clock splits a spike over two
+    # neighbours, which then vouch for each other
+    spikes = {}
+    chans = dict(log.channels)
+    for c in names:
+        if c in DESPIKE:
+            vals, spikes[c] = despike(log[c].values)
+            chans[c] = replace(log[c], values=vals)
+        else:
+            spikes[c] = 0
+    df = replace(log, channels=chans).resample(rate=rate, channels=names)
     df = df.dropna()
     if len(df) < 50:
         raise LogError("fewer than 50 samples where all needed channels overlap", path=log.path)
     t = df.index.to_numpy(dtype=float)
     dt = float(np.median(np.diff(t)))
-    raw = {}
-    spikes = {}
-    for c in df.columns:
-        # analog transducers spike (EMI, ADC glitches); encoders and set points do not
-        raw[c], spikes[c] = despike(df[c].to_numpy(dtype=float)) if c in DESPIKE else (df[c].to_numpy(dtype=float), 0)
+    raw = {c: df[c].to_numpy(dtype=float) for c in df.columns}
     w = odd_window(1.0 / dt, t_v)
     wa = odd_window(1.0 / dt, t_a)
     x = smooth(raw["screw_position"], w, 0, dt) if "screw_position" in raw else None
@@ -214,18 +247,34 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment), spikes)
 
 
-def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2, min_time: float = 0.1) -> tuple[float | None, list[tuple[float, float]]]:
-    """Offset [Pa] of a pressure sensor from zero-flow stretches, and the stretches used.
+@dataclass(frozen=True)
+class ZeroReading:
+    """A pressure sensor's zero reading over the zero-flow stretches of one log.
+
+    `value` [Pa] is the mean of the readings within 4 robust sigmas of their median,
+    `stderr` [Pa] its standard error (the readings' scatter over the square root of the
+    effective number of independent samples), `n` the samples, `stretches` (t0, t1) [s].
+    """
+
+    log: str
+    value: float
+    stderr: float
+    n: int
+    stretches: tuple[tuple[float, float], ...]
+
+
+def zero_flow_reading(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2, min_time: float = 0.1) -> ZeroReading | None:
+    """The zero error of a pressure sensor from the zero-flow stretches of a dry run.
 
     A zero-flow stretch of a dry run: the screw at rest away from the end stop and, when
     the log has it, the pump standing. With the barrel empty nothing else holds the screw,
-    so the injection chamber is at tank pressure and the median reading is the sensor's
+    so the injection chamber is at tank pressure and the mean reading is the sensor's
     zero error (a zero error is small: readings beyond 5 bar are not taken for one).
     None when the log has no such stretch (melt cushion and injection logs never have:
     the melt may hold the screw).
     """
     if sig.experiment != "dry_run":
-        return None, []
+        return None
     # velocity over 0.1 s windows: rest is told from motion whatever the sensor noise
     v_slow = smooth(sig.raw["screw_position"], odd_window(1.0 / sig.dt, 0.1), 1, sig.dt)
     still = (np.abs(v_slow) < v_still) & (np.abs(sig.v) < 5 * v_still) & (sig.x > x_stop + 2e-3)
@@ -236,9 +285,80 @@ def zero_flow_offset(sig: Signals, channel: str, x_stop: float, *, v_still: floa
     keep = ~grow(~still, sig.window_a)
     pieces = [(i0, i1) for i0, i1 in runs(keep) if (i1 - i0) * sig.dt >= min_time]
     if not pieces:
-        return None, []
+        return None
     vals = np.concatenate([sig.raw[channel][i0:i1] for i0, i1 in pieces])
-    return float(np.median(vals)), [(float(sig.t[i0]), float(sig.t[i1 - 1])) for i0, i1 in pieces]
+    med = float(np.median(vals))
+    s = 1.4826 * float(np.median(np.abs(vals - med)))
+    # the mean, not the median: a median of Gaussian noise scatters 1.25 times as much;
+    # a reading beyond 4 robust sigmas (a spike the Hampel filter left) is left out
+    inside = vals[np.abs(vals - med) <= 4.0 * s] if s > 0 else vals
+    if inside.size < 2:
+        inside = vals
+    infl = float(np.mean([effective_samples_factor(sig.raw[channel][i0:i1]) for i0, i1 in pieces]))
+    sd = float(np.std(inside, ddof=1)) if inside.size > 1 else 0.0
+    err = sd * math.sqrt(infl / inside.size)
+    stretches = tuple((float(sig.t[i0]), float(sig.t[i1 - 1])) for i0, i1 in pieces)
+    return ZeroReading(sig.name, float(np.mean(inside)), err, int(inside.size), stretches)
+
+
+def zero_flow_offset(sig: Signals, channel: str, x_stop: float, **kw: Any) -> tuple[float | None, list[tuple[float, float]]]:
+    """Offset [Pa] of a pressure sensor from the zero-flow stretches of one log, and the
+    stretches used (`zero_flow_reading` without its error)."""
+    r = zero_flow_reading(sig, channel, x_stop, **kw)
+    return (None, []) if r is None else (r.value, list(r.stretches))
+
+
+@dataclass(frozen=True)
+class PooledOffset:
+    """One sensor's zero error from the zero readings of several logs."""
+
+    value: float  # [Pa] weighted mean of the readings
+    stderr: float  # [Pa]
+    per_log: tuple[float, ...]  # the offset each log is corrected with [Pa], in order
+    consistent: bool  # the readings agree within their errors: one offset for all
+    chi2: float  # of the readings about their weighted mean
+    dof: int
+    n_readings: int
+
+
+def pool_offsets(readings: Sequence[ZeroReading | None], *, p_min: float = 1e-3) -> PooledOffset | None:
+    """One sensor, one zero error: the zero readings of several logs pooled.
+
+    Each log's own reading scatters with the sensor's noise over the few samples of its
+    zero-flow stretch (at 250 Hz with 0.1 bar noise about 0.02 bar, which moves d_c by
+    2 % and, since each log covers other speeds, d_v and d_q by 10-40 %); their weighted
+    mean is known sqrt(n) times better, and the logs then share one offset. When the
+    readings disagree beyond their errors (chi-square probability below `p_min`: a zero
+    that drifted between the logs) each log with a reading keeps its own. Logs without
+    a reading (None) take the pooled value. None when no log has a reading.
+    """
+    rs = [r for r in readings if r is not None]
+    if not rs:
+        return None
+    vals = np.array([r.value for r in rs])
+    errs = np.array([max(r.stderr, 1.0) for r in rs])  # 1 Pa: a reading without scatter
+    w = 1.0 / errs**2
+    mean = float(np.sum(w * vals) / np.sum(w))
+    err = float(1.0 / math.sqrt(np.sum(w)))
+    chi2 = float(np.sum(w * (vals - mean) ** 2))
+    dof = len(rs) - 1
+    consistent = True
+    if dof > 0:
+        from scipy.special import gammaincc
+
+        consistent = float(gammaincc(0.5 * dof, 0.5 * chi2)) >= p_min  # chi-square survival
+    per_log = tuple(mean if (r is None or consistent) else r.value for r in readings)
+    return PooledOffset(mean, err, per_log, consistent, chi2, dof, len(rs))
+
+
+def offset_warning(channel: str, pooled: PooledOffset | None) -> str | None:
+    """The report's note when the zero readings of the logs disagree."""
+    if pooled is None or pooled.consistent:
+        return None
+    return (
+        f"the {channel} zero readings of the logs disagree (chi^2 = {pooled.chi2:.3g} for {pooled.dof} degrees of freedom): "
+        "each log is corrected with its own, whose scatter goes into the fit"
+    )
 
 
 def effective_samples_factor(resid: np.ndarray, max_lag: int = 200) -> float:
@@ -338,24 +458,30 @@ class StrokeData:
     force: np.ndarray  # F_fr from (1) and (5) [N]
     plateaus: list[tuple[float, float, float, float]]  # t0, t1, mean v, mean F
 
+    def shifted(self, dF: float) -> "StrokeData":
+        """The same samples with the force shifted by dF [N] (another pressure offset:
+        dF = 2 A_ci d(offset))."""
+        return StrokeData(self.log, self.t, self.v, self.force + dF, [(a, b, vm, F + dF) for a, b, vm, F in self.plateaus])
 
-def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, min_stroke: float = 0.1, offset: float | None = None) -> tuple[StrokeData, dict[str, Any]]:
+
+def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, min_stroke: float = 0.1, offset: float = 0.0) -> tuple[StrokeData, dict[str, Any]]:
     """The friction force of the injection strokes of one dry run, and what was found.
 
     F_fr = -2 A_ci (p_ci - offset) - m_s a over the samples with v_s < -v_move, the screw
     off the end stop, in strokes of at least `min_stroke` seconds; samples near a
-    pull-back (v_s > v_move) or near the end stop are left out.
+    pull-back (v_s > v_move) or near the end stop are left out. The log's own zero
+    reading of the cylinder pressure is `info["reading"]` (a `ZeroReading` or None):
+    the fitter pools those of all logs and shifts the force with `StrokeData.shifted`.
     """
     A_ci = constant(profile, "cylinder_area", "friction")
     m_s = constant(profile, "moving_mass", "friction")
     x_stop = constant(profile, "end_stop_position", "friction") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
     sig = prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction")
     info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt, "spikes": sum((sig.spikes or {}).values())}
-    found, still = zero_flow_offset(sig, "cylinder_pressure", x_stop)
-    info["offset"] = found
-    offset = found if found is not None else offset
-    info["still"] = still
-    p = sig.smooth("cylinder_pressure") - (offset or 0.0)
+    reading = zero_flow_reading(sig, "cylinder_pressure", x_stop)
+    info["reading"] = reading
+    info["still"] = list(reading.stretches) if reading is not None else []
+    p = sig.smooth("cylinder_pressure") - offset
     force = -2.0 * A_ci * p - m_s * sig.a  # eqs. (1) and (5) of [1] with p_ac = p0
     near_stop = grow(sig.x < x_stop + 1e-3, sig.window_a)
     near_pull = grow(sig.v > v_move, sig.window_a)
@@ -423,20 +549,21 @@ class FrictionFitter:
             d, info = stroke_samples(log, profile, v_move=self.v_move)
             data.append(d)
             infos.append(info)
-            if info["offset"] is None:
-                warnings.append(
-                    f"{log.name}: no zero-flow stretch (screw at rest off the end stop) to take the cylinder-pressure offset from"
-                    + ("; used that of the other logs" if any(i["offset"] is not None for i in infos) else "")
-                )
             if not info["strokes"]:
                 warnings.append(f"{log.name}: no injection stroke found (v_s < 0 for 0.1 s off the end stop)")
-        known = [i["offset"] for i in infos if i["offset"] is not None]
-        if known and len(known) < len(infos):
-            # one sensor, one zero error: take it from the logs that show it
-            off = float(np.mean(known))
-            for k, (log, info) in enumerate(zip(logs, infos)):
-                if info["offset"] is None:
-                    data[k], infos[k] = stroke_samples(log, profile, v_move=self.v_move, offset=off)
+        # one sensor, one zero error: the zero readings of all logs pooled (each log's
+        # own scatters with the noise over its short rest, and differing offsets of logs
+        # at different speeds go into d_v and d_q); logs without one take the pool's
+        pooled = pool_offsets([i["reading"] for i in infos])
+        if pooled is not None:
+            A_ci = constant(profile, "cylinder_area", "friction")
+            data = [d.shifted(2.0 * A_ci * off) for d, off in zip(data, pooled.per_log)]
+            for log, info in zip(logs, infos):
+                if info["reading"] is None:
+                    warnings.append(f"{log.name}: no zero-flow stretch (screw at rest off the end stop) to take the cylinder-pressure offset from; used that of the other logs")
+            w = offset_warning("cylinder_pressure", pooled)
+            if w:
+                warnings.append(w)
         v = np.concatenate([d.v for d in data]) if data else np.empty(0)
         F = np.concatenate([d.force for d in data]) if data else np.empty(0)
         plateaus = [(d.log, *pl) for d in data for pl in d.plateaus]
@@ -452,7 +579,7 @@ class FrictionFitter:
         vs_, Fs_ = v[::stride], F[::stride]
         # no zero-flow stretch in any log: the sensor's zero error becomes a free force
         # offset c = -2 A_ci offset, kept only if the strokes determine it
-        free_offset = not any(i["offset"] is not None for i in infos)
+        free_offset = pooled is None
         for vt in grid:
             coef, c = _linear_fit(vs_, Fs_, vt, const=free_offset)
             costs.append((c, vt, coef))
@@ -523,6 +650,21 @@ class FrictionFitter:
         names = ["d_v", "d_q", "d_c", "v_t0"]
         errs, corr, atb = lmfit_report(final, names, inflate)
         vals = {n: float(final.params[n].value) for n in names}
+        if pooled is not None:
+            # the pressure offset's own error moves the force of a log as a whole: its
+            # share of each parameter's variance, by the linearised fit (J^+ of the shift)
+            src = np.concatenate([np.full(d.v.size, k) for k, d in enumerate(data)])[keep]
+            J = -jacobian(final.params, v[keep], F[keep])[:, :4]
+            groups = [np.ones(src.size, bool)] if pooled.consistent else [np.isin(src, [k for k, i in enumerate(infos) if i["reading"] is None])] + [src == k for k, i in enumerate(infos) if i["reading"] is not None]
+            sig_o = [pooled.stderr] if pooled.consistent else [pooled.stderr] + [i["reading"].stderr for i in infos if i["reading"] is not None]
+            add = np.zeros(4)
+            for g, so in zip(groups, sig_o):
+                if g.any():
+                    sens = np.linalg.lstsq(J, g.astype(float), rcond=None)[0]
+                    add += (sens * 2.0 * A_ci * so) ** 2
+            for j, n in enumerate(names):
+                if errs[n] is not None:
+                    errs[n] = math.sqrt(errs[n] ** 2 + add[j])
 
         params: dict[str, Estimate] = {}
         for n in names:
@@ -556,9 +698,11 @@ class FrictionFitter:
         metrics["n_outliers"] = n_out
         metrics["n_spikes_removed"] = int(sum(i["spikes"] for i in infos))
         metrics["residual_correlation_samples"] = float(inflate)
-        offs = [i["offset"] for i in infos if i["offset"] is not None]
-        if offs:
-            metrics["cylinder_pressure_offset"] = float(np.mean(offs))
+        if pooled is not None:
+            metrics["cylinder_pressure_offset"] = pooled.value
+            metrics["cylinder_pressure_offset_stderr"] = pooled.stderr
+            metrics["cylinder_pressure_offset_logs"] = pooled.n_readings
+            metrics["cylinder_pressure_offset_chi2_reduced"] = pooled.chi2 / pooled.dof if pooled.dof else 0.0
         elif fitted_offset is not None:
             metrics["cylinder_pressure_offset"] = float(fitted_offset[0])
             metrics["cylinder_pressure_offset_stderr"] = float(fitted_offset[1])

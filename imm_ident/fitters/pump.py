@@ -61,9 +61,14 @@ from imm_ident.fitters.friction import (
     odd_window,
     prepare,
     runs,
+    PooledOffset,
+    Signals,
+    ZeroReading,
+    offset_warning,
+    pool_offsets,
     savefig,
     smooth,
-    zero_flow_offset,
+    zero_flow_reading,
 )
 
 KINDS = ("dry_run", "melt_cushion")
@@ -119,6 +124,10 @@ class FlowSamples:
     supply: str = "pump_pressure"  # where p_p comes from
     drop_ratio: float | None = None  # measured valve drop / drop of (13a) with the constants
     from_ci: np.ndarray | None = None  # per sample: p_p from the cylinder transducer
+    # the supply line's pressure [Pa gauge, offset removed] over the whole log, not
+    # smoothed, as the balance takes it: (t, p) for the torque fit
+    supply_series: tuple[np.ndarray, np.ndarray] | None = None
+    readings: dict[str, Any] | None = None  # the log's own zero readings (ZeroReading)
 
     @property
     def starts(self) -> np.ndarray:
@@ -167,8 +176,69 @@ def valve_drop_coefficient(profile: dict[str, Any]) -> float | None:
     return rho / (2.0 * aA * aA) if aA > 0 else None
 
 
-def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: float = 1.0, offsets: dict[str, float] | None = None, t_block: float = 0.1) -> FlowSamples:
-    """The volume-balance samples of one dry run or melt cushion log (pump running)."""
+FLOW_CHANNELS = (["screw_position", "cylinder_pressure", "pump_pressure", "pump_speed"], ["screw_velocity", "servo_valve_opening"])
+PRESSURES = ("cylinder_pressure", "pump_pressure")
+
+
+def flow_signals(log: Any, needed_by: str) -> Signals:
+    """One log prepared for `flow_samples` (light smoothing: the block sums average)."""
+    return prepare(log, *FLOW_CHANNELS, needed_by, t_a=0.005)
+
+
+def zero_readings(sig: Signals, profile: dict[str, Any]) -> dict[str, ZeroReading | None]:
+    """The zero readings of both pressure transducers in one prepared log (dry runs)."""
+    x_stop = float(profile["constants"]["end_stop_position"]["value"]) if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+    return {ch: zero_flow_reading(sig, ch, x_stop) for ch in PRESSURES}
+
+
+def pooled_flow_samples(logs: Sequence[Any], profile: dict[str, Any], needed_by: str, **kw: Any) -> tuple[list[FlowSamples], dict[str, PooledOffset], list[str]]:
+    """`flow_samples` of several logs with each transducer's zero error pooled over them.
+
+    One sensor, one zero error (`friction.pool_offsets`): the zero readings of all dry
+    runs are pooled, and every log (melt cushions, which never show one, included) is
+    corrected with the pool's value, unless the readings disagree (then each dry run
+    keeps its own and a warning says so). Returns the samples in the order of `logs`,
+    the pooled offsets per channel and the warnings.
+    """
+    sigs = [flow_signals(lg, needed_by) for lg in logs]
+    reads = [zero_readings(sg, profile) for sg in sigs]
+    pooled: dict[str, PooledOffset] = {}
+    warnings: list[str] = []
+    for ch in PRESSURES:
+        po = pool_offsets([r[ch] for r in reads])
+        if po is None:
+            warnings.append(f"no zero-flow stretch to take the {ch} offset from; assumed zero")
+            continue
+        pooled[ch] = po
+        w = offset_warning(ch, po)
+        if w:
+            warnings.append(w)
+    samples = []
+    for k, (lg, sg) in enumerate(zip(logs, sigs)):
+        offs = {ch: po.per_log[k] for ch, po in pooled.items()}
+        samples.append(flow_samples(lg, profile, needed_by, offsets=offs, sig=sg, readings=reads[k], use_offsets=True, **kw))
+    return samples, pooled, warnings
+
+
+def flow_samples(
+    log: Any,
+    profile: dict[str, Any],
+    needed_by: str,
+    *,
+    n_min: float = 1.0,
+    offsets: dict[str, float] | None = None,
+    t_block: float = 0.1,
+    sig: Signals | None = None,
+    readings: dict[str, ZeroReading | None] | None = None,
+    use_offsets: bool = False,
+) -> FlowSamples:
+    """The volume-balance samples of one dry run or melt cushion log (pump running).
+
+    The pressure transducers' zero errors: the log's own zero readings, else `offsets`
+    (taken from other logs); with `use_offsets` the given `offsets` in any case (pooled
+    over several logs, `pooled_flow_samples`). `sig` and `readings` pass a log already
+    prepared by `flow_signals` and `zero_readings`.
+    """
     from imm_ident.fitters.segments import noise_sigma
     from imm_ident.models.oil import bulk_modulus
 
@@ -176,13 +246,14 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
     V0 = constant(profile, "cylinder_volume_at_zero", needed_by)
     constant(profile, "supply_line_volume", needed_by)
     constant(profile, "pump_displacement", needed_by)
-    x_stop = constant(profile, "end_stop_position", needed_by) if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
     p0 = ambient(profile)
-    sig = prepare(log, ["screw_position", "cylinder_pressure", "pump_pressure", "pump_speed"], ["screw_velocity", "servo_valve_opening"], needed_by, t_a=0.005)
+    sig = flow_signals(log, needed_by) if sig is None else sig
+    readings = zero_readings(sig, profile) if readings is None else readings
     offs: dict[str, float | None] = {}
-    for ch in ("cylinder_pressure", "pump_pressure"):
-        found, _ = zero_flow_offset(sig, ch, x_stop)
-        offs[ch] = found if found is not None else (offsets or {}).get(ch)
+    for ch in PRESSURES:
+        own = readings.get(ch)
+        given = (offsets or {}).get(ch)
+        offs[ch] = given if (use_offsets and given is not None) else (own.value if own is not None else given)
     # light smoothing only: the block sums below do the averaging
     p_ci = sig.smooth("cylinder_pressure") - (offs["cylinder_pressure"] or 0.0) + p0
     p_pm = sig.smooth("pump_pressure") - (offs["pump_pressure"] or 0.0) + p0
@@ -223,8 +294,11 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         # estimate is less sure than the pump transducer: the measured pump pressure there
         use = np.abs(drop) < max(2.0 * s_pm, 0.2e5)
         p_p, supply, from_ci = np.where(use, p_ci + drop, p_pm), "cylinder_pressure + valve drop (13a)", use
+        # the same unsmoothed, for the torque fit (which smooths its signals itself)
+        raw_p = np.where(use, sig.raw["cylinder_pressure"] - (offs["cylinder_pressure"] or 0.0) + drop, sig.raw["pump_pressure"] - (offs["pump_pressure"] or 0.0))
     else:
         from_ci = np.zeros(p_ci.size, bool)
+        raw_p = sig.raw["pump_pressure"] - (offs["pump_pressure"] or 0.0)
     # on the intervals between samples: differences of pressure and position are exact
     # over an interval, speed and pressures are taken at its middle (trapezoid rule)
     mid = lambda y: 0.5 * (y[:-1] + y[1:])  # noqa: E731
@@ -264,6 +338,8 @@ def flow_samples(log: Any, profile: dict[str, Any], needed_by: str, *, n_min: fl
         supply,
         ratio,
         from_ci[ok],
+        (sig.t, raw_p),
+        readings,
     )
 
 
@@ -476,15 +552,33 @@ class TorqueSamples:
     n: np.ndarray
     dn: np.ndarray
     dp: np.ndarray  # p_p - p_t [Pa]
+    window: int = 5  # samples of the smoothing filter
 
 
-def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float | None], *, t_s: float = 0.02) -> TorqueSamples:
+def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float | None], *, t_s: float = 0.02, supply: tuple[np.ndarray, np.ndarray] | None = None, lead: float = 0.0) -> TorqueSamples:
     """Drive torque with speed, acceleration and pressure rise on the torque's clock.
 
     The torque often comes slower (over a fieldbus) than the speed. Everything is put on a
-    uniform grid at the torque's rate and passes the same smoothing filter (`t_s` [s]);
-    the acceleration is the derivative of the smoothed speed, so that (10) holds for the
-    smoothed signals as it does for the raw ones.
+    uniform grid at the torque's rate and passes the same smoothing filter (`t_s` [s]).
+    Eq. (10) is then taken on the intervals between samples: the speed difference over
+    an interval is exactly the mean acceleration there, and the torque, speed and
+    pressure are taken at its middle (the trapezoid rule for their means). A central
+    difference of the smoothed speed instead is the acceleration averaged over two
+    intervals, set against the torque at one instant: where the pump's acceleration
+    jumps (a speed step starting, 900 rev/s^2 give 110 N m of inertia torque) that
+    mismatch was 15-30 N m over a few samples at 250 Hz, which the outlier cut hid on
+    clean logs and which with noise pulled d_c_mot and d_v_mot 6-40 % low.
+
+    The pressure rise is that of the supply line as the volume balance takes it
+    (`supply` = (t [s], p [Pa gauge, offset removed]) of `FlowSamples.supply_series`:
+    the cylinder transducer plus the valve drop (13a) where that drop is small), else
+    the pump transducer. It is a regressor of (10): the pump transducer's noise
+    (0.5-1 bar) on it attenuates the hydraulic torque's slope at the low pressures of
+    the strokes, where the pressure follows the speed, and d_v_mot took that up
+    (+17 % at 1 kHz, +70 % at 250 Hz with doubled noise).
+
+    `lead` [s]: how far the logged torque leads the speed it drives; the torque logged
+    at t - lead is taken for the time t (`torque_lead`).
     """
     log.require("pump_speed", "pump_pressure", "motor_torque", needed_by="`imm-ident fit pump`")
     tq = log["motor_torque"]
@@ -497,13 +591,33 @@ def torque_samples(log: Any, profile: dict[str, Any], offsets: dict[str, float |
         raise FitFailed("pump: too few samples of motor_torque overlap pump_speed and pump_pressure", path=log.path)
     dt = 1.0 / rate
     w = odd_window(rate, t_s)
-    tau = smooth(despike(np.interp(tt, tq.t, tq.values))[0], w, 0, dt)
+    # spikes out on the torque's own samples (interpolated, a spike splits over two)
+    tau = smooth(np.interp(tt - lead, tq.t, despike(tq.values)[0]), w, 0, dt)
     n = smooth(np.interp(tt, n_ch.t, n_ch.values), w, 0, dt)
-    dn = np.gradient(n, dt)
-    dp = smooth(np.interp(tt, p_ch.t, p_ch.values), w, 0, dt) - (offsets.get("pump_pressure") or 0.0)
+    if supply is not None:
+        dp = smooth(np.interp(tt, *supply), w, 0, dt)
+    else:
+        dp = smooth(np.interp(tt, p_ch.t, p_ch.values), w, 0, dt) - (offsets.get("pump_pressure") or 0.0)
+    # on the intervals: exact mean acceleration, the rest at the middle (trapezoid)
+    mid = lambda y: 0.5 * (y[:-1] + y[1:])  # noqa: E731
+    dn = np.diff(n) / dt
+    tt, tau, n, dp = mid(tt), mid(tau), mid(n), mid(dp)
     h = w
     sl = slice(h, tt.size - h)
-    return TorqueSamples(log.name, tt[sl], tau[sl], n[sl], dn[sl], dp[sl])
+    return TorqueSamples(log.name, tt[sl], tau[sl], n[sl], dn[sl], dp[sl], w)
+
+
+def _huber(X: np.ndarray, y: np.ndarray, iterations: int = 8) -> tuple[np.ndarray, np.ndarray, float]:
+    """Linear least squares with Huber weights (IRLS): coefficients, residuals, robust sigma."""
+    w = np.ones(y.size)
+    for _ in range(iterations):
+        Xw = X * w[:, None]
+        th = np.linalg.solve(X.T @ Xw + 1e-12 * np.eye(X.shape[1]), Xw.T @ y)
+        r = y - X @ th
+        s = 1.4826 * float(np.median(np.abs(r - np.median(r)))) or 1e-3
+        z = np.abs(r) / (1.345 * s)
+        w = np.where(z <= 1.0, 1.0, 1.0 / np.maximum(z, 1e-12))
+    return th, r, s
 
 
 def _knots(p_lo: float, p_max: float) -> np.ndarray:
@@ -518,8 +632,9 @@ class PumpFitter:
     subsystem = "pump"
     experiments = KINDS
 
-    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, eta_hm_max_stderr: float = 0.01, **options: Any) -> None:
+    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, eta_hm_max_stderr: float = 0.005, lead_gain: float = 0.05, **options: Any) -> None:
         self.n_min = n_min
+        self.lead_gain = lead_gain  # relative drop of the torque loss a torque lead must bring
         self.eta_hm_max_stderr = eta_hm_max_stderr  # knots less sure than this are left out
         self.n_still = n_still
         self.options = options
@@ -558,28 +673,15 @@ class PumpFitter:
             warnings.append("no log has pump_speed_setpoint and pump_speed: dead_time not fitted")
 
         # 2. volumetric efficiency ------------------------------------------------------
-        samples = []
-        offsets: dict[str, list[float]] = {"cylinder_pressure": [], "pump_pressure": []}
-        # dry runs first: only they show the sensors' zero errors; the others take them
-        logs = sorted(logs, key=lambda lg: lg.experiment != "dry_run")
-        mean_off: dict[str, float] = {}
-        for lg in logs:
-            fs = flow_samples(lg, profile, "pump", n_min=self.n_min, offsets=mean_off if lg.experiment != "dry_run" else None)
-            samples.append(fs)
-            if lg.experiment == "dry_run":
-                for k, v in fs.offsets.items():
-                    if v is not None:
-                        offsets[k].append(v)
-                mean_off = {k: float(np.mean(v)) for k, v in offsets.items() if v}
-        # logs without a zero-flow stretch take the sensors' offsets from the others
-        for i, (lg, fs) in enumerate(zip(logs, samples)):
-            if lg.experiment == "dry_run" and any(fs.offsets[k] is None and k in mean_off for k in fs.offsets):
-                samples[i] = flow_samples(lg, profile, "pump", n_min=self.n_min, offsets=mean_off)
-        for k, v in mean_off.items():
-            metrics[f"{k}_offset"] = v
-        for k in ("cylinder_pressure", "pump_pressure"):
-            if k not in mean_off:
-                warnings.append(f"no zero-flow stretch to take the {k} offset from; assumed zero")
+        # one zero error per transducer, pooled over the dry runs (the cushions never
+        # show one); each log's own scatters with the noise over its short rest
+        all_samples, pooled, w_off = pooled_flow_samples(logs, profile, "pump", n_min=self.n_min)
+        warnings.extend(w_off)
+        mean_off = {k: po.value for k, po in pooled.items()}
+        for k, po in pooled.items():
+            metrics[f"{k}_offset"] = po.value
+            metrics[f"{k}_offset_stderr"] = po.stderr
+        samples = all_samples
         samples = [s for s in samples if s.t.size > 10]
         if not samples:
             raise FitFailed("pump: no samples with the pump delivering (pump_speed > 1 rev/s) in the logs")
@@ -658,7 +760,15 @@ class PumpFitter:
         # 3. torque ---------------------------------------------------------------------
         with_tq = [lg for lg in logs if "motor_torque" in lg]
         if with_tq:
-            ts = [torque_samples(lg, profile, {"pump_pressure": mean_off.get("pump_pressure")}) for lg in with_tq]
+            series = {id(lg): fs.supply_series for lg, fs in zip(logs, all_samples)}
+
+            def make(lead: float) -> list[TorqueSamples]:
+                return [torque_samples(lg, profile, {"pump_pressure": mean_off.get("pump_pressure")}, supply=series.get(id(lg)), lead=lead) for lg in with_tq]
+
+            dt_tq = float(np.median([np.median(np.diff(lg["motor_torque"].t)) for lg in with_tq]))
+            lead = self._torque_lead(make, V_th, dt_tq)
+            metrics["torque_lead"] = lead
+            ts = make(lead)
             uses.append("motor_torque")
             tq = self._fit_torque(ts, V_th, params, curves, corr, metrics, warnings)
             plot["torque"] = tq
@@ -687,16 +797,14 @@ class PumpFitter:
             plot_data=plot,
         )
 
-    def _fit_torque(self, ts: list[TorqueSamples], V_th, params, curves, corr, metrics, warnings):
-        """Eq. (10) rearranged is linear in J_p, d_c_mot, d_v_mot and in 1/eta_hm at the
-        knots (1/eta_hm interpolated linearly between them): a linear lmfit model."""
-        import lmfit
-
-        dp_max = max(float(np.percentile(s.dp, 99.5)) for s in ts)
-        # below the lowest pressures reached the torque (9) says nothing of eta_hm
-        dp_all = np.concatenate([s.dp[np.abs(s.n) > self.n_still] for s in ts])
-        dp_lo = max(0.0, float(np.percentile(dp_all, 1.0))) if dp_all.size else 0.0
-        knots = _knots(dp_lo, max(dp_max, dp_lo + 1e5))
+    def _torque_design(self, ts: list[TorqueSamples], V_th: float, knots: np.ndarray | None = None):
+        """The linear model of (10): design matrix, torque, usable samples, knots, hats."""
+        if knots is None:
+            dp_max = max(float(np.percentile(s.dp, 99.5)) for s in ts)
+            # below the lowest pressures reached the torque (9) says nothing of eta_hm
+            dp_all = np.concatenate([s.dp[np.abs(s.n) > self.n_still] for s in ts])
+            dp_lo = max(0.0, float(np.percentile(dp_all, 1.0))) if dp_all.size else 0.0
+            knots = _knots(dp_lo, max(dp_max, dp_lo + 1e5))
         tau = np.concatenate([s.tau for s in ts])
         n = np.concatenate([s.n for s in ts])
         dn = np.concatenate([s.dn for s in ts])
@@ -712,6 +820,48 @@ class PumpFitter:
             e[k] = 1.0
             phi[:, k] = np.interp(dpc, knots, e)
         X = np.column_stack([2 * math.pi * dn, np.sign(n), n, phi * (V_th * dp / (2 * math.pi))[:, None]])  # eqs. (9)-(11)
+        return X, tau, ok, knots, phi, n, dn, dp
+
+    def _torque_lead(self, make, V_th: float, dt: float) -> float:
+        """How far the logged torque leads the speed [s].
+
+        A drive holds its torque command over a control cycle, and the speed it logs is
+        the one that command produces by the cycle's end: the torque leads its speed by
+        part of a cycle (half the 1 ms cycle on the bundled logs), and a fieldbus or a
+        current filter may delay it instead. Where the pump accelerates fast the inertia
+        term of (10) turns such a shift into a torque error (0.5 ms at 400 rev/s^2 per
+        4 ms: about 1.5 N m), which pulled d_c_mot and d_v_mot low. The lead is the one
+        that minimises the Huber loss of the linear model (10), a bounded scalar search
+        from 0 to one torque sample: a held command leads, it does not lag. It is kept
+        only when it lowers that loss by more than `lead_gain` (5 %): on the synthetic
+        logs of the tests, whose torque has no lead, the search finds a spurious
+        0.4-0.7 ms that lowers the loss by 4 % at most and bends eta_hm at low
+        pressure by 2 points; on the bundled experiments (0.6-0.8 ms) it drops by
+        10-21 %.
+        `make(lead)` returns the torque samples. 0 when it is not kept.
+        """
+        from scipy.optimize import minimize_scalar
+
+        X, tau, ok, knots, *_ = self._torque_design(make(0.0), V_th)
+        _, r, s0 = _huber(X[ok], tau[ok])
+
+        def cost(lead: float) -> float:
+            Xl, yl, okl, *_ = self._torque_design(make(lead), V_th, knots)
+            _, rl, _ = _huber(Xl[okl], yl[okl], iterations=4)
+            z = np.abs(rl) / (1.345 * s0)
+            return float(np.sum(np.where(z <= 1.0, 0.5 * z * z, z - 0.5)))
+
+        sol = minimize_scalar(cost, bounds=(0.0, dt), method="bounded", options={"xatol": 1e-3 * dt})
+        if sol.fun > (1.0 - self.lead_gain) * cost(0.0):
+            return 0.0
+        return float(sol.x)
+
+    def _fit_torque(self, ts: list[TorqueSamples], V_th, params, curves, corr, metrics, warnings):
+        """Eq. (10) rearranged is linear in J_p, d_c_mot, d_v_mot and in 1/eta_hm at the
+        knots (1/eta_hm interpolated linearly between them): a linear lmfit model."""
+        import lmfit
+
+        X, tau, ok, knots, phi, n, dn, dp = self._torque_design(ts, V_th)
         names = ["inertia", "d_c_mot", "d_v_mot"] + [f"inv_eta_{k}" for k in range(knots.size)]
         pars = lmfit.Parameters()
         pars.add("inertia", value=0.01, min=1e-6, max=10.0)
@@ -721,15 +871,30 @@ class PumpFitter:
             pars.add(f"inv_eta_{k}", value=1.0 / 0.85, min=1.0, max=5.0)
 
         # robust start: iteratively reweighted least squares (Huber), then the outlier cut
-        Xo, yo = X[ok], tau[ok]
-        wts = np.ones(yo.size)
-        for _ in range(8):
-            Xw = Xo * (wts * wts)[:, None]
-            th0 = np.linalg.solve(Xo.T @ Xw + 1e-12 * np.eye(Xo.shape[1]), Xw.T @ yo)
-            r = yo - Xo @ th0
-            s_ = 1.4826 * float(np.median(np.abs(r - np.median(r)))) or 1e-3
-            z = np.abs(r) / (1.345 * s_)
-            wts = np.sqrt(np.where(z <= 1.0, 1.0, 1.0 / np.maximum(z, 1e-12)))
+        th0, r, s_ = _huber(X[ok], tau[ok])
+        # intervals the torque's clock does not resolve: a step of the acceleration by
+        # da inside an interval makes the trapezoid mean of the torque there off by up
+        # to pi J_p |da|, and da shows as the second difference of the intervals' mean
+        # accelerations, which that error equals (pi J_p |d2|; for a smooth change it
+        # overstates the error sixfold); at 250 Hz a speed step's 2 ms torque pulse is
+        # caught or missed by a sample. Those within the noise are kept, the others left
+        # out: chosen by the speed signal, not by the torque's residual, so that the
+        # torque's noise selects nothing
+        J0 = max(float(th0[0]), 0.0)
+
+        def unresolved(s: TorqueSamples) -> np.ndarray:
+            d2 = np.convolve(s.dn, [1.0, -2.0, 1.0], mode="same") if s.dn.size > 2 else np.zeros(s.dn.size)
+            # a second difference within 5 of its own noise (the speed's) is no step
+            noise = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) if d2.size else 0.0
+            step = (math.pi * J0 * np.abs(d2) > s_) & (np.abs(d2) > 5.0 * noise)
+            # the smoothing spreads such an error over its window: grown by half of it
+            return grow(step, s.window // 2 + 1)
+
+        fast = ok & np.concatenate([unresolved(s) for s in ts])
+        if fast.any() and int((ok & ~fast).sum()) > 10 * X.shape[1]:
+            ok &= ~fast
+            th0, r, s_ = _huber(X[ok], tau[ok])
+        metrics["torque_unresolved_intervals"] = int(fast.sum())
         sigma = s_
         keep = ok.copy()
         keep[ok] = np.abs(r) < 5 * sigma
