@@ -66,12 +66,28 @@ def liquid_inverse_constants(b0, b1, b2, p0):
 
 
 @njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
-def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, cr1, cA1, cD0):
+def oil_pressure(rho, P, ib, iu, ic):
     """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
 
-    cs, cr1, cA1, cD0: the constants of the liquid inverse when beta1^2 > 4 beta0 beta2
-    (cs = 0 otherwise), computed once in `liquid_inverse_constants`.
+    The oil's parameters are read from P: beta0..beta2 at ib..ib+2, the density at the
+    upper vapour pressure at iu, and at ic..ic+3 cs, cr1, cA1, cD0, the constants of the
+    liquid inverse when beta1^2 > 4 beta0 beta2 (cs = 0 otherwise), computed once in
+    `liquid_inverse_constants`.
     """
+    rho0 = P[I_RHO0]
+    b0 = P[ib]
+    b1 = P[ib + 1]
+    b2 = P[ib + 2]
+    p0 = P[I_P0]
+    pvu = P[I_PVU]
+    pvl = P[I_PVL]
+    rhogl = P[I_RHOGL]
+    kappa = P[I_KAPPA]
+    rho_u = P[iu]
+    cs = P[ic]
+    cr1 = P[ic + 1]
+    cA1 = P[ic + 2]
+    cD0 = P[ic + 3]
     if rho >= rho_u:
         F = math.log(rho / rho0)
         if cs != 0.0:
@@ -145,12 +161,10 @@ def oil_pressure(rho, rho0, b0, b1, b2, p0, pvu, pvl, rhogl, kappa, rho_u, cs, c
 def oil_pressures(y, P):
     """(p_ci, p_p) [Pa] from the oil masses y[2], y[3] and the chamber volume at y[0]."""
     Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
-    p0 = P[I_P0]
     pf = P[I_PFLOOR]
-    pci = oil_pressure(max(y[2], 0.0) / Vc, P[I_RHO0], P[I_BC0], P[I_BC1], P[I_BC2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_C],
-                       P[I_OC], P[I_OC + 1], P[I_OC + 2], P[I_OC + 3])
-    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P[I_RHO0], P[I_BP0], P[I_BP1], P[I_BP2], p0, P[I_PVU], P[I_PVL], P[I_RHOGL], P[I_KAPPA], P[I_RHOU_P],
-                      P[I_OP], P[I_OP + 1], P[I_OP + 2], P[I_OP + 3])
+    # (int(): one signature for both oils, not one per literal index)
+    pci = oil_pressure(max(y[2], 0.0) / Vc, P, int(I_BC0), int(I_RHOU_C), int(I_OC))
+    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P, int(I_BP0), int(I_RHOU_P), int(I_OP))
     return max(pci, pf), max(pp, pf)
 
 
