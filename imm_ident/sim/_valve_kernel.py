@@ -20,6 +20,11 @@ Scheme, step h (docs/models-valve.md, "Integration"):
   setting the step is solved again with the line held at it;
 - relief transient: the exact zero-order-hold discretisation of the second-order
   system of 6.1.4.1 (its transition matrix Phi computed once by the caller).
+
+Compiled without numba's reference counting (`_nrt=False`): nothing here allocates (the
+caller passes every array, work arrays included). Slots and event codes passed to the
+helpers are int variables, never literal constants: numba compiles a function once more
+for each literal argument.
 """
 
 from __future__ import annotations
@@ -70,7 +75,7 @@ def series_slopes(t, v):
     return s
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _curve(xk, yk, mk, ik, x, hint, j):
     """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py).
 
@@ -104,7 +109,7 @@ def _curve(xk, yk, mk, ik, x, hint, j):
             + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1])
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _seek(tk, t, ptr, j):
     """Index i with tk[i] <= t < tk[i+1] (tk[0] < t < tk[-1]); ptr[j] only moves forward."""
     i = ptr[j]
@@ -116,7 +121,7 @@ def _seek(tk, t, ptr, j):
     return i
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _linear(tk, vk, sk, t, ptr, j):
     """Sampled series at t, linear between samples, held outside (a logged input).
 
@@ -131,7 +136,7 @@ def _linear(tk, vk, sk, t, ptr, j):
     return vk[i] + (t - tk[i]) * sk[i]
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _held(tk, vk, t, ptr, j):
     """Sampled series at t, each sample held until the next (a controller's output)."""
     n = tk.size
@@ -142,7 +147,7 @@ def _held(tk, vk, t, ptr, j):
     return vk[_seek(tk, t, ptr, j)]
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _event(ev_t, ev_code, n_ev, t, code):
     """Record an event (as many as the buffers hold; the count goes on)."""
     if n_ev < ev_t.size:
@@ -151,14 +156,14 @@ def _event(ev_t, ev_code, n_ev, t, code):
     return n_ev + 1
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _orifice_step(r, hk):
     """Root of d = r - hk sgn(d) sqrt|d| (backward Euler of the orifice, 6.13): sqrt|d|, sgn."""
     u = 0.5 * (-hk + math.sqrt(hk * hk + 4.0 * abs(r)))
     return u, (1.0 if r >= 0.0 else -1.0)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc_m, rc_i,
               in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, prof_i, ff_k, ff_v, ff_i,
               pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code, ptr, lin_prof, lin_ff, state):

@@ -14,6 +14,12 @@ switches exactly where the event function crosses zero.
 
 Nothing here is imported by `imm-ident --help`: numba compiles (or loads from its
 cache) only when a simulation runs.
+
+Compiled without numba's reference counting (`_nrt=False`): nothing here allocates (the
+caller passes every array, work arrays included), and the counting cost a dozen atomic
+operations per call of the right-hand side, about a third of the kernel's time. Flags,
+hints and indices passed between the functions are variables, never literal constants
+(`int(0)`, `bool(False)`): numba compiles a function once more for each literal argument.
 """
 
 from __future__ import annotations
@@ -65,7 +71,7 @@ def liquid_inverse_constants(b0, b1, b2, p0):
     return s, r1, p0 + r1, b1 + s - 2.0 * b2 * r1
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def oil_pressure(rho, P, ib, iu, ic):
     """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
 
@@ -157,7 +163,7 @@ def oil_pressure(rho, P, ib, iu, ic):
     return x
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def oil_pressures(y, P):
     """(p_ci, p_p) [Pa] from the oil masses y[2], y[3] and the chamber volume at y[0]."""
     Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
@@ -168,7 +174,7 @@ def oil_pressures(y, P):
     return max(pci, pf), max(pp, pf)
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def hermite(xk, yk, mk, x):
     """Profile curve at x (held at the ends); twin of imm_ident.models.curves.hermite_eval."""
     n = xk.size
@@ -193,7 +199,7 @@ def hermite(xk, yk, mk, x):
     return (2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo] + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1]
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def series_hint(tq, T, V, cnt, hint):
     """`series_at` with a starting index (inputs are read forward in time): (value, slope, index)."""
     if cnt == 0:
@@ -211,7 +217,7 @@ def series_hint(tq, T, V, cnt, hint):
     return V[lo] + sl * (tq - T[lo]), sl, lo
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy):
     """dy/dt of the state (x_s, v_s, m_ci, m_p, p_ac); returns F_tot [N] of eq. (1).
 
@@ -297,7 +303,7 @@ def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy
     return F
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _lusolve(LU, perm, b, out):
     n = LU.shape[0]
     for i in range(n):
@@ -314,7 +320,7 @@ def _lusolve(LU, perm, b, out):
         out[i] = s / LU[i, i]
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, J, W, perm, scale, jstate):
     """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
 
@@ -405,7 +411,7 @@ def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, fill
             ynew[i] = 0.0  # an empty volume (m = 0) or p_ac = 0; never reached in practice
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, t_fe, r_fe, C, ctrl_mode, g, tmp):
     """Event functions; an event fires where its g goes from > 0 to <= 0 (nan: inactive)."""
     p0 = P[I_P0]
@@ -437,7 +443,7 @@ def _event_values(t, y, P, rx, ry, rm, n_p, xsv, at_stop, contact, x_c, filled, 
             g[EV_SWITCH] = (C[C_SWVAL] + p0) - y[4]
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True)
+@njit(cache=True, error_model="numpy", _nrt=False, no_cpython_wrapper=True)
 def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw, integ, n_act, n_prev, u_prev, Tc):
     """One controller tick: returns (n_d, new integrator, new speed reference).
 
@@ -510,7 +516,7 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
     return n_cmd, new_integ, u_ref
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def simulate_kernel(
     P, rx, ry, rm, ex, ey, em,
     np_T, np_V, np_cnt, sv_T, sv_V,
