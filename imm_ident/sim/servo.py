@@ -45,7 +45,7 @@ P_FLOOR = 1.0e-3
 # Step length of the fast solver: 0.5 ms under a controller (the datasets are made so),
 # 1 ms in a replay of logged inputs (validation); the finite-difference Jacobian is
 # refreshed every JAC_AGE of simulated time (every 8 steps of 0.5 ms, 4 of 1 ms).
-# docs/models-servo.md ("Benchmark") gives the accuracy of both against a tight
+# docs/models-servo.md ("Speed and accuracy") gives the accuracy of both against a tight
 # reference.
 H_DEFAULT = 5.0e-4
 H_REPLAY = 1.0e-3
