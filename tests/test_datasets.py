@@ -144,8 +144,9 @@ def test_every_log_has_its_metadata_and_channels(plan):
 
 
 def test_regenerating_logs_gives_the_same_bytes(tmp_path):
-    # one CSV and one MCAP of the valve machine: both writers, and the quickest simulator
-    names = ["relief_valve_steps_2V.csv", "relief_valve_steps_5V.mcap"]
+    # one CSV and one MCAP of the valve machine (both writers, the quickest simulator) and
+    # one controller run of the servo machine (its solver settings are the datasets' own)
+    names = ["relief_valve_steps_2V.csv", "relief_valve_steps_5V.mcap", "melt_cushion_small.mcap"]
     ds.generate(tmp_path, only=names, verbose=False)
     for plan in ds.PLANS:
         if plan.name in names:

@@ -42,9 +42,10 @@ OIL_TEMPERATURE = 313.15
 DP_REG = 1.0e3
 V_REG = 1.0e-4
 P_FLOOR = 1.0e-3
-# Step length of the fast solver: 0.5 ms under a controller (the datasets are made so),
+# Step length of the fast solver: 0.5 ms under a controller (the datasets ask for 0.25 ms),
 # 1 ms in a replay of logged inputs (validation); the finite-difference Jacobian is
-# refreshed every JAC_AGE of simulated time (every 8 steps of 0.5 ms, 4 of 1 ms).
+# refreshed every JAC_EVERY steps under a controller and every JAC_AGE of simulated
+# time in a replay (4 steps of 1 ms).
 # docs/models-servo.md ("Speed and accuracy") gives the accuracy of both against a tight
 # reference.
 H_DEFAULT = 5.0e-4
@@ -457,7 +458,8 @@ def simulate(
     h : step length of the fast solver [s] (rounded down to divide dt_out); default
         H_DEFAULT (0.5 ms) with a controller, H_REPLAY (1 ms) in a replay
     jac_every : the fast solver's finite-difference Jacobian is refreshed every this
-        many steps (and after every event); default: every JAC_AGE (4 ms) of steps
+        many steps (and after every event); default: JAC_EVERY (8) with a controller,
+        every JAC_AGE (4 ms) of steps in a replay
     rtol, atol : tolerances of the scipy solvers
     """
     if experiment not in EXPERIMENTS:
@@ -547,7 +549,8 @@ def _run_fast(m, replay, controller, y0, t0, n_out, dt_out, h, dp_reg, v_reg, ja
     sub = max(1, int(math.ceil(dt_out / h - 1e-9)))
     hh = dt_out / sub
     if jac_every is None:
-        jac_every = max(1, int(round(JAC_AGE / hh)))
+        # controller runs (the datasets, at any h) keep the step count they were made with
+        jac_every = JAC_EVERY if controller is not None else max(1, int(round(JAC_AGE / hh)))
     sv_T, sv_V = _valve_arrays(replay)
     if controller is not None:
         C, vp_x, vp_v, pk_t, pk_p = controller.pack()
