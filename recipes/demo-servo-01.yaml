@@ -11,8 +11,10 @@ fit:
   # line's modulus alongside, which leaves eta_voln less well determined
   pump@refit: ['../datasets/demo-servo-01/dry_run_[1-6].mcap', ../datasets/demo-servo-01/melt_cushion_*.mcap]
   flow-index: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
-  filling: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
-  filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap, ../datasets/demo-servo-01/injection_B_fast.csv]
+  # filling: the slow and fast injections and the two packing tests (150 bar hydraulic
+  # packing), which separate r_fz, t_fz1 and t_fz2 of (24)
+  filling: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap, ../datasets/demo-servo-01/injection_A_pack_slow.mcap, ../datasets/demo-servo-01/injection_A_pack_fast.mcap]
+  filling@B: [../datasets/demo-servo-01/injection_B_slow.mcap, ../datasets/demo-servo-01/injection_B_fast.csv, ../datasets/demo-servo-01/injection_B_pack_slow.mcap, ../datasets/demo-servo-01/injection_B_pack_fast.mcap]
 options:
   filling@B: {mold: B}
 validate:
@@ -47,12 +49,4 @@ truth:
     molds.B.r_no_x[0.0266:]: 15%
     pump.eta_vol0: 0.005
     oil.supply_line.beta0: 5%
-  known:
-    # the packing fit of (24) does not separate r_fz, t_fz1 and t_fz2 on these logs yet
-    # (docs/fitters-process.md, "Known limit"): reported, not failing the machine
-    molds.A.t_fz1: packing parameters not yet separated
-    molds.A.t_fz2: packing parameters not yet separated
-    molds.A.r_fz: packing parameters not yet separated
-    molds.B.t_fz1: packing parameters not yet separated
-    molds.B.t_fz2: packing parameters not yet separated
 output: ../out/demo-servo-01.yaml

@@ -119,13 +119,38 @@ def test_filling_recovers_curve_fill_start_and_end(mold, kind, k):
     assert x[0] == pytest.approx(res.params["fill_end"].value) and x[-1] == pytest.approx(res.params["fill_start"].value)
 
 
-@pytest.mark.xfail(reason="r_fz and t_fz1 of (24) are strongly correlated in packing; the position fit misses issue 8's 10 %/15 % (see docs/fitters-process.md)", strict=False)
+@functools.lru_cache(maxsize=None)
+def packing_fit(mold: str):
+    """The two injections of `filling_fit` and two packing tests at 1500 bar melt."""
+    prof = truth_profile()
+    high = tuple(injection_log(prof, mold, v, seed=31 + i, p_hold=1.5e8) for i, v in enumerate((0.04, 0.12)))
+    return FillingFitter().fit(list(logs(mold, (0.04, 0.12), "sensor") + high), prof)
+
+
+def within_tolerance_and_errors(res, m, k=1.0):
+    """Issue 8's packing tolerances (times k), and the stated errors cover the deviations."""
+    for key, tol in (("t_fz1", 0.10), ("t_fz2", 0.10), ("r_fz", 0.15)):
+        e, true = res.params[key], m[key]["value"]
+        assert abs(e.value / true - 1.0) < tol * k, (key, e.value, true)
+        assert e.stderr is not None and abs(e.value - true) < 3.0 * e.stderr, (key, e.value, e.stderr, true)
+
+
 @pytest.mark.parametrize("mold", ["A", "B"])
 def test_filling_packing_parameters(mold):
-    res = filling_fit(mold, "sensor")
+    res = packing_fit(mold)
     m = truth_profile()["molds"][mold]
-    for key, tol in (("t_fz1", 0.10), ("t_fz2", 0.10), ("r_fz", 0.15)):
-        assert abs(res.params[key].value / m[key]["value"] - 1.0) < tol, key
+    within_tolerance_and_errors(res, m)
+    assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 0.02e-3
+    # the compressibility correction of the packing fit stays small with the true polymer
+    assert "compressibility corrected by" in res.method
+
+
+def test_filling_packing_needs_the_high_pressure_logs():
+    """Without the packing tests the three parameters are not separated: their stated
+    errors are larger than the tolerances (and the report says they are correlated)."""
+    res = filling_fit("A", "sensor")
+    assert res.params["t_fz1"].stderr > 0.10 * truth_profile()["molds"]["A"]["t_fz1"]["value"]
+    assert any("correlated" in w for w in res.warnings)
 
 
 def test_filling_packing_model_reproduces_positions_and_flags_correlations():
@@ -238,6 +263,23 @@ def test_bundled_filling(mold, drop_melt, k):
 
 
 @needs_dataset
+@pytest.mark.parametrize("mold", ["A", "B"])
+def test_bundled_packing_parameters(mold):
+    """Issue 8's packing tolerances on the bundled injections the recipe fits: slow and
+    fast (stepped packing) and the two packing tests at 150 bar hydraulic."""
+    from imm_ident.logs import read_log
+    from imm_ident.profile import read_profile
+
+    prof = read_profile(DATASET / "truth.yaml")
+    fast = "injection_B_fast.csv" if mold == "B" else "injection_A_fast.mcap"
+    names = [f"injection_{mold}_slow.mcap", fast, f"injection_{mold}_pack_slow.mcap", f"injection_{mold}_pack_fast.mcap"]
+    res = FillingFitter().fit([read_log(DATASET / f) for f in names], prof)
+    m = prof["molds"][mold]
+    assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 0.02e-3
+    within_tolerance_and_errors(res, m)
+
+
+@needs_dataset
 def test_bundled_filling_cli_writes_section(tmp_path):
     import shutil
 
@@ -278,17 +320,20 @@ def _simulated_250hz(mold: str):
 
 
 @needs_dataset
-def test_simulated_250hz_without_melt_sensor_doubled_noise():
-    prof, lgs = _simulated_250hz("A")
+@pytest.mark.parametrize("mold", ["A", "B"])
+def test_simulated_250hz_without_melt_sensor_doubled_noise(mold):
+    prof, lgs = _simulated_250hz(mold)
     assert len(lgs) >= 2 and all("melt_pressure" not in lg for lg in lgs)
     n = FlowIndexFitter().fit(lgs, prof).params["flow_index"].value
     assert abs(n - prof["polymers"]["PP"]["flow_index"]["value"]) < 0.04
     res = FillingFitter().fit(lgs, prof)
-    m = prof["molds"]["A"]
+    m = prof["molds"][mold]
     assert abs(res.params["fill_start"].value - m["fill_start"]["value"]) < 1.0e-3
     assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 1.0e-3
-    med, worst = curve_errors(res, "A")
+    med, worst = curve_errors(res, mold)
     assert med < 0.10 and worst < 0.30
+    # the packing tests are among the plans: (24) within twice issue 8's tolerances
+    within_tolerance_and_errors(res, m, k=2.0)
 
 
 @needs_dataset

@@ -16,12 +16,19 @@ From one or more `injection` logs into one mold:
 4. the fill end x_s,fe: from the mold volume when given (x_s,fe = x_s,f0 - V_mo / A_ac),
    from a given pressure limit (Remark 4), else where the resistance stops following the
    screw position and starts to follow time, (25): a change-point fit of a smooth
-   ln r_no,x(x) before against (24) after, over a grid of candidate fill ends;
+   ln r_no,x(x) before against (24) after, over a grid of candidate fill ends above the
+   lowest point of every log (each log passes the fill end), then the chi-square profile
+   of the packing fit of step 6 over the fill end;
 5. r_no,x(x) over the filling stroke: robust medians of ln r_no in position bins of all
    logs together, knots chosen adaptively (a knot is added where the pchip through the
    knots so far misses the bins by more than their error), pchip, pointwise errors;
-6. r_fz, t_fz1, t_fz2 of (24) by lmfit on ln r_no(t) after the fill end, with
-   r_no,t(t_fe) = r_no,x(x_s,fe) (continuity of (25)).
+6. r_fz, t_fz1, t_fz2 of (24) by lmfit on the screw position after the fill end ((21)
+   integrated with the measured pressure, unsmoothed; one position offset per log), with
+   r_no,t(t_fe) = r_no,x(x_s,fe) (continuity of (25)) fitted too and written as the end
+   knot of r_no,x; the melt's compressibility 1/beta of the bulk-modulus fit corrected by
+   a constant and a pressure-linear term fitted alongside; the fill end freed within
+   20 um; in packing the force balance (1) on the precise cylinder pressure is combined
+   with the melt sensor (inverse-variance weights) when the profile has friction.
 """
 
 from __future__ import annotations
@@ -70,6 +77,11 @@ class Prepared:
     sd_q: np.ndarray | None = None  # 1-sigma noise of q [m^3/s]
     t_fe: float = math.nan  # fill end time of this log [s]
     i_fe: int = -1
+    x_raw: np.ndarray | None = None  # the encoder's position on the grid, unsmoothed [m]
+    p_pack: np.ndarray | None = None  # gauge melt pressure for the packing fit, unsmoothed [Pa]
+    sigma_pack: float = math.nan  # noise of p_pack [Pa]
+    pack_source: str = ""
+    x_quantum: float = 0.0  # the encoder count [m] (0: none seen)
 
 
 def _first(mask: np.ndarray, start: int = 0) -> int:
@@ -157,10 +169,54 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     # the contact transient: most of the stroke still compresses the melt, and the
     # smoothed derivatives are biased within a window of the kink at the contact
     bad |= (q < 0.6 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
-    bad[: max(i_f0, 0) + int(round(sig.window / sig.dt))] = True
+    bad[: max(i_f0, 0) + int(round(2.0 * sig.window / sig.dt))] = True
     ln_r[bad] = np.nan
     sd[bad] = np.nan
-    return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q)
+    ch = log["screw_position"]
+    x_raw = np.interp(sig.t, ch.t, ch.values)
+    return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q,
+                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum_of(ch.values))
+
+
+def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window: float, max_rms: float = 3e5) -> str | None:
+    """Put the force-balance melt pressure (1) into `pr.p_pack` when it is the better one.
+
+    In packing the screw nearly stands still, so the force balance (1) with (5) is accurate
+    (friction and inertia terms of a few bar), and the cylinder pressure transducer's noise
+    times 2 A_ci / A_ac is about a fifth of a 2500-bar melt sensor's. The melt sensor then
+    gives the level: the median difference over the high-pressure part of the log is
+    removed. When the two disagree by more than `max_rms` [Pa] rms (25 ms averages, i.e. the
+    friction in the profile does not fit this log) the melt sensor is kept; returns a
+    warning then, else None.
+    """
+    from imm_ident.fitters.melt import _noise_sigma
+
+    if c_fb is None or pr.sig.source != "melt_pressure" or "cylinder_pressure" not in log:
+        return None
+    s2 = melt_signals(log, c_fb, window=window, prefer_melt_sensor=False)
+    s = pr.sig
+    p_fb = np.interp(s.t, s2.t, s2.p_raw)
+    ok = np.interp(s.t, s2.t, s2.valid.astype(float)) > 0.5
+    hi = ok & s.valid & (s.p_ac > 0.5 * float(np.max(s.p_ac[s.valid])))
+    if hi.sum() < 50:
+        return None
+    d = s.p_raw - p_fb
+    level = float(np.median(d[hi]))
+    k = max(1, int(round(0.025 / s.dt)))
+    dd = np.convolve(np.where(hi, d - level, 0.0), np.ones(k), "valid") / k
+    cnt = np.convolve(hi.astype(float), np.ones(k), "valid") / k
+    rms = float(np.sqrt(np.mean(dd[cnt > 0.999] ** 2))) if np.any(cnt > 0.999) else math.inf
+    if not rms < max_rms:
+        return f"{log.name}: force-balance melt pressure differs from the melt sensor by {rms / 1e5:.1f} bar rms in packing; the packing fit uses the melt sensor"
+    # the two measurements' noise is independent: weighted by their inverse variances
+    s_fb, s_m = _noise_sigma(p_fb[hi]), _noise_sigma(s.p_raw[hi])
+    if not (s_fb > 0 and s_m > 0):
+        return None
+    w_fb = s_m**2 / (s_m**2 + s_fb**2)
+    pr.p_pack = np.where(ok, w_fb * (p_fb + level) + (1.0 - w_fb) * s.p_raw, s.p_raw)
+    pr.sigma_pack = float(s_fb * s_m / math.hypot(s_fb, s_m))
+    pr.pack_source = f"force balance (1) and melt sensor, weights {w_fb:.2f} : {1.0 - w_fb:.2f}"
+    return None
 
 
 # --------------------------------------------------------------------------------------
@@ -284,40 +340,121 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     return x_fe, sd, (allc, allk)
 
 
-def scan_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, x_lo: float, x_hi: float, *, tol: float, step: float = 1.25e-4):
-    """Fill end by the packing fit's profile over candidate fill ends in [x_lo, x_hi].
+def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, centres: Sequence[float], *, tol: float, half: float = 2.4e-4, step: float = 6e-5, span: tuple[float, float] | None = None):
+    """Fill end by the profile of the packing fit's chi-square, around `x_c` [m].
 
-    For each candidate the curve r_no,x is built from the samples above it and (24) is
-    fitted on the positions of all logs from `x_hi` on (the same samples for every
-    candidate); the candidate of the least chi-square wins. Logs at different speeds are
-    what makes this work: below the true fill end their resistances at the same position
-    disagree (r_no,t grows with time, not position), above it (24) has to mimic the steep
-    end of r_no,x. Returns (x_fe, cands, chisqr).
+    With the fill end held at each candidate (every 0.06 mm within `half` [m] of `x_c`,
+    then every 0.01 mm around the best), r_no,x is rebuilt from the samples above it and
+    (24) with r_no,t(t_fe) free is fitted on 0.4 s of packing from the candidate on; the
+    reduced chi-square against the candidate is smooth with one sharp minimum (the
+    position of the mold's sudden change from r_no,x(x) to r_no,t(t)); a parabola through
+    the best three gives the fill end and its error. Returns (x_fe, stderr) or (nan, nan).
     """
-    seen_x: list[float] = []
-    seen_c: list[float] = []
+    seen: dict[float, float] = {}
+    npts: dict[float, int] = {}
+    nlogs: dict[float, int] = {}
     state: dict[str, Any] = {"start": None}
 
-    def scan(cands):
-        for xc in cands:
+    def cost(xc: float) -> float:
+        key = round(xc, 7)
+        if key in seen:
+            return seen[key]
+        for pr in preps:
+            pr.t_fe, pr.i_fe = _crossing_time(pr, xc)
+        try:
+            curve, _ = build_curve(preps, xc, x_f0, tol=tol, x_max=xc + 3e-3)
+        except FitFailed:
+            seen[key] = math.inf
+            return math.inf
+        st = [state["start"]] if state["start"] is not None else None
+        pk = fit_packing(preps, curve, c, xc, starts=st, max_nfev=60, max_len=0.4, free_r_fe=True)
+        val = pk["chisqr"] / max(pk["n"], 1) if pk["ok"] else math.inf
+        npts[key] = int(pk["n"])
+        nlogs[key] = int(pk["n_logs"])
+        if pk["ok"] and math.isfinite(val):
+            state["start"] = pk["start"]
+        seen[key] = val
+        return val
+
+    x_lo_all = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps) + 5e-5
+    if span is not None:
+        grid = sorted(round(float(x), 7) for x in np.arange(span[1], span[0], -step) if x > x_lo_all)
+    else:
+        grid = sorted({round(float(x), 7) for xc in centres if math.isfinite(xc) for x in xc + np.arange(-half, half + 1e-9, step) if x > x_lo_all})
+    for x in grid:
+        cost(x)
+    region = [-math.inf, math.inf]
+
+    def valid() -> dict[float, float]:
+        # candidates are compared on the same logs: those every log's window reaches
+        full = max(nlogs.values(), default=0)
+        return {k: v for k, v in seen.items() if nlogs.get(k, 0) == full and region[0] <= k <= region[1]}
+
+    # the best candidate near each centre; windows far apart are not compared by their
+    # reduced chi-square (a window deep in packing has no flow left to miss) but on the
+    # same samples, from above the highest of them
+    ok = valid()
+    winners = []
+    for xc in centres:
+        near = {k: v for k, v in ok.items() if math.isfinite(xc) and abs(k - xc) <= half + 1e-9 and math.isfinite(v)}
+        if near:
+            winners.append(min(near, key=near.get))
+    if span is not None:
+        # the local minima of the profile over the whole range, the three lowest
+        ks = sorted(k for k, v in ok.items() if math.isfinite(v))
+        loc = [k for i, k in enumerate(ks) if (i == 0 or ok[ks[i - 1]] > ok[k]) and (i == len(ks) - 1 or ok[ks[i + 1]] > ok[k])]
+        # nearby minima are told apart by their reduced chi-square (their windows are
+        # almost the same), distant ones on common samples below
+        loc = sorted(loc, key=ok.get)
+        if loc:
+            winners += [loc[0]] + [k for k in loc[1:] if abs(k - loc[0]) > 3e-4][:2]
+    winners = sorted(set(winners))
+    if len(winners) > 1 and winners[-1] - winners[0] > 2 * step:
+        x_top = winners[-1] + 2e-4
+        chi = {}
+        for xw in winners:
             for pr in preps:
-                pr.t_fe, pr.i_fe = _crossing_time(pr, xc)
+                pr.t_fe, pr.i_fe = _crossing_time(pr, xw)
             try:
-                curve, _ = build_curve(preps, xc, x_f0, tol=tol, x_max=x_hi + 1.5e-3)
+                curve, _ = build_curve(preps, xw, x_f0, tol=tol, x_max=x_top + 3e-3)
             except FitFailed:
                 continue
-            st = [state["start"]] if state["start"] is not None else None
-            pk = fit_packing(preps, curve, c, xc, x_top=x_hi + 2e-4, starts=st, max_nfev=50, max_len=0.3)
+            pk = fit_packing(preps, curve, c, xw, x_top=x_top, max_nfev=80, max_len=0.4, free_r_fe=True)
             if pk["ok"]:
-                seen_x.append(float(xc))
-                seen_c.append(pk["chisqr"])
-                state["start"] = pk["start"]
+                chi[xw] = pk["chisqr"]
+        if chi:
+            xb = min(chi, key=chi.get)
+            region[:] = [xb - half, xb + half]
+    elif winners:
+        region[:] = [winners[0] - half, winners[0] + half]
 
-    scan(np.arange(x_hi, x_lo, -step))
-    if not seen_c:
-        return math.nan, np.array([]), np.array([])
-    cands, chi = np.array(seen_x), np.array(seen_c)
-    return float(cands[int(np.argmin(chi))]), cands, chi
+    for width in (4e-5, 2e-5, 1e-5):
+        ok = valid()
+        if not ok:
+            break
+        best = min(ok, key=ok.get)
+        for x in best + np.array([-width, width]):
+            if x > x_lo_all:
+                cost(float(x))
+    ok = valid()
+    if not ok:
+        return math.nan, math.nan
+    xs = np.array(sorted(ok))
+    ys = np.array([ok[k] for k in xs])
+    if not np.isfinite(ys).any():
+        return math.nan, math.nan
+    i = int(np.nanargmin(np.where(np.isfinite(ys), ys, np.nan)))
+    if 0 < i < xs.size - 1 and all(np.isfinite(ys[i - 1 : i + 2])):
+        a2, a1, a0 = np.polyfit(xs[i - 1 : i + 2] - xs[i], ys[i - 1 : i + 2], 2)
+        if a2 > 0:
+            h = float(min(xs[i] - xs[i - 1], xs[i + 1] - xs[i]))
+            dx = float(np.clip(-a1 / (2 * a2), -h, h))
+            # chi-square N * (reduced): a rise by the reduced chi-square at the minimum is
+            # one sigma (the residuals' scale taken from the data)
+            n_pts = max(npts.get(round(float(xs[i]), 7), 1), 1)
+            sd = float(math.sqrt(max(ys[i], 1.0) / (a2 * n_pts)))
+            return float(xs[i] + dx), max(sd, 1e-6)
+    return float(xs[i]), math.nan
 
 
 # --------------------------------------------------------------------------------------
@@ -490,6 +627,21 @@ class FillingFitter:
         warnings = list(c.warnings)
         preps = [prepare(lg, c, window=self.window) for lg in logs]
         uses = list(c.uses) + sorted({ch for pr in preps for ch in pr.sig.channels})
+        # the packing fit's pressure: the force balance (1) where the profile allows it
+        c_fb = c if force_balance else None
+        if c_fb is None and any("cylinder_pressure" in lg for lg in logs):
+            from imm_ident.errors import ProfileError
+
+            try:
+                c_fb = process_constants(profile, polymer, force_balance=True, need_flow_index=True, needed_by="filling")
+            except ProfileError:
+                warnings.append("packing fit on the melt sensor alone: the profile has no friction for the force balance (1) (run `imm-ident fit friction`), so r_fz, t_fz1, t_fz2 are poorly determined")
+        for lg, pr in zip(logs, preps):
+            w = packing_pressure(lg, pr, c_fb, window=self.window) if not force_balance else None
+            if w:
+                warnings.append(w)
+        if any(pr.pack_source.startswith("force balance (1) and") for pr in preps):
+            uses += [u for u in c_fb.uses if u not in uses] + ["cylinder_pressure"]
         for lg, pr in zip(logs, preps):
             if abs(pr.offset) > max(3.0 * pr.sig.sigma_p, 1e5):
                 warnings.append(f"{lg.name}: melt pressure {pr.offset / 1e5:+.2f} bar before the melt contact taken as a sensor offset and removed")
@@ -504,6 +656,8 @@ class FillingFitter:
         if p_limit is None and isinstance(mold_sec.get("pressure_limit"), dict):
             p_limit = float(mold_sec["pressure_limit"]["value"])
         x_min = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
+        # every log passes the fill end: it lies above the lowest point of each of them
+        x_reach = max(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
         method_fe = ""
         sd_fe: float | None
         note_fe = None
@@ -525,38 +679,55 @@ class FillingFitter:
             note_fe = None if sd_fe is not None else "one log: no spread to estimate from"
             method_fe = "pressure limit (Remark 4)"
         else:
-            x_fe, sd_fe, _ = find_fill_end(preps, x_min + 5e-5, min(x_f0 - 2e-3, x_min + 4e-3))
+            x_fe, sd_fe, _ = find_fill_end(preps, x_reach + 5e-5, min(x_f0 - 2e-3, x_reach + 4e-3))
             method_fe = "change point r_no,x(x) -> r_no,t(t)"
             if not math.isfinite(x_fe):
                 raise FitFailed("fill end not found: too few usable samples after the filling stroke (is there a packing phase in the logs?)")
-        if method_fe.startswith("change point") and len(preps) > 1:
-            # with two or more logs, the packing fit's profile over the fill end decides
-            x_scan, _, _ = scan_fill_end(preps, c, x_f0, x_min + 5e-5, min(x_f0 - 2e-3, max(x_fe, x_min) + 1.2e-3), tol=self.tol)
-            if math.isfinite(x_scan):
-                x_fe = x_scan
-                method_fe = "change point r_no,x(x) -> r_no,t(t), then the packing fit's profile over the fill end"
+        if method_fe.startswith("change point"):
+            # the packing fit's chi-square profile over the fill end decides, around the
+            # change point and around the best of the coarse scan of candidates (the one or
+            # the other can be off by more than 0.2 mm)
+            span = (x_reach + 5e-5, min(x_f0 - 2e-3, max(x_fe, x_reach) + 1.2e-3))
+            x_p, sd_p = profile_fill_end(preps, c, x_f0, [x_fe], tol=self.tol, span=span, step=8e-5, half=1.2e-4)
+            if math.isfinite(x_p):
+                x_fe = x_p
+                sd_fe = sd_p if math.isfinite(sd_p) else None
+                note_fe = None if sd_fe is not None else "minimum of the chi-square profile at a grid point"
+                method_fe = "the packing fit's chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan)"
         for pr in preps:
             pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
-        # ---- r_no,x curve, then (24) with the fill end refined, then the curve again ----------
+        # ---- r_no,x curve, then (24) with r_no,t(t_fe) = r_no,x(x_s,fe) from the packing ------
         curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
-        refine = method_fe.startswith("change point")
-        pack = fit_packing(preps, curve_dict, c, x_fe, free_fill_end=refine)
-        if refine and pack.get("x_fe_at_edge"):
-            # once more around where it stopped
-            x_fe = pack["x_fe"]
-            for pr in preps:
-                pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
-            curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
-            pack = fit_packing(preps, curve_dict, c, x_fe, free_fill_end=True)
-        if refine and pack.get("x_fe") is not None:
-            x_fe = pack["x_fe"]
-            sd_fe = pack.get("x_fe_stderr")
-            note_fe = None
-            if sd_fe is None:
-                note_fe = "at the edge of the search range of the packing fit" if pack.get("x_fe_at_edge") else "singular covariance of the packing fit"
-            for pr in preps:
-                pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
-            curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
+        if method_fe.startswith("the packing fit"):
+            # the packing parameters move by tens of percent with the fill end a few um
+            # away (a few ms of t_fe at the creeping end of a slow filling): the fill end
+            # is freed within 20 um, from three starts 10 um apart, the best chi-square kept
+            pack = None
+            for dx in (-1e-5, 0.0, 1e-5):
+                pk = fit_packing(preps, curve_dict, c, x_fe + dx, free_r_fe=True, free_fill_end=True, span=2e-5, compliance_terms=2)
+                if pk["ok"] and (pack is None or pk["chisqr"] < pack["chisqr"]):
+                    pack = pk
+            if pack is None:
+                pack = pk
+            elif pack.get("x_fe") is not None:
+                x_fe = pack["x_fe"]
+                if pack.get("x_fe_stderr") is not None:
+                    sd_fe = math.hypot(pack["x_fe_stderr"], sd_fe) if sd_fe is not None else pack["x_fe_stderr"]
+                for pr in preps:
+                    pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+                curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
+        else:
+            pack = fit_packing(preps, curve_dict, c, x_fe, free_r_fe=True, compliance_terms=2)
+        if pack["ok"] and abs(curve_dict["x"][0] - x_fe) < 1e-9 and "values" in pack:
+            # the end knot of r_no,x is the resistance the packing phase starts from (25)
+            kx, ky, ks = cdata["knots"]
+            ky = ky.copy()
+            ks = ks.copy()
+            ky[0] = math.log(pack["values"]["r_fe"])
+            if pack.get("d_ln_r_fe_stderr") is not None:
+                ks[0] = pack["d_ln_r_fe_stderr"]
+            curve_dict = {**curve_dict, "y": [float(v) for v in np.exp(ky)]}
+            cdata = {**cdata, "knots": (kx, ky, ks)}
         warnings.extend(pack["warnings"])
         kx, ky, ks = cdata["knots"]
         bx, by, bs = cdata["bins"]
@@ -598,7 +769,9 @@ class FillingFitter:
             segments.append(Segment(lg.name, pr.t_fe, min(pr.t_fe + pack["post_len"], float(s.t[-1])), "packing"))
         method = (
             f"p_ac from {', '.join(sorted({pr.sig.source for pr in preps}))}; q_no from (21); r_no from (23); "
-            f"fill end by {method_fe}; r_no,x pchip on {kx.size} adaptive knots; (24) by lmfit on ln r_no(t)"
+            f"fill end by {method_fe}; r_no,x pchip on {kx.size} adaptive knots; "
+            f"(24) by lmfit on the packing positions (21) with p_ac from {', '.join(sorted({pr.pack_source for pr in preps}))}, "
+            f"the melt's compressibility corrected by {100 * pack.get('k_comp', 0.0):+.2f} % (and {100 * pack.get('k_comp1', 0.0):+.2f} % per 50 MPa)"
         )
         ok = bool(pack["ok"])
         plot_data = {
@@ -729,6 +902,13 @@ def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
     return np.array(kx), np.array(ky), np.array(ks)
 
 
+def _quantum_of(x: np.ndarray) -> float:
+    """Smallest non-zero step between samples (an encoder count), 0 if none."""
+    d = np.abs(np.diff(x))
+    d = d[d > 1e-12]
+    return float(d.min()) if d.size else 0.0
+
+
 def _cumtrapz(y: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Cumulative trapezoidal integral of y over t, starting at 0."""
     out = np.empty_like(y)
@@ -746,10 +926,13 @@ def fit_packing(
     free_fill_end: bool = False,
     span: float = 1.5e-4,
     max_len: float = 0.8,
-    pack_window: float = 0.0,
     x_top: float | None = None,
     starts: Sequence[tuple[float, float, float]] | None = None,
     max_nfev: int = 200,
+    offsets: bool = True,
+    free_r_fe: bool = False,
+    compliance_terms: int = 1,
+    hold: dict[str, float] | None = None,
 ) -> dict[str, Any]:
     """r_fz, t_fz1, t_fz2 of (24) by lmfit on the screw position after the fill end.
 
@@ -762,15 +945,22 @@ def fit_packing(
 
     The position moves little in packing (a few tenths of a mm), so the fit is sensitive
     to where it starts: with `free_fill_end` the fill end x_s,fe is a parameter too,
-    within `span` [m] of `x_fe0` (t_fe of each log follows from its position), and the
-    samples before each log's t_fe are modelled with r_no,x(x_s).
+    within `span` [m] of `x_fe0` (t_fe of each log follows from its smoothed position,
+    so that it moves continuously with x_s,fe), and the samples before each log's t_fe
+    are modelled with r_no,x(x_s), its end scaled as r_no,t(t_fe) is.
+
+    The compression term int dp / K uses the polymer's beta(p) from the profile. A
+    sub-percent error of it (the bulk-modulus fit's, at the ends of its pressure range)
+    moves the packing positions by microns, as much as the whole flow into the mold
+    after the first 0.1 s; `compliance_terms` 1 fits a relative correction k0 of 1/beta,
+    2 also one linear in pressure, k1 (p - 80 MPa) / 50 MPa. `hold` holds parameters
+    (`ln_r_fz`, `t_fz1`, `t_fz2`, ...) at given values (for chi-square comparisons).
 
     `x_top` [m] fixes where each log's window starts (the first sample at or below it;
     default: the top of the fill-end range), so that fits with different fill ends are
     compared on the same samples; `starts` gives (ln r_fz, t_fz1, t_fz2) start values.
     """
     import lmfit
-    from scipy.signal import savgol_filter
 
     from imm_ident.models.mold import mold_flow, r_no_packing
 
@@ -806,21 +996,26 @@ def fit_packing(
             idx = idx[: gaps[0] + 1]
         if idx.size < 8:
             continue
-        t, x = s.t[idx], s.x_s[idx]
-        # the compression term turns pressure noise into position noise (1/K ~ 3e-11 m/Pa):
-        # smooth harder here; the packing pressure changes slowly
-        w = max(5, int(round(pack_window / s.dt)) | 1)
-        if pack_window > 0 and s.p_raw.size > w:
-            pg = savgol_filter(s.p_raw, w, 2)[idx]
-            dp = savgol_filter(s.p_raw, w, 2, deriv=1, delta=s.dt)[idx]
-        else:
-            pg, dp = s.p_ac[idx], s.dp_dt[idx]
+        t = s.t[idx]
+        # the encoder's position and the pressure unsmoothed: a smoothing filter on x_s
+        # and another on p_ac leave residuals of about 1 um at every pressure step, which
+        # is the size of the whole effect of (24) after the first 0.1 s
+        x = pr.x_raw[idx] if pr.x_raw is not None else s.x_s[idx]
+        pg = pr.p_pack[idx] if pr.p_pack is not None else s.p_raw[idx]
+        # compression of (21), int dp/K: summed over the pressure increments, so that the
+        # pressure noise stays a pointwise (white) error and does not accumulate
         beta = bulk_modulus(pg, c)
         compliance = (c.x_s0 + x + c.r_s * (pg + c.p0 + beta)) / beta
-        x_comp = _cumtrapz(dp * compliance, t)
-        data.append((t, x, pg, x_comp))
+        x_comp = np.concatenate([[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg))])
+        sigma_p = pr.sigma_pack if math.isfinite(pr.sigma_pack) else s.sigma_p
+        # position noise: the pressure noise through the compliance, and the encoder count
+        sig_k = math.hypot(float(np.median(compliance)) * sigma_p, pr.x_quantum / math.sqrt(12.0))
+        uu = (0.5 * (pg[1:] + pg[:-1]) - 8e7) / 5e7
+        x_comp1 = np.concatenate([[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg) * uu)])
+        # the crossing of the fill end on the smoothed position: t_fe continuous in x_fe
+        data.append((t, x, pg, x_comp, max(sig_k, 1e-8), x_comp1, s.x_s[idx]))
     n_pts = sum(d[0].size for d in data)
-    out: dict[str, Any] = {"warnings": [], "correlations": {}, "n": int(n_pts), "rmse": float("nan"), "ok": True, "data": data}
+    out: dict[str, Any] = {"warnings": [], "correlations": {}, "n": int(n_pts), "n_logs": len(data), "rmse": float("nan"), "ok": True, "data": data}
     names = ("r_fz", "t_fz1", "t_fz2")
     if n_pts < 10:
         out["ok"] = False
@@ -828,41 +1023,59 @@ def fit_packing(
         out["params"] = {}
         out["post_len"] = 0.0
         return out
-    sig_x = max(max(pr.sig.sigma_v * pr.sig.window for pr in preps), 1e-7)
 
     r_fill = [evaluate_curve(curve, d[1]) for d in data]  # r_no,x at the measured positions
 
     def model(v, d, r_x):
         """Modelled position on the samples of `d`: (21) integrated with (23), r_no,x(x_s)
         before the log's fill end and (24) after it (25); also returns t_fe (nan: never)."""
-        t, x, pg, x_comp = d
+        t, _, pg, x_comp, _, _, x = d
         x_fe = v["x_fe"]
         k = _first(x <= x_fe, 0)
-        r = r_x.copy()
+        # within the few um above the fill end the curve is its end knot, which r_fe replaces
+        r = r_x * math.exp(v["d_ln_r_fe"])
         t_fe = math.nan
-        if k > 0:
+        if k == 0:  # the window starts at the fill end
+            t_fe = float(t[0])
+        elif k > 0:
             t_fe = float(t[k - 1] + (t[k] - t[k - 1]) * (x[k - 1] - x_fe) / (x[k - 1] - x[k])) if x[k - 1] != x[k] else float(t[k])
-            r[k:] = r_no_packing(t[k:], t_fe, float(evaluate_curve(curve, x_fe)), math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
+        if k >= 0:
+            r_fe = float(evaluate_curve(curve, x_fe)) * math.exp(v["d_ln_r_fe"])
+            r[k:] = r_no_packing(t[k:], t_fe, r_fe, math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
         q = mold_flow(pg + c.p0, c.p0, r, c.n, c.A_no)
-        return x[0] - x_comp - _cumtrapz(q, t) / c.A_ac, t_fe
+        return x[0] - (1.0 + v["k_comp"]) * x_comp - v["k_comp1"] * d[5] - _cumtrapz(q, t) / c.A_ac, t_fe
+
+    def one_resid(v, d, rx):
+        r = d[1] - model(v, d, rx)[0]
+        return r - np.mean(r) if offsets else r
 
     def resid(p):
         v = p.valuesdict()
-        return np.concatenate([(d[1] - model(v, d, rx)[0]) / sig_x for d, rx in zip(data, r_fill)])
+        return np.concatenate([one_resid(v, d, rx) / d[4] for d, rx in zip(data, r_fill)])
 
     r_fe0 = float(evaluate_curve(curve, x_fe0))
     ln_fe = math.log(r_fe0)
 
-    def params(x_fe, ln_r_fz, t1, t2, vary_fe):
+    def params(x_fe, ln_r_fz, t1, t2, vary_fe, d_fe=0.0):
         pars = lmfit.Parameters()
         if vary_fe:
             pars.add("x_fe", value=x_fe, min=lo_fe, max=hi_fe)
         else:
             pars.add("x_fe", value=x_fe, vary=False)
         pars.add("ln_r_fz", value=ln_r_fz, min=ln_fe - 10, max=ln_fe + 10)
+        # r_no,t(t_fe) = r_no,x(x_s,fe) (25): the end of r_no,x is extrapolated from the bins
+        # above the fill end, where it is steepest; with `free_r_fe` the packing data set it
+        pars.add("d_ln_r_fe", value=d_fe, min=-0.7, max=0.7, vary=free_r_fe)
+        # the melt's compressibility from the bulk-modulus fit, corrected by (1 + k0 + k1 u),
+        # u = (p - 80 MPa) / 50 MPa: a sub-percent error of beta(p) moves the positions in
+        # packing by as much as the whole flow of the last 0.1 s
+        pars.add("k_comp", value=0.0, min=-0.05, max=0.05, vary=compliance_terms >= 1)
+        pars.add("k_comp1", value=0.0, min=-0.05, max=0.05, vary=compliance_terms >= 2)
         # time constants of freezing: milliseconds to seconds (Fig. 6b of [1]: solid after ~0.3 s)
         pars.add("t_fz1", value=t1, min=1e-3, max=1.0)
         pars.add("t_fz2", value=t2, min=5e-3, max=5.0)
+        for name, value in (hold or {}).items():
+            pars[name].set(value=value, vary=False)
         return pars
 
     # several starts of the time constants with the fill end held, then all free; once
@@ -879,7 +1092,7 @@ def fit_packing(
     if free_fill_end:
         b = best.params
         free = lmfit.minimize(
-            resid, params(b["x_fe"].value, b["ln_r_fz"].value, b["t_fz1"].value, b["t_fz2"].value, True), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=400
+            resid, params(b["x_fe"].value, b["ln_r_fz"].value, b["t_fz1"].value, b["t_fz2"].value, True, b["d_ln_r_fe"].value), method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=400
         )
         if free.chisqr <= best.chisqr:
             best = free
@@ -912,13 +1125,17 @@ def fit_packing(
                 if abs(cc) > 0.95:
                     out["warnings"].append(f"{na} and {nb} correlated ({cc:+.3f}): the packing phase does not separate them well")
     v = p.valuesdict()
-    res = np.concatenate([d[1] - model(v, d, rx)[0] for d, rx in zip(data, r_fill)])
+    res = np.concatenate([one_resid(v, d, rx) for d, rx in zip(data, r_fill)])
     out["rmse"] = float(np.sqrt(np.mean(res**2)))
     out["params"] = params
     out["chisqr"] = float(best.chisqr)
     out["start"] = (p["ln_r_fz"].value, p["t_fz1"].value, p["t_fz2"].value)
-    out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
-    out["model"] = [model(v, d, rx)[0] for d, rx in zip(data, r_fill)]
+    out["d_ln_r_fe"] = float(v["d_ln_r_fe"])
+    out["k_comp"], out["k_comp1"] = float(v["k_comp"]), float(v["k_comp1"])
+    se_fe = p["d_ln_r_fe"].stderr
+    out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) and free_r_fe else None
+    out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
+    out["model"] = [d[1] - one_resid(v, d, rx) for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
     out["post_len"] = float(max([e for e in ends if math.isfinite(e)] or [0.0]))
     if free_fill_end:
