@@ -93,14 +93,24 @@ print(json.dumps({{"total": t2 - t0, "import": t1 - t0, "first_run": t2 - t1, "c
 """
 
 
-def cold_start(log, compile_fresh: bool):
+def cold_start(log, mode: str):
+    """A fresh interpreter importing the simulator and replaying the cycle once: `mode`
+    'warm' (this checkout, its caches), 'fresh' (a copy of the package without any
+    __pycache__, as a new install has it: the kernels from the shipped cache) or
+    'compile' (an empty numba cache)."""
+    import shutil
+
     with tempfile.TemporaryDirectory() as tmp:
         npz = os.path.join(tmp, "cycle.npz")
         ch = log["pump_speed"]
         np.savez(npz, t=ch.t, n=ch.values, xsv=log["servo_valve_opening"].at(ch.t), x0=log["screw_position"].values[0])
-        code = COLD.format(root=str(ROOT), profile=str(ROOT / "examples" / "demo-servo-01.yaml"), npz=npz)
-        env = dict(os.environ)
-        if compile_fresh:
+        root = ROOT
+        if mode == "fresh":
+            root = Path(tmp) / "install"
+            shutil.copytree(ROOT / "imm_ident", root / "imm_ident", ignore=shutil.ignore_patterns("__pycache__"))
+        code = COLD.format(root=str(root), profile=str(ROOT / "examples" / "demo-servo-01.yaml"), npz=npz)
+        env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+        if mode == "compile":
             env["NUMBA_CACHE_DIR"] = os.path.join(tmp, "numba-cache")
         p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
         if p.returncode != 0:
@@ -145,8 +155,9 @@ def main() -> int:
         d_fast = deviation(fast, ref)
         ok = [bb for bb in bases if all(a <= f for a, f in zip(deviation(bb[1], ref)[:2], d_fast[:2]))]
         c_base = min(bb[3] for bb in ok) if ok else bases[-1][3]
-    cold = cold_start(log, compile_fresh=False)
-    cold_c = cold_start(log, compile_fresh=True) if args.compile else None
+    cold = cold_start(log, "warm")
+    cold_f = cold_start(log, "fresh")
+    cold_c = cold_start(log, "compile") if args.compile else None
 
     sim_t = float(fast.t[-1] - fast.t[0])
     print(f"servo-pump injection cycle, mold A: {sim_t:.1f} s simulated, inputs at 1 kHz, output at 1 kHz")
@@ -157,6 +168,7 @@ def main() -> int:
     print("x real (cpu): simulated time over cpu time; base/cpu: cpu time of the cheapest BDF run at least as accurate as the default fast run (in dx and dp_ci), over the row's cpu time")
     print("baseline right-hand side evaluations: " + ", ".join(f"rtol {bb[0]:.0e}: {bb[1].meta.get('nfev')}" for bb in bases))
     print(f"cold start, numba cache warm: {cold['total']:.2f} s wall, {cold['cpu']:.2f} s cpu (imports {cold['import']:.2f} s, first run {cold['first_run']:.2f} s)")
+    print(f"cold start, fresh install (kernels from the shipped cache): {cold_f['total']:.2f} s wall, {cold_f['cpu']:.2f} s cpu (imports {cold_f['import']:.2f} s, first run {cold_f['first_run']:.2f} s)")
     if cold_c is not None:
         print(f"cold start, empty numba cache (compiles): {cold_c['total']:.2f} s wall, {cold_c['cpu']:.2f} s cpu (first run {cold_c['first_run']:.2f} s)")
     # a rough load indicator: the same pure-Python loop that takes ~0.05 s on an idle core

@@ -32,7 +32,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from imm_ident.sim._jit import njit
 
 # --- indices into `par` -----------------------------------------------------------------
 P_SUP, V_L, A_A, V_A0, M, P0, BETA, C_1, C_V, C_V_PACK, F_C, D_V, TAU, TAU_R, P_RMAX, DZ, SAT, \

@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from imm_ident.sim._jit import njit
 
 # ---- parameter vector layout (filled by imm_ident.sim.servo.pack_parameters) --------
 I_AAC, I_ACI, I_VCI0, I_VP, I_VTH, I_MS, I_XSTOP, I_XS0, I_L0, I_ANO, I_ALPHA, I_ASV, I_P0 = range(13)
