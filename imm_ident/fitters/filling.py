@@ -183,9 +183,11 @@ def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window
 
     In packing the screw nearly stands still, so the force balance (1) with (5) is accurate
     (friction and inertia terms of a few bar), and the cylinder pressure transducer's noise
-    times 2 A_ci / A_ac is about a fifth of a 2500-bar melt sensor's. The melt sensor then
-    gives the level: the median difference over the high-pressure part of the log is
-    removed. When the two disagree by more than `max_rms` [Pa] rms (25 ms averages, i.e. the
+    times 2 A_ci / A_ac is about a fifth of a 2500-bar melt sensor's. The force balance
+    also gives the level: the melt sensor is aligned to it by the median difference over
+    the high-pressure part of the log, because its own zero, taken from the short stroke
+    before the melt contact, is uncertain by a bar or two, and an error of that size in
+    the packing pressure moves r_fz and t_fz1 by about 10 %. When the two disagree by more than `max_rms` [Pa] rms (25 ms averages, i.e. the
     friction in the profile does not fit this log) the melt sensor is kept; returns a
     warning then, else None.
     """
@@ -213,7 +215,7 @@ def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window
     if not (s_fb > 0 and s_m > 0):
         return None
     w_fb = s_m**2 / (s_m**2 + s_fb**2)
-    pr.p_pack = np.where(ok, w_fb * (p_fb + level) + (1.0 - w_fb) * s.p_raw, s.p_raw)
+    pr.p_pack = np.where(ok, w_fb * p_fb + (1.0 - w_fb) * (s.p_raw - level), s.p_raw - level)
     pr.sigma_pack = float(s_fb * s_m / math.hypot(s_fb, s_m))
     pr.pack_source = f"force balance (1) and melt sensor, weights {w_fb:.2f} : {1.0 - w_fb:.2f}"
     return None
