@@ -184,13 +184,14 @@ MPA = 1.0e6
 PACKING_SLOW = {"packing": {"pressure": 6.5 * MPA, "base": 1.0, "steps": ((0.06, 1.3), (0.15, 1.6)), "hold": 1.5, "after": 4 * MPA}}
 PACKING_MID = {"packing": {"pressure": 9 * MPA, "base": 1.0, "steps": ((0.06, 1.25), (0.15, 1.5)), "hold": 1.5, "after": 5 * MPA}}
 PACKING_FAST = {"packing": {"pressure": 12 * MPA, "base": 1.0, "steps": ((0.06, 1.2), (0.15, 1.4)), "hold": 1.5, "after": 6 * MPA}}
-#: The packing tests of each mold: packing at 150 bar hydraulic (about 1500 bar melt)
+#: The packing tests of each mold: packing at 175 bar hydraulic (about 1700 bar melt,
+#: 2200 bar at the first overshoot; the cylinder transducer's 250 bar is not reached)
 #: from the fill end on, after a slow filling (PACKING_HIGH: stepped up at the fill end)
 #: and after a fast one (PACKING_HIGH_FAST: from the switch-over on). The flow into the
 #: freezing part goes like p^(1/n), so at the high pressure it stays measurable for
 #: longer, which is what separates r_fz, t_fz1 and t_fz2 of (24).
-PACKING_HIGH = {"packing": {"pressure": 6.5 * MPA, "base": 1.0, "steps": ((0.0, 150 / 65),), "hold": 1.5, "after": 4 * MPA}}
-PACKING_HIGH_FAST = {"packing": {"pressure": 15 * MPA, "base": 1.0, "steps": (), "hold": 1.5, "after": 6 * MPA}}
+PACKING_HIGH = {"packing": {"pressure": 6.5 * MPA, "base": 1.0, "steps": ((0.0, 175 / 65),), "hold": 1.5, "after": 4 * MPA}}
+PACKING_HIGH_FAST = {"packing": {"pressure": 17.5 * MPA, "base": 1.0, "steps": (), "hold": 1.5, "after": 6 * MPA}}
 RAMP = 0.01  # [s] of each packing-pressure step
 
 
@@ -376,14 +377,14 @@ PLANS: tuple[LogPlan, ...] = (
     LogPlan(
         SERVO, "injection_A_pack_slow.mcap", "injection", {"speed": 0.03, **PACKING_HIGH},
         "Packing test of mold A after a slow filling: filled at 30 mm/s as injection_A_slow, then stepped to "
-        "150 bar hydraulic at the fill end (about 1500 bar melt, so that the flow into the freezing part stays "
+        "175 bar hydraulic at the fill end (about 1700 bar melt, so that the flow into the freezing part stays "
         "measurable for longer), held to 1.5 s, then 40 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
         SERVO, "injection_A_pack_fast.mcap", "injection", {"speed": 0.14, **PACKING_HIGH_FAST},
-        "Packing test of mold A after a fast filling: filled at 140 mm/s, packing at 150 bar hydraulic from the "
-        "switch-over (1200-1970 bar melt in the first 0.3 s after the fill end), held to 1.5 s, then 60 bar.",
+        "Packing test of mold A after a fast filling: filled at 140 mm/s, packing at 175 bar hydraulic from the "
+        "switch-over (1300-2240 bar melt in the first 0.3 s after the fill end), held to 1.5 s, then 60 bar.",
         mold="A", polymer="PP",
     ),
     LogPlan(
