@@ -1,13 +1,14 @@
 """The packing parameters of (24) over other recordings of the bundled shots.
 
-    python benchmarks/packing_redraws.py [--seeds 8] [--molds AB] [--noisy SENSOR,...]
+    python benchmarks/packing_redraws.py [--seeds 8] [--molds AB] [--noisy SENSOR,...] [--drop CHANNEL,...]
 
 The four fitting injections of each mold (slow, fast and the two packing tests of
 datasets/demo-servo-01) are simulated once and recorded again through the dataset's
 sensor layer with other noise seeds; `fit filling` runs on each draw against the true
 profile. Prints r_fz, t_fz1, t_fz2 against the truth and whether issue 8's tolerances
 hold, and how many draws pass. With `--noisy` only the named sensors keep their noise
-(the others are noise-free), to find which noise moves the estimates.
+(the others are noise-free), to find which noise moves the estimates; `--drop` leaves
+channels out of the logs (`melt_pressure`: the force-balance path).
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ def main() -> int:
     ap.add_argument("--seeds", type=int, default=8, help="number of re-recordings per mold")
     ap.add_argument("--molds", default="AB")
     ap.add_argument("--noisy", help="comma-separated sensors that keep their noise (default: all)")
+    ap.add_argument("--drop", default="", help="comma-separated channels left out of the logs")
     args = ap.parse_args()
 
     import imm_ident.datasets as ds
@@ -50,6 +52,8 @@ def main() -> int:
                 layer = ds.sensor_layer(plan)
                 if keep is not None:
                     layer = dataclasses.replace(layer, sensors={k: v if k in keep else dataclasses.replace(v, noise=0.0) for k, v in layer.sensors.items()})
+                if args.drop:
+                    layer = dataclasses.replace(layer, drop=tuple(layer.drop) + tuple(args.drop.split(",")))
                 log = measure(resp, layer, seed=plan.seed + 1000 * seed)
                 log.metadata = plan.metadata
                 logs.append(ds.export_ready(log, ds.units_of(plan)))
