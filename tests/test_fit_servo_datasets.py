@@ -285,6 +285,18 @@ def test_servo_fitters_at_250_hz_doubled_noise(truth, slow_logs):
     assert abs(pu.params["dead_time"].value - tp["dead_time"]["value"]) < 2e-3
     assert abs(pu.params["eta_vol0"].value - tp["eta_vol0"]["value"]) < 0.01
     assert rel(pu.params["inertia"].value, tp["inertia"]["value"]) < 0.20
+    from imm_ident.models.curves import evaluate_curve
+    from imm_ident.models.oil import bulk_modulus
+
+    c = pu.curves["eta_hm"]
+    xs = np.linspace(c.x[0], c.x[-1], 50)
+    assert c.x[-1] > 1.5e7
+    assert np.max(np.abs(evaluate_curve((c.x, c.y, c.interpolation), xs) - evaluate_curve(tp["eta_hm"], xs))) < 0.02
+    oil = BulkModulusFitter().fit(dry, truth)
+    sl = [oil.extra["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    tb = [truth["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
+    po = np.linspace(1e6, oil.metrics["p_max"], 50)
+    assert np.max(np.abs(bulk_modulus(po, *sl) / bulk_modulus(po, *tb) - 1)) < 0.10
     bm = BulkModulusFitter().fit(cush, truth)
     tb = [truth["polymers"]["PP"]["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
     got = [bm.extra["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
