@@ -342,11 +342,12 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     return x_fe, sd, (allc, allk)
 
 
-def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, centres: Sequence[float], *, tol: float, half: float = 2.4e-4, step: float = 6e-5, span: tuple[float, float] | None = None):
-    """Fill end by the profile of the packing fit's chi-square, around `x_c` [m].
+def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float, centres: Sequence[float], *, tol: float, span: tuple[float, float], half: float = 2.4e-4, step: float = 6e-5):
+    """Fill end by the profile of the packing fit's chi-square over `span` (lo, hi) [m].
 
-    With the fill end held at each candidate (every 0.06 mm within `half` [m] of `x_c`,
-    then every 0.01 mm around the best), r_no,x is rebuilt from the samples above it and
+    With the fill end held at each candidate (every `step` [m] over the span, then down
+    to 0.01 mm around the best; the best within `half` of each of the `centres`, the
+    change points, is among those compared), r_no,x is rebuilt from the samples above it and
     (24) with r_no,t(t_fe) free is fitted on 0.4 s of packing from the candidate on; the
     reduced chi-square against the candidate is smooth with one sharp minimum (the
     position of the mold's sudden change from r_no,x(x) to r_no,t(t)); a parabola through
@@ -369,7 +370,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
             seen[key] = math.inf
             return math.inf
         st = [state["start"]] if state["start"] is not None else None
-        pk = fit_packing(preps, curve, c, xc, starts=st, max_nfev=60, max_len=0.4, free_r_fe=True)
+        pk = fit_packing(preps, curve, c, xc, starts=st, max_nfev=60, max_len=0.4)
         val = pk["chisqr"] / max(pk["n"], 1) if pk["ok"] else math.inf
         npts[key] = int(pk["n"])
         nlogs[key] = int(pk["n_logs"])
@@ -379,10 +380,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
         return val
 
     x_lo_all = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps) + 5e-5
-    if span is not None:
-        grid = sorted(round(float(x), 7) for x in np.arange(span[1], span[0], -step) if x > x_lo_all)
-    else:
-        grid = sorted({round(float(x), 7) for xc in centres if math.isfinite(xc) for x in xc + np.arange(-half, half + 1e-9, step) if x > x_lo_all})
+    grid = sorted(round(float(x), 7) for x in np.arange(span[1], span[0], -step) if x > x_lo_all)
     for x in grid:
         cost(x)
     region = [-math.inf, math.inf]
@@ -401,15 +399,14 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
         near = {k: v for k, v in ok.items() if math.isfinite(xc) and abs(k - xc) <= half + 1e-9 and math.isfinite(v)}
         if near:
             winners.append(min(near, key=near.get))
-    if span is not None:
-        # the local minima of the profile over the whole range, the three lowest
-        ks = sorted(k for k, v in ok.items() if math.isfinite(v))
-        loc = [k for i, k in enumerate(ks) if (i == 0 or ok[ks[i - 1]] > ok[k]) and (i == len(ks) - 1 or ok[ks[i + 1]] > ok[k])]
-        # nearby minima are told apart by their reduced chi-square (their windows are
-        # almost the same), distant ones on common samples below
-        loc = sorted(loc, key=ok.get)
-        if loc:
-            winners += [loc[0]] + [k for k in loc[1:] if abs(k - loc[0]) > 3e-4][:2]
+    # the local minima of the profile over the whole range, the three lowest
+    ks = sorted(k for k, v in ok.items() if math.isfinite(v))
+    loc = [k for i, k in enumerate(ks) if (i == 0 or ok[ks[i - 1]] > ok[k]) and (i == len(ks) - 1 or ok[ks[i + 1]] > ok[k])]
+    # nearby minima are told apart by their reduced chi-square (their windows are
+    # almost the same), distant ones on common samples below
+    loc = sorted(loc, key=ok.get)
+    if loc:
+        winners += [loc[0]] + [k for k in loc[1:] if abs(k - loc[0]) > 3e-4][:2]
     winners = sorted(set(winners))
     if len(winners) > 1 and winners[-1] - winners[0] > 2 * step:
         x_top = winners[-1] + 2e-4
@@ -421,7 +418,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
                 curve, _ = build_curve(preps, xw, x_f0, tol=tol, x_max=x_top + 3e-3)
             except FitFailed:
                 continue
-            pk = fit_packing(preps, curve, c, xw, x_top=x_top, max_nfev=80, max_len=0.4, free_r_fe=True)
+            pk = fit_packing(preps, curve, c, xw, x_top=x_top, max_nfev=80, max_len=0.4)
             if pk["ok"]:
                 chi[xw] = pk["chisqr"]
         if chi:
@@ -706,7 +703,7 @@ class FillingFitter:
             # is freed within 20 um, from three starts 10 um apart, the best chi-square kept
             pack = None
             for dx in (-1e-5, 0.0, 1e-5):
-                pk = fit_packing(preps, curve_dict, c, x_fe + dx, free_r_fe=True, free_fill_end=True, span=2e-5, compliance_terms=2)
+                pk = fit_packing(preps, curve_dict, c, x_fe + dx, free_fill_end=True, span=2e-5, compliance_terms=2)
                 if pk["ok"] and (pack is None or pk["chisqr"] < pack["chisqr"]):
                     pack = pk
             if pack is None:
@@ -719,7 +716,7 @@ class FillingFitter:
                     pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
                 curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
         else:
-            pack = fit_packing(preps, curve_dict, c, x_fe, free_r_fe=True, compliance_terms=2)
+            pack = fit_packing(preps, curve_dict, c, x_fe, compliance_terms=2)
         if pack["ok"] and abs(curve_dict["x"][0] - x_fe) < 1e-9 and "values" in pack:
             # the end knot of r_no,x is the resistance the packing phase starts from (25)
             kx, ky, ks = cdata["knots"]
@@ -743,8 +740,6 @@ class FillingFitter:
             interpolation="pchip",
         )
         # ---- metrics ------------------------------------------------------------------------
-        from imm_ident.models.curves import evaluate_curve
-
         ln_model = np.log(evaluate_curve(curve_dict, xa))
         res = ya - ln_model
         ss_tot = float(np.sum((ya - ya.mean()) ** 2))
@@ -805,18 +800,15 @@ class FillingFitter:
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
         """filling.png: r_no,x with bins, knots and residuals; the packing fit; p_ac(t)."""
-        import matplotlib
+        from imm_ident.fitters.plotting import pyplot, save
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
 
         from imm_ident.models.curves import evaluate_curve
 
         d = result.plot_data
         if d is None:
             return []
-        outdir = Path(outdir)
-        outdir.mkdir(parents=True, exist_ok=True)
         fig, axes = plt.subplots(4, 1, figsize=(8, 13), height_ratios=[2.2, 1, 1.8, 1.8])
         bx, by, bs = d["bins"]
         curve = d["curve"]
@@ -867,11 +859,7 @@ class FillingFitter:
         ax.set_ylabel("p_ac [bar]")
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
-        fig.tight_layout()
-        path = outdir / "filling.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        return [path]
+        return [save(fig, outdir, "filling")]
 
 
 def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
@@ -931,8 +919,6 @@ def fit_packing(
     x_top: float | None = None,
     starts: Sequence[tuple[float, float, float]] | None = None,
     max_nfev: int = 200,
-    offsets: bool = True,
-    free_r_fe: bool = False,
     compliance_terms: int = 1,
     hold: dict[str, float] | None = None,
 ) -> dict[str, Any]:
@@ -1049,7 +1035,7 @@ def fit_packing(
 
     def one_resid(v, d, rx):
         r = d[1] - model(v, d, rx)[0]
-        return r - np.mean(r) if offsets else r
+        return r - np.mean(r)  # one position offset per log
 
     def resid(p):
         v = p.valuesdict()
@@ -1066,8 +1052,8 @@ def fit_packing(
             pars.add("x_fe", value=x_fe, vary=False)
         pars.add("ln_r_fz", value=ln_r_fz, min=ln_fe - 10, max=ln_fe + 10)
         # r_no,t(t_fe) = r_no,x(x_s,fe) (25): the end of r_no,x is extrapolated from the bins
-        # above the fill end, where it is steepest; with `free_r_fe` the packing data set it
-        pars.add("d_ln_r_fe", value=d_fe, min=-0.7, max=0.7, vary=free_r_fe)
+        # above the fill end, where it is steepest: the packing data set it
+        pars.add("d_ln_r_fe", value=d_fe, min=-0.7, max=0.7)
         # the melt's compressibility from the bulk-modulus fit, corrected by (1 + k0 + k1 u),
         # u = (p - 80 MPa) / 50 MPa: a sub-percent error of beta(p) moves the positions in
         # packing by as much as the whole flow of the last 0.1 s
@@ -1135,7 +1121,7 @@ def fit_packing(
     out["d_ln_r_fe"] = float(v["d_ln_r_fe"])
     out["k_comp"], out["k_comp1"] = float(v["k_comp"]), float(v["k_comp1"])
     se_fe = p["d_ln_r_fe"].stderr
-    out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) and free_r_fe else None
+    out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) else None
     out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
     out["model"] = [d[1] - one_resid(v, d, rx) for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
