@@ -189,13 +189,9 @@ def _unit(name: str) -> str:
 
 
 def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, outdir: Path) -> list[Path]:
-    import matplotlib
+    from imm_ident.fitters.plotting import pyplot, save
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    outdir = Path(outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
+    plt = pyplot()
     n = len(comps)
     if n == 0:
         return []
@@ -218,8 +214,4 @@ def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, outdir
     axes[0, 0].legend(fontsize=7, loc="best")
     axes[-1, 0].set_xlabel("time [s]")
     axes[-1, 1].set_xlabel("time [s]")
-    fig.tight_layout()
-    path = outdir / f"{Path(log.name).stem}.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return [path]
+    return [save(fig, outdir, Path(log.name).stem, dpi=90)]

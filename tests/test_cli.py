@@ -60,3 +60,20 @@ def test_fit_options_parse_numbers_and_booleans():
     from imm_ident.commands.fit import parse_options
 
     assert parse_options(["mold_volume=4.0e-5", "robust=true", "name=B"]) == {"mold_volume": 4.0e-5, "robust": True, "name": "B"}
+
+
+def test_fit_option_the_fitter_does_not_take_is_one_line_exit_2(tmp_path):
+    """A misspelt -O is refused by name (it used to be swallowed by some fitters), the
+    profile left as it was."""
+    import shutil
+    from pathlib import Path
+
+    data = Path(__file__).resolve().parents[1] / "datasets" / "demo-servo-01"
+    prof = tmp_path / "p.yaml"
+    shutil.copy(data / "truth.yaml", prof)
+    before = prof.read_bytes()
+    r = run("fit", "friction", str(data / "dry_run_1.mcap"), "-p", str(prof), "-O", "outlier_sigmaa=4")
+    assert r.returncode == 2
+    assert "fitter 'friction' has no option outlier_sigmaa" in r.stderr and "outlier_sigma" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert prof.read_bytes() == before

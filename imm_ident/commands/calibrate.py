@@ -18,7 +18,6 @@ def calibrate(
     as_json: Annotated[bool, typer.Option("--json", help="Print the outcome as JSON.")] = False,
 ) -> int:
     """Run every fit of each recipe in dependency order, validate, and write profile and report."""
-    import json
     import sys
 
     from imm_ident.calibration import calibrate_many, fmt_outcome, junit_cases

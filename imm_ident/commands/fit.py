@@ -39,16 +39,15 @@ def fit(
     if subsystem not in SUBSYSTEMS:
         raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(SUBSYSTEMS)})")
     extra = parse_options(option or [])
-    result, log_objs = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold, options=extra)
+    result, _, fitter = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold, options=extra)
 
-    from imm_ident.fitters.base import dumps, get_fitter
+    from imm_ident.fitters.base import dumps
 
     if as_json:
         typer.echo(dumps(result.to_json()))
     else:
         typer.echo(result.report())
     if plots is not None:
-        fitter = get_fitter(subsystem, **_options(polymer, mold), **extra)
         for p in fitter.plot(result, plots):
             print(f"plot: {p}", file=sys.stderr)
     if not result.ok:
@@ -72,18 +71,15 @@ def parse_options(items: list[str]) -> dict:
 
 
 def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None, options=None):
-    """Read inputs and run one fitter; returns (FitResult, logs). No file is written."""
+    """Read inputs and run one fitter; returns (FitResult, logs, fitter). No file is written."""
     from imm_ident.fitters.base import get_fitter
     from imm_ident.logs import read_log
     from imm_ident.profile import read_profile
 
     prof = read_profile(profile)
     log_objs = [read_log(p, channel_map=channel_map) for p in logs]
-    try:
-        fitter = get_fitter(subsystem, **_options(polymer, mold), **(options or {}))
-    except TypeError as exc:  # an option the fitter does not take
-        raise BadInput(f"fitter '{subsystem}': {exc}") from None
-    return fitter.fit(log_objs, prof), log_objs
+    fitter = get_fitter(subsystem, **_options(polymer, mold), **(options or {}))
+    return fitter.fit(log_objs, prof), log_objs, fitter
 
 
 def write_result(profile: Path, result, logs: list[Path]) -> None:

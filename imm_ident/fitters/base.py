@@ -12,6 +12,7 @@ does the I/O (reading logs, merging the section into the profile atomically).
 from __future__ import annotations
 
 import importlib
+import inspect
 import json
 import math
 from dataclasses import dataclass, field
@@ -214,7 +215,13 @@ def get_fitter(subsystem: str, **options: Any) -> Fitter:
 
             raise NotImplementedYet(f"fitter '{subsystem}' is not implemented yet") from None
         raise
-    return getattr(mod, cls)(**options)
+    fitter_cls = getattr(mod, cls)
+    params = inspect.signature(fitter_cls).parameters
+    unknown = [k for k in options if k not in params]
+    if unknown:
+        takes = ", ".join(k for k, p in params.items() if p.kind is p.KEYWORD_ONLY or p.kind is p.POSITIONAL_OR_KEYWORD) or "none"
+        raise BadInput(f"fitter '{subsystem}' has no option {', '.join(unknown)} (its options: {takes})")
+    return fitter_cls(**options)
 
 
 def dumps(obj: Any) -> str:

@@ -54,7 +54,6 @@ from imm_ident.fitters.friction import (
     parameter,
     prepare,
     runs,
-    savefig,
 )
 
 UNITS = {"beta0": "Pa", "beta1": "1", "beta2": "1/Pa"}
@@ -149,10 +148,9 @@ class BulkModulusFitter:
     subsystem = "bulk-modulus"
     experiments = ("melt_cushion", "dry_run")
 
-    def __init__(self, *, polymer: str | None = None, t_block: float = 0.1, **options: Any) -> None:
+    def __init__(self, *, polymer: str | None = None, t_block: float = 0.1) -> None:
         self.polymer = polymer
         self.t_block = t_block
-        self.options = options
 
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
         if not logs:
@@ -193,7 +191,6 @@ class BulkModulusFitter:
                 raise BadInput(f"melt cushion logs of different polymers ({lg.polymer} and {polymer}); fit one polymer at a time", path=lg.path)
         warnings: list[str] = []
         data = [cushion_samples(lg, profile, polymer, warnings, t_block=self.t_block) for lg in logs]
-        p0 = ambient(profile)
         uses = ["screw_position", "melt_pressure or cylinder_pressure (force balance)"]
         if any(d.source != "melt_pressure" for d in data):
             uses += ["friction", f"polymers.{polymer}.screw_friction", "constants.cylinder_area", "constants.moving_mass"]
@@ -438,10 +435,9 @@ class BulkModulusFitter:
 
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        import matplotlib
+        from imm_ident.fitters.plotting import pyplot, save
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
 
         pdata = result.plot_data or {}
         outdir = Path(outdir)
@@ -465,8 +461,7 @@ class BulkModulusFitter:
             axb.set_xlabel("melt pressure [bar gauge]")
             axb.set_ylabel("bulk modulus [GPa]")
             axb.legend(fontsize=8)
-            fig.tight_layout()
-            return [savefig(fig, outdir / f"bulk_modulus_{result.section[-1]}.png")]
+            return [save(fig, outdir, f"bulk_modulus_{result.section[-1]}")]
         if pdata.get("kind") == "oil":
             from imm_ident.models.oil import bulk_modulus
 
@@ -484,8 +479,7 @@ class BulkModulusFitter:
                 axr.plot(s.t, (pump - cons) / np.maximum(pump, 1e-9), ".", ms=1, label=s.log)
             axr.set_xlabel("time [s]")
             axr.set_ylabel("rel. flow residual")
-            fig.tight_layout()
-            return [savefig(fig, outdir / "bulk_modulus_oil.png")]
+            return [save(fig, outdir, "bulk_modulus_oil")]
         return []
 
 

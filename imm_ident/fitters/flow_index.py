@@ -218,16 +218,13 @@ class FlowIndexFitter:
         )
 
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        import matplotlib
+        from imm_ident.fitters.plotting import pyplot, save
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
 
         d = result.plot_data
         if d is None:
             return []
-        outdir = Path(outdir)
-        outdir.mkdir(parents=True, exist_ok=True)
         fig, axes = plt.subplots(3, 1, figsize=(8, 10), height_ratios=[2, 2, 1])
         ax = axes[0]
         for k, (pr, name) in enumerate(zip(d["preps"], d["logs"])):
@@ -258,8 +255,4 @@ class FlowIndexFitter:
         ax.set_xlabel("ln(q_no / A_no) - bin mean")
         ax.set_ylabel("residual")
         ax.grid(alpha=0.3)
-        fig.tight_layout()
-        path = outdir / "flow_index.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        return [path]
+        return [save(fig, outdir, "flow_index")]

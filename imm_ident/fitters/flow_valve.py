@@ -603,7 +603,7 @@ class FlowValveFitter:
     experiments = ("flow_valve_sweep",)
     channels = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
 
-    def __init__(self, *, interpolation: str = "auto", min_plateau: float = 0.3, rest_level: float = 0.5, **_: Any) -> None:
+    def __init__(self, *, interpolation: str = "auto", min_plateau: float = 0.3, rest_level: float = 0.5) -> None:
         if interpolation not in ("auto", "linear", "pchip"):
             raise BadInput(f"interpolation must be auto, linear or pchip, got '{interpolation}'")
         self.interpolation = interpolation

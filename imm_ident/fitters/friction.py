@@ -432,13 +432,6 @@ def correlation_warnings(corr: dict[tuple[str, str], float], limit: float = 0.95
     return [f"parameters {a} and {b} are correlated ({c:+.3f}); the logs do not separate them well" for (a, b), c in corr.items() if abs(c) > limit]
 
 
-def savefig(fig: Any, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
-    return path
 
 
 # --------------------------------------------------------------------------------------
@@ -527,10 +520,11 @@ class FrictionFitter:
     subsystem = "friction"
     experiments = ("dry_run",)
 
-    def __init__(self, *, v_move: float = 1e-3, outlier_sigma: float = 5.0, **options: Any) -> None:
+    def __init__(self, *, v_move: float = 1e-3, outlier_sigma: float = 5.0, min_plateau: float = 0.3, rest_level: float = 0.5) -> None:
         self.v_move = v_move
         self.outlier_sigma = outlier_sigma
-        self.options = options  # polymer/mold of the generic command: not used here
+        self.min_plateau = min_plateau  # the valve machine's sweeps (friction_valve)
+        self.rest_level = rest_level
 
     # ----------------------------------------------------------------------------------
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
@@ -538,7 +532,7 @@ class FrictionFitter:
         if drive == "valve":
             from imm_ident.fitters.friction_valve import fit_valve_friction
 
-            return fit_valve_friction(logs, profile, **self.options)
+            return fit_valve_friction(logs, profile, min_plateau=self.min_plateau, rest_level=self.rest_level)
         import lmfit
 
         check_logs(logs, ("dry_run",), "friction")
@@ -692,8 +686,6 @@ class FrictionFitter:
         if any(i["velocity_derived"] for i in infos):
             warnings.append("screw_velocity derived from screw_position (smoothing derivative)")
 
-        from imm_ident.models.friction import cylinder_friction
-
         metrics = fit_metrics(F[keep], F[keep] - resid, 4 + int(fitted_offset is not None))
         metrics["n_outliers"] = n_out
         metrics["n_spikes_removed"] = int(sum(i["spikes"] for i in infos))
@@ -736,10 +728,9 @@ class FrictionFitter:
             return plot_valve_friction(result, outdir)
         if not isinstance(result.plot_data, dict) or "v" not in result.plot_data:
             return []
-        import matplotlib
+        from imm_ident.fitters.plotting import pyplot, save
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
 
         from imm_ident.models.friction import cylinder_friction
 
@@ -766,8 +757,7 @@ class FrictionFitter:
         axr.set_xlabel("screw velocity v_s [mm/s]")
         axr.set_ylabel("residual [N]")
         axr.grid(alpha=0.3)
-        fig.tight_layout()
-        out = [savefig(fig, Path(outdir) / "friction.png")]
+        out = [save(fig, outdir, "friction")]
         # one time plot per log with the segments marked
         for d in pd_["data"]:
             fig, ax = plt.subplots(figsize=(9, 3.5))
@@ -782,7 +772,6 @@ class FrictionFitter:
             ax.set_ylabel("force [N]")
             ax.set_title(f"{d.log}: injection strokes (orange: constant velocity, green: zero flow)", fontsize=9)
             ax.legend(fontsize=8)
-            fig.tight_layout()
             stem = Path(d.log).stem.replace("<", "").replace(">", "") or "log"
-            out.append(savefig(fig, Path(outdir) / f"friction_{stem}.png"))
+            out.append(save(fig, outdir, f"friction_{stem}"))
         return out

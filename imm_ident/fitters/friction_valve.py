@@ -61,7 +61,7 @@ def stick_entries(t: np.ndarray, v: np.ndarray, speed: float) -> tuple[list[floa
     return out, sigma
 
 
-def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5, **_: Any) -> FitResult:
+def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5) -> FitResult:
     """Coulomb force and breakaway velocity of the valve machine's ram (6.18) from sweeps.
 
     Parameters
@@ -189,7 +189,7 @@ class ValveFrictionFitter:
     subsystem = "friction"
     experiments = ("flow_valve_sweep",)
 
-    def __init__(self, *, min_plateau: float = 0.3, rest_level: float = 0.5, **_: Any) -> None:
+    def __init__(self, *, min_plateau: float = 0.3, rest_level: float = 0.5) -> None:
         self.min_plateau = min_plateau
         self.rest_level = rest_level
 

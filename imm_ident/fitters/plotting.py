@@ -1,6 +1,6 @@
 """The standard fit figure: data, fitted model, residuals, the segments used (fitters.md 5).
 
-Generic helpers any fitter can use (`new_figure`, `data_model`, `residuals`,
+Generic helpers any fitter can use (`pyplot`, `new_figure`, `data_model`, `residuals`,
 `mark_segments`, `save`, and the one-shot `fit_figure`), plus the figures of the
 valve-machine fitters. matplotlib is imported here only, lazily, with the Agg backend,
 so importing a fitter stays light.
@@ -14,7 +14,8 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 
-def _plt():
+def pyplot():
+    """matplotlib.pyplot with the Agg backend (no display needed), imported on first use."""
     import matplotlib
 
     matplotlib.use("Agg", force=True)
@@ -25,7 +26,7 @@ def _plt():
 
 def new_figure(nrows: int = 2, *, height_ratios: Sequence[float] | None = None, sharex: bool = True, title: str = "", width: float = 8.0):
     """(figure, axes) with `nrows` stacked axes; the default is data over residuals (3:1)."""
-    plt = _plt()
+    plt = pyplot()
     if height_ratios is None:
         height_ratios = [3, 1] if nrows == 2 else [1] * nrows
     fig, axes = plt.subplots(nrows, 1, sharex=sharex, figsize=(width, 2.2 * sum(height_ratios) / max(height_ratios) + 1.0), gridspec_kw={"height_ratios": height_ratios}, squeeze=False)
@@ -72,14 +73,14 @@ def mark_segments(ax, segments: Iterable[Any], *, log: str | None = None, color:
         ax.axvspan(t0, t1, color=color, alpha=alpha, lw=0)
 
 
-def save(fig, outdir: Path, name: str) -> Path:
+def save(fig, outdir: Path, name: str, *, dpi: int = 110) -> Path:
     """Write `fig` as `outdir/name.png` (folder made when needed) and close it."""
-    plt = _plt()
+    plt = pyplot()
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     path = outdir / f"{name}.png"
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
     return path
 

@@ -66,7 +66,6 @@ from imm_ident.fitters.friction import (
     ZeroReading,
     offset_warning,
     pool_offsets,
-    savefig,
     smooth,
     zero_flow_reading,
 )
@@ -632,16 +631,13 @@ class PumpFitter:
     subsystem = "pump"
     experiments = KINDS
 
-    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, eta_hm_max_stderr: float = 0.005, lead_gain: float = 0.05, **options: Any) -> None:
+    def __init__(self, *, n_min: float = 1.0, n_still: float = 0.5, eta_hm_max_stderr: float = 0.005, lead_gain: float = 0.05) -> None:
         self.n_min = n_min
         self.lead_gain = lead_gain  # relative drop of the torque loss a torque lead must bring
         self.eta_hm_max_stderr = eta_hm_max_stderr  # knots less sure than this are left out
         self.n_still = n_still
-        self.options = options
 
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
-        import lmfit
-
         check_logs(logs, KINDS, "pump")
         p0 = ambient(profile)
         V_th = constant(profile, "pump_displacement", "pump")
@@ -967,10 +963,9 @@ class PumpFitter:
 
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        import matplotlib
+        from imm_ident.fitters.plotting import pyplot, save
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
 
         pdata = result.plot_data or {}
         out: list[Path] = []
@@ -986,8 +981,7 @@ class PumpFitter:
             axr.plot(d["t"], d["n"] - np.interp(d["t"] - tau, d["t_sp"], d["n_sp"]), "C0.", ms=1)
             axr.set_ylabel("residual [rev/s]")
             axr.set_xlabel("time [s]")
-            fig.tight_layout()
-            out.append(savefig(fig, outdir / "pump_dead_time.png"))
+            out.append(save(fig, outdir, "pump_dead_time"))
         if "flow" in pdata:
             samples, p, p_voln, model = pdata["flow"]
             fig, (ax, axr) = plt.subplots(2, 1, figsize=(9, 6), height_ratios=[3, 1])
@@ -1012,8 +1006,7 @@ class PumpFitter:
             ax.legend(fontsize=7)
             axr.set_xlabel("time of the block [s]")
             axr.set_ylabel("rel. volume residual")
-            fig.tight_layout()
-            out.append(savefig(fig, outdir / "pump_volumetric_efficiency.png"))
+            out.append(save(fig, outdir, "pump_volumetric_efficiency"))
         if "torque" in pdata:
             tq = pdata["torque"]
             fig, (ax, axr) = plt.subplots(2, 1, figsize=(9, 6), height_ratios=[3, 1])
@@ -1026,8 +1019,7 @@ class PumpFitter:
             axr.plot(ts.t, ts.tau - mod, "C0.", ms=1)
             axr.set_ylabel("residual [N m]")
             axr.set_xlabel("time [s]")
-            fig.tight_layout()
-            out.append(savefig(fig, outdir / "pump_torque.png"))
+            out.append(save(fig, outdir, "pump_torque"))
             if "eta_hm" in result.curves:
                 c = result.curves["eta_hm"]
                 fig, ax = plt.subplots(figsize=(7, 4))
@@ -1035,6 +1027,5 @@ class PumpFitter:
                 ax.set_xlabel("pressure rise p_p - p_t [bar]")
                 ax.set_ylabel("hydromechanic efficiency [1]")
                 ax.legend(fontsize=8)
-                fig.tight_layout()
-                out.append(savefig(fig, outdir / "pump_eta_hm.png"))
+                out.append(save(fig, outdir, "pump_eta_hm"))
         return out

@@ -278,7 +278,7 @@ class ReliefValveFitter:
     subsystem = "relief-valve"
     experiments = ("relief_valve_steps",)
 
-    def __init__(self, *, min_plateau: float = 0.3, horizon: float = 1.0, rest_level: float = 0.5, **_: Any) -> None:
+    def __init__(self, *, min_plateau: float = 0.3, horizon: float = 1.0, rest_level: float = 0.5) -> None:
         self.min_plateau = min_plateau
         self.horizon = horizon
         self.rest_level = rest_level

@@ -727,7 +727,6 @@ def _response(m: ServoMachine, raw: dict, meta: dict, controller) -> Response:
     dn = o[:, k.O_DNP]
     eta_hm = m.eta_hm_at(pp - m.p0)
     tau = pump.drive_torque(dn, n_p, pp, m.p0, m.V_th, eta_hm, m.J_p, m.d_c_mot, m.d_v_mot)  # eq. (10) rearranged
-    filled = o[:, k.O_FILLED] > 0.5
     q_no = np.zeros_like(t)
     r_no = np.full_like(t, np.nan)
     if m.mold is not None:
