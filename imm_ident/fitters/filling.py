@@ -899,11 +899,11 @@ def _quantum_of(x: np.ndarray) -> float:
     return float(d.min()) if d.size else 0.0
 
 
-def _cumtrapz(y: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Cumulative trapezoidal integral of y over t, starting at 0."""
+def _cumtrapz(y: np.ndarray, dt: np.ndarray) -> np.ndarray:
+    """Cumulative trapezoidal integral of y over the time steps dt (np.diff(t)), from 0."""
     out = np.empty_like(y)
     out[0] = 0.0
-    np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(t), out=out[1:])
+    np.cumsum(0.5 * (y[1:] + y[:-1]) * dt, out=out[1:])
     return out
 
 
@@ -955,9 +955,16 @@ def fit_packing(
     from imm_ident.models.curves import curve_knots, hermite_eval
 
     knots = curve_knots(curve)
+    at_fill_end: dict[float, float] = {}  # r_no,x at the fill ends tried: the optimiser repeats them
 
     def evaluate_curve(_curve, x):  # the same curve many times: knot slopes once
         return hermite_eval(*knots, x)
+
+    def r_at(x_fe: float) -> float:
+        r = at_fill_end.get(x_fe)
+        if r is None:
+            r = at_fill_end[x_fe] = float(evaluate_curve(curve, x_fe))
+        return r
 
     lo_fe = x_fe0 - (span if free_fill_end else 0.0)
     hi_fe = x_fe0 + (span if free_fill_end else 0.0)
@@ -1001,7 +1008,7 @@ def fit_packing(
         uu = (0.5 * (pg[1:] + pg[:-1]) - 8e7) / 5e7
         x_comp1 = np.concatenate([[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg) * uu)])
         # the crossing of the fill end on the smoothed position: t_fe continuous in x_fe
-        data.append((t, x, pg, x_comp, max(sig_k, 1e-8), x_comp1, s.x_s[idx]))
+        data.append((t, x, pg, x_comp, max(sig_k, 1e-8), x_comp1, s.x_s[idx], np.diff(t)))
     n_pts = sum(d[0].size for d in data)
     out: dict[str, Any] = {"warnings": [], "correlations": {}, "n": int(n_pts), "n_logs": len(data), "rmse": float("nan"), "ok": True, "data": data}
     names = ("r_fz", "t_fz1", "t_fz2")
@@ -1017,7 +1024,7 @@ def fit_packing(
     def model(v, d, r_x):
         """Modelled position on the samples of `d`: (21) integrated with (23), r_no,x(x_s)
         before the log's fill end and (24) after it (25); also returns t_fe (nan: never)."""
-        t, _, pg, x_comp, _, _, x = d
+        t, _, pg, x_comp, _, _, x, dt = d
         x_fe = v["x_fe"]
         k = _first(x <= x_fe, 0)
         # within the few um above the fill end the curve is its end knot, which r_fe replaces
@@ -1028,10 +1035,10 @@ def fit_packing(
         elif k > 0:
             t_fe = float(t[k - 1] + (t[k] - t[k - 1]) * (x[k - 1] - x_fe) / (x[k - 1] - x[k])) if x[k - 1] != x[k] else float(t[k])
         if k >= 0:
-            r_fe = float(evaluate_curve(curve, x_fe)) * math.exp(v["d_ln_r_fe"])
+            r_fe = r_at(x_fe) * math.exp(v["d_ln_r_fe"])
             r[k:] = r_no_packing(t[k:], t_fe, r_fe, math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
         q = mold_flow(pg + c.p0, c.p0, r, c.n, c.A_no)
-        return x[0] - (1.0 + v["k_comp"]) * x_comp - v["k_comp1"] * d[5] - _cumtrapz(q, t) / c.A_ac, t_fe
+        return x[0] - (1.0 + v["k_comp"]) * x_comp - v["k_comp1"] * d[5] - _cumtrapz(q, dt) / c.A_ac, t_fe
 
     def one_resid(v, d, rx):
         r = d[1] - model(v, d, rx)[0]
