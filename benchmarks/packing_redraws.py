@@ -1,6 +1,7 @@
 """The packing parameters of (24) over other recordings of the bundled shots.
 
     python benchmarks/packing_redraws.py [--seeds 8] [--molds AB] [--noisy SENSOR,...] [--drop CHANNEL,...]
+                                         [--pack-noise MODE]
 
 The four fitting injections of each mold (slow, fast and the two packing tests of
 datasets/demo-servo-01) are simulated once and recorded again through the dataset's
@@ -9,6 +10,14 @@ profile. Prints r_fz, t_fz1, t_fz2 against the truth and whether issue 8's toler
 hold, and how many draws pass. With `--noisy` only the named sensors keep their noise
 (the others are noise-free), to find which noise moves the estimates; `--drop` leaves
 channels out of the logs (`melt_pressure`: the force-balance path).
+
+`--pack-noise` replaces the noise of the packing fit's pressure alone (everything
+before it sees the recorded logs): each draw is recorded a second time without any
+sensor noise, and the packing fit gets that noise-free pressure plus `none`, `white`
+(Gaussian noise of the recorded noise's level), `flipped` (the recorded noise with its
+sign turned), `slow` or `fast` (its 25-sample moving average, 25 ms at 1 kHz, or the
+rest). The recorded "noise" is the recorded packing pressure minus the noise-free one,
+so it also holds what differs between them systematically.
 """
 
 from __future__ import annotations
@@ -17,6 +26,8 @@ import argparse
 import dataclasses
 import sys
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -33,9 +44,11 @@ def main() -> int:
     ap.add_argument("--molds", default="AB")
     ap.add_argument("--noisy", help="comma-separated sensors that keep their noise (default: all)")
     ap.add_argument("--drop", default="", help="comma-separated channels left out of the logs")
+    ap.add_argument("--pack-noise", choices=("recorded", *PACK_NOISE), default="recorded", help="noise of the packing fit's pressure")
     args = ap.parse_args()
 
     import imm_ident.datasets as ds
+    import imm_ident.fitters.filling as filling
     from imm_ident.fitters.filling import FillingFitter
     from imm_ident.sim.sensors import measure
 
@@ -47,17 +60,25 @@ def main() -> int:
         truth = prof["molds"][mold]
         passed = 0
         for seed in range(1, args.seeds + 1):
-            logs = []
-            for plan, resp in zip(plans, clean):
-                layer = ds.sensor_layer(plan)
-                if keep is not None:
-                    layer = dataclasses.replace(layer, sensors={k: v if k in keep else dataclasses.replace(v, noise=0.0) for k, v in layer.sensors.items()})
-                if args.drop:
-                    layer = dataclasses.replace(layer, drop=tuple(layer.drop) + tuple(args.drop.split(",")))
-                log = measure(resp, layer, seed=plan.seed + 1000 * seed)
-                log.metadata = plan.metadata
-                logs.append(ds.export_ready(log, ds.units_of(plan)))
-            res = FillingFitter(mold=mold).fit(logs, prof)
+
+            def record(noisy):
+                logs = []
+                for plan, resp in zip(plans, clean):
+                    layer = ds.sensor_layer(plan)
+                    if keep is not None or not noisy:
+                        layer = dataclasses.replace(layer, sensors={k: v if noisy and k in keep else dataclasses.replace(v, noise=0.0) for k, v in layer.sensors.items()})
+                    if args.drop:
+                        layer = dataclasses.replace(layer, drop=tuple(layer.drop) + tuple(args.drop.split(",")))
+                    log = measure(resp, layer, seed=plan.seed + 1000 * seed)
+                    log.metadata = plan.metadata
+                    logs.append(ds.export_ready(log, ds.units_of(plan)))
+                return logs
+
+            logs = record(True)
+            if args.pack_noise == "recorded":
+                res = FillingFitter(mold=mold).fit(logs, prof)
+            else:
+                res = fit_with_packing_noise(filling, FillingFitter(mold=mold), record(False), logs, prof, args.pack_noise, seed)
             err = {k: res.params[k].value / truth[k]["value"] - 1.0 for k in TOL}
             ok = all(abs(err[k]) < TOL[k] for k in TOL)
             passed += ok
@@ -67,6 +88,47 @@ def main() -> int:
             print(f"mold {mold} draw {seed}: {cells}  fill end {fe:+.1f} um  {'within' if ok else 'MISSES'}", flush=True)
         print(f"mold {mold}: {passed} of {args.seeds} draws within the tolerances")
     return 0
+
+
+PACK_NOISE = ("none", "white", "flipped", "slow", "fast")
+
+
+def fit_with_packing_noise(filling, fitter, quiet_logs, logs, prof, mode, seed):
+    """`fitter` on `logs` with the packing fit's pressure replaced by the one of
+    `quiet_logs` (the same draw without sensor noise) plus the noise `mode` says."""
+    original = filling.packing_pressure
+    quiet = []
+
+    def capture(log, pr, c_fb, **kw):
+        warning = original(log, pr, c_fb, **kw)
+        quiet.append((pr.sig.t, pr.p_pack))
+        return warning
+
+    def replace(log, pr, c_fb, **kw):
+        warning = original(log, pr, c_fb, **kw)
+        t, p = quiet[len(done)]
+        done.append(log.name)
+        p_quiet = np.interp(pr.sig.t, t, p)
+        noise = pr.p_pack - p_quiet
+        slow = np.convolve(noise, np.ones(25) / 25, "same")
+        rng = np.random.default_rng(1000 * seed + len(done))
+        pr.p_pack = p_quiet + {
+            "none": 0.0 * noise,
+            "white": rng.normal(0.0, pr.sigma_pack, noise.size),
+            "flipped": -noise,
+            "slow": slow,
+            "fast": noise - slow,
+        }[mode]
+        return warning
+
+    done: list[str] = []
+    try:
+        filling.packing_pressure = capture
+        fitter.fit(quiet_logs, prof)
+        filling.packing_pressure = replace
+        return fitter.fit(logs, prof)
+    finally:
+        filling.packing_pressure = original
 
 
 if __name__ == "__main__":
