@@ -40,11 +40,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from imm_ident.errors import BadInput, FitFailed, LogError
+from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.melt import (
     MeltSignals,
     ProcessConstants,
+    _noise_sigma,
+    _quantum,
     bulk_modulus,
     melt_signals,
     mold_inflow,
@@ -175,7 +177,7 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     ch = log["screw_position"]
     x_raw = np.interp(sig.t, ch.t, ch.values)
     return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q,
-                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum_of(ch.values))
+                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum(ch.values))
 
 
 def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window: float, max_rms: float = 3e5) -> str | None:
@@ -191,8 +193,6 @@ def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window
     friction in the profile does not fit this log) the melt sensor is kept; returns a
     warning then, else None.
     """
-    from imm_ident.fitters.melt import _noise_sigma
-
     if c_fb is None or pr.sig.source != "melt_pressure" or "cylinder_pressure" not in log:
         return None
     s2 = melt_signals(log, c_fb, window=window, prefer_melt_sensor=False)
@@ -224,6 +224,12 @@ def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window
 # --------------------------------------------------------------------------------------
 # fill end
 # --------------------------------------------------------------------------------------
+
+
+def _set_fill_end(preps: Sequence[Prepared], x_fe: float) -> None:
+    """t_fe and i_fe of every log at the fill end x_fe."""
+    for pr in preps:
+        pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
 
 
 def _crossing_time(pr: Prepared, x_fe: float) -> tuple[float, int]:
@@ -362,8 +368,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
         key = round(xc, 7)
         if key in seen:
             return seen[key]
-        for pr in preps:
-            pr.t_fe, pr.i_fe = _crossing_time(pr, xc)
+        _set_fill_end(preps, xc)
         try:
             curve, _ = build_curve(preps, xc, x_f0, tol=tol, x_max=xc + 3e-3)
         except FitFailed:
@@ -412,8 +417,7 @@ def profile_fill_end(preps: Sequence[Prepared], c: ProcessConstants, x_f0: float
         x_top = winners[-1] + 2e-4
         chi = {}
         for xw in winners:
-            for pr in preps:
-                pr.t_fe, pr.i_fe = _crossing_time(pr, xw)
+            _set_fill_end(preps, xw)
             try:
                 curve, _ = build_curve(preps, xw, x_f0, tol=tol, x_max=x_top + 3e-3)
             except FitFailed:
@@ -629,8 +633,6 @@ class FillingFitter:
         # the packing fit's pressure: the force balance (1) where the profile allows it
         c_fb = c if force_balance else None
         if c_fb is None and any("cylinder_pressure" in lg for lg in logs):
-            from imm_ident.errors import ProfileError
-
             try:
                 c_fb = process_constants(profile, polymer, force_balance=True, need_flow_index=True, needed_by="filling")
             except ProfileError:
@@ -654,10 +656,11 @@ class FillingFitter:
         p_limit = self.pressure_limit
         if p_limit is None and isinstance(mold_sec.get("pressure_limit"), dict):
             p_limit = float(mold_sec["pressure_limit"]["value"])
-        x_min = min(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
+        lows = [float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps]
         # every log passes the fill end: it lies above the lowest point of each of them
-        x_reach = max(float(np.min(pr.sig.x_s[pr.sig.valid])) for pr in preps)
+        x_min, x_reach = min(lows), max(lows)
         method_fe = ""
+        profiled = False  # the fill end from the packing fit's chi-square profile
         sd_fe: float | None
         note_fe = None
         if self.mold_volume is not None:
@@ -682,7 +685,6 @@ class FillingFitter:
             method_fe = "change point r_no,x(x) -> r_no,t(t)"
             if not math.isfinite(x_fe):
                 raise FitFailed("fill end not found: too few usable samples after the filling stroke (is there a packing phase in the logs?)")
-        if method_fe.startswith("change point"):
             # the packing fit's chi-square profile over the fill end decides, around the
             # change point and around the best of the coarse scan of candidates (the one or
             # the other can be off by more than 0.2 mm)
@@ -693,11 +695,11 @@ class FillingFitter:
                 sd_fe = sd_p if math.isfinite(sd_p) else None
                 note_fe = None if sd_fe is not None else "minimum of the chi-square profile at a grid point"
                 method_fe = "the packing fit's chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan)"
-        for pr in preps:
-            pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+                profiled = True
+        _set_fill_end(preps, x_fe)
         # ---- r_no,x curve, then (24) with r_no,t(t_fe) = r_no,x(x_s,fe) from the packing ------
         curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
-        if method_fe.startswith("the packing fit"):
+        if profiled:
             # the packing parameters move by tens of percent with the fill end a few um
             # away (a few ms of t_fe at the creeping end of a slow filling): the fill end
             # is freed within 20 um, from three starts 10 um apart, the best chi-square kept
@@ -712,8 +714,7 @@ class FillingFitter:
                 x_fe = pack["x_fe"]
                 if pack.get("x_fe_stderr") is not None:
                     sd_fe = math.hypot(pack["x_fe_stderr"], sd_fe) if sd_fe is not None else pack["x_fe_stderr"]
-                for pr in preps:
-                    pr.t_fe, pr.i_fe = _crossing_time(pr, x_fe)
+                _set_fill_end(preps, x_fe)
                 curve_dict, cdata = build_curve(preps, x_fe, x_f0, tol=self.tol)
         else:
             pack = fit_packing(preps, curve_dict, c, x_fe, compliance_terms=2)
@@ -892,13 +893,6 @@ def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
     return np.array(kx), np.array(ky), np.array(ks)
 
 
-def _quantum_of(x: np.ndarray) -> float:
-    """Smallest non-zero step between samples (an encoder count), 0 if none."""
-    d = np.abs(np.diff(x))
-    d = d[d > 1e-12]
-    return float(d.min()) if d.size else 0.0
-
-
 def _cumtrapz(y: np.ndarray, dt: np.ndarray) -> np.ndarray:
     """Cumulative trapezoidal integral of y over the time steps dt (np.diff(t)), from 0."""
     out = np.empty_like(y)
@@ -1001,12 +995,13 @@ def fit_packing(
         # pressure noise stays a pointwise (white) error and does not accumulate
         beta = bulk_modulus(pg, c)
         compliance = (c.x_s0 + x + c.r_s * (pg + c.p0 + beta)) / beta
-        x_comp = np.concatenate([[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg))])
+        step = 0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg)
+        x_comp = np.concatenate([[0.0], np.cumsum(step)])
         sigma_p = pr.sigma_pack if math.isfinite(pr.sigma_pack) else s.sigma_p
         # position noise: the pressure noise through the compliance, and the encoder count
         sig_k = math.hypot(float(np.median(compliance)) * sigma_p, pr.x_quantum / math.sqrt(12.0))
         uu = (0.5 * (pg[1:] + pg[:-1]) - 8e7) / 5e7
-        x_comp1 = np.concatenate([[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(pg) * uu)])
+        x_comp1 = np.concatenate([[0.0], np.cumsum(step * uu)])
         # the crossing of the fill end on the smoothed position: t_fe continuous in x_fe
         data.append((t, x, pg, x_comp, max(sig_k, 1e-8), x_comp1, s.x_s[idx], np.diff(t)))
     n_pts = sum(d[0].size for d in data)
@@ -1129,7 +1124,7 @@ def fit_packing(
     out["k_comp"], out["k_comp1"] = float(v["k_comp"]), float(v["k_comp1"])
     se_fe = p["d_ln_r_fe"].stderr
     out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) else None
-    out["values"] = {"r_fe": float(evaluate_curve(curve, v["x_fe"])) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
+    out["values"] = {"r_fe": r_at(v["x_fe"]) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
     out["model"] = [d[1] - one_resid(v, d, rx) for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
     out["post_len"] = float(max([e for e in ends if math.isfinite(e)] or [0.0]))
