@@ -301,13 +301,6 @@ def zero_flow_reading(sig: Signals, channel: str, x_stop: float, *, v_still: flo
     return ZeroReading(sig.name, float(np.mean(inside)), err, int(inside.size), stretches)
 
 
-def zero_flow_offset(sig: Signals, channel: str, x_stop: float, **kw: Any) -> tuple[float | None, list[tuple[float, float]]]:
-    """Offset [Pa] of a pressure sensor from the zero-flow stretches of one log, and the
-    stretches used (`zero_flow_reading` without its error)."""
-    r = zero_flow_reading(sig, channel, x_stop, **kw)
-    return (None, []) if r is None else (r.value, list(r.stretches))
-
-
 @dataclass(frozen=True)
 class PooledOffset:
     """One sensor's zero error from the zero readings of several logs."""
@@ -430,8 +423,6 @@ def fit_metrics(y: np.ndarray, yfit: np.ndarray, nvarys: int) -> dict[str, float
 
 def correlation_warnings(corr: dict[tuple[str, str], float], limit: float = 0.95) -> list[str]:
     return [f"parameters {a} and {b} are correlated ({c:+.3f}); the logs do not separate them well" for (a, b), c in corr.items() if abs(c) > limit]
-
-
 
 
 # --------------------------------------------------------------------------------------

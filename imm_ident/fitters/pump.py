@@ -677,8 +677,7 @@ class PumpFitter:
         for k, po in pooled.items():
             metrics[f"{k}_offset"] = po.value
             metrics[f"{k}_offset_stderr"] = po.stderr
-        samples = all_samples
-        samples = [s for s in samples if s.t.size > 10]
+        samples = [s for s in all_samples if s.t.size > 10]
         if not samples:
             raise FitFailed("pump: no samples with the pump delivering (pump_speed > 1 rev/s) in the logs")
         oil = {c: oil_poly(profile, c) for c in ("cylinder", "supply_line")}
@@ -839,16 +838,18 @@ class PumpFitter:
         from scipy.optimize import minimize_scalar
 
         X, tau, ok, knots, *_ = self._torque_design(make(0.0), V_th)
-        _, r, s0 = _huber(X[ok], tau[ok])
+        s0 = _huber(X[ok], tau[ok])[2]
 
-        def cost(lead: float) -> float:
-            Xl, yl, okl, *_ = self._torque_design(make(lead), V_th, knots)
-            _, rl, _ = _huber(Xl[okl], yl[okl], iterations=4)
-            z = np.abs(rl) / (1.345 * s0)
+        def loss(X, y, ok) -> float:
+            _, r, _ = _huber(X[ok], y[ok], iterations=4)
+            z = np.abs(r) / (1.345 * s0)
             return float(np.sum(np.where(z <= 1.0, 0.5 * z * z, z - 0.5)))
 
+        def cost(lead: float) -> float:
+            return loss(*self._torque_design(make(lead), V_th, knots)[:3])
+
         sol = minimize_scalar(cost, bounds=(0.0, dt), method="bounded", options={"xatol": 1e-3 * dt})
-        if sol.fun > (1.0 - self.lead_gain) * cost(0.0):
+        if sol.fun > (1.0 - self.lead_gain) * loss(X, tau, ok):
             return 0.0
         return float(sol.x)
 
