@@ -341,24 +341,15 @@ class BulkModulusFitter:
 
     # ----------------------------------------------------------------------------------
     def _fit_oil(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
-        from imm_ident.fitters.pump import fit_volume_balance, flow_samples, oil_poly
+        from imm_ident.fitters.pump import fit_volume_balance, oil_poly, pooled_flow_samples, supply_metrics
 
         warnings: list[str] = []
         eta0 = parameter(profile, ("pump", "eta_vol0"), "bulk-modulus", "pump")
         etan = parameter(profile, ("pump", "eta_voln"), "bulk-modulus", "pump")
         p_voln = parameter(profile, ("pump", "p_voln"), "bulk-modulus", "pump")
-        samples = []
-        offs: dict[str, list[float]] = {"cylinder_pressure": [], "pump_pressure": []}
-        for lg in logs:
-            fs = flow_samples(lg, profile, "bulk-modulus")
-            samples.append(fs)
-            for k, v in fs.offsets.items():
-                if v is not None:
-                    offs[k].append(v)
-        mean_off = {k: float(np.mean(v)) for k, v in offs.items() if v}
-        for i, lg in enumerate(logs):
-            if any(samples[i].offsets[k] is None and k in mean_off for k in samples[i].offsets):
-                samples[i] = flow_samples(lg, profile, "bulk-modulus", offsets=mean_off)
+        # one zero error per transducer, pooled over the dry runs (as the pump fit does)
+        samples, pooled, w_off = pooled_flow_samples(logs, profile, "bulk-modulus")
+        warnings.extend(w_off)
         p0 = ambient(profile)
         # the compression phases: the screw at rest against the stop, the pressure rising
         comp = [s for s in samples if s.t.size]
@@ -411,12 +402,10 @@ class BulkModulusFitter:
             "n_blocks": int(resid.size),
             "p_max": p_hi,
         }
-        metrics.update({f"{k}_offset": v for k, v in mean_off.items()})
+        metrics.update({f"{k}_offset": po.value for k, po in pooled.items()})
+        metrics.update({f"{k}_offset_stderr": po.stderr for k, po in pooled.items()})
         # the supply line's pressure: the cylinder's plus the valve drop (13a) where small
-        metrics["flow_supply_pressure_from_cylinder"] = float(np.mean([s.correlated for s in comp]))
-        ratios = [s.drop_ratio for s in comp if s.drop_ratio is not None]
-        if ratios:
-            metrics["valve_drop_ratio"] = float(np.median(ratios))
+        metrics.update(supply_metrics(comp))
         _show_nested(metrics, "supply_line", sl)
         return FitResult(
             subsystem="bulk-modulus",
@@ -440,7 +429,6 @@ class BulkModulusFitter:
         plt = pyplot()
 
         pdata = result.plot_data or {}
-        outdir = Path(outdir)
         if pdata.get("kind") == "polymer":
             from imm_ident.models.antechamber import polymer_bulk_modulus
 

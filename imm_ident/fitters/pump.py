@@ -126,7 +126,6 @@ class FlowSamples:
     # the supply line's pressure [Pa gauge, offset removed] over the whole log, not
     # smoothed, as the balance takes it: (t, p) for the torque fit
     supply_series: tuple[np.ndarray, np.ndarray] | None = None
-    readings: dict[str, Any] | None = None  # the log's own zero readings (ZeroReading)
 
     @property
     def starts(self) -> np.ndarray:
@@ -215,8 +214,18 @@ def pooled_flow_samples(logs: Sequence[Any], profile: dict[str, Any], needed_by:
     samples = []
     for k, (lg, sg) in enumerate(zip(logs, sigs)):
         offs = {ch: po.per_log[k] for ch, po in pooled.items()}
-        samples.append(flow_samples(lg, profile, needed_by, offsets=offs, sig=sg, readings=reads[k], use_offsets=True, **kw))
+        samples.append(flow_samples(lg, profile, needed_by, offsets=offs, sig=sg, **kw))
     return samples, pooled, warnings
+
+
+def supply_metrics(samples: Sequence[FlowSamples]) -> dict[str, float]:
+    """How the volume balance took the supply line's pressure: the share of logs where it
+    is the cylinder's plus the valve drop (13a), and the measured drop against (13a)."""
+    out = {"flow_supply_pressure_from_cylinder": float(np.mean([s.correlated for s in samples]))}
+    ratios = [s.drop_ratio for s in samples if s.drop_ratio is not None]
+    if ratios:
+        out["valve_drop_ratio"] = float(np.median(ratios))
+    return out
 
 
 def flow_samples(
@@ -224,19 +233,16 @@ def flow_samples(
     profile: dict[str, Any],
     needed_by: str,
     *,
+    offsets: dict[str, float],
     n_min: float = 1.0,
-    offsets: dict[str, float] | None = None,
     t_block: float = 0.1,
     sig: Signals | None = None,
-    readings: dict[str, ZeroReading | None] | None = None,
-    use_offsets: bool = False,
 ) -> FlowSamples:
     """The volume-balance samples of one dry run or melt cushion log (pump running).
 
-    The pressure transducers' zero errors: the log's own zero readings, else `offsets`
-    (taken from other logs); with `use_offsets` the given `offsets` in any case (pooled
-    over several logs, `pooled_flow_samples`). `sig` and `readings` pass a log already
-    prepared by `flow_signals` and `zero_readings`.
+    `offsets` [Pa]: the pressure transducers' zero errors (pooled over the logs by
+    `pooled_flow_samples`; a transducer missing there is taken as zero). `sig` passes the
+    log already prepared by `flow_signals`.
     """
     from imm_ident.fitters.segments import noise_sigma
     from imm_ident.models.oil import bulk_modulus
@@ -247,12 +253,7 @@ def flow_samples(
     constant(profile, "pump_displacement", needed_by)
     p0 = ambient(profile)
     sig = flow_signals(log, needed_by) if sig is None else sig
-    readings = zero_readings(sig, profile) if readings is None else readings
-    offs: dict[str, float | None] = {}
-    for ch in PRESSURES:
-        own = readings.get(ch)
-        given = (offsets or {}).get(ch)
-        offs[ch] = given if (use_offsets and given is not None) else (own.value if own is not None else given)
+    offs: dict[str, float | None] = {ch: offsets.get(ch) for ch in PRESSURES}
     # light smoothing only: the block sums below do the averaging
     p_ci = sig.smooth("cylinder_pressure") - (offs["cylinder_pressure"] or 0.0) + p0
     p_pm = sig.smooth("pump_pressure") - (offs["pump_pressure"] or 0.0) + p0
@@ -338,7 +339,6 @@ def flow_samples(
         ratio,
         from_ci[ok],
         (sig.t, raw_p),
-        readings,
     )
 
 
@@ -705,13 +705,10 @@ class PumpFitter:
         errs, c2, atb = lmfit_report(final, names, infl)
         corr.update({k: v for k, v in c2.items() if k[0].startswith("eta") and k[1].startswith("eta")} if not vary_oil else c2)
         supply = sorted({s.supply for s in samples})
-        metrics["flow_supply_pressure_from_cylinder"] = float(np.mean([s.correlated for s in samples]))
-        ratios = [s.drop_ratio for s in samples if s.drop_ratio is not None]
-        if ratios:
-            # the measured pump-cylinder pressure difference against the valve drop (13a)
-            metrics["valve_drop_ratio"] = float(np.median(ratios))
-            if abs(metrics["valve_drop_ratio"] - 1.0) > 0.2:
-                warnings.append(f"the measured pressure drop across the open valve is {metrics['valve_drop_ratio']:.2f} times that of (13a) with constants.valve_contraction and valve_area: check them (the supply line's pressure is taken as the cylinder's plus that drop)")
+        metrics.update(supply_metrics(samples))
+        # the measured pump-cylinder pressure difference against the valve drop (13a)
+        if abs(metrics.get("valve_drop_ratio", 1.0) - 1.0) > 0.2:
+            warnings.append(f"the measured pressure drop across the open valve is {metrics['valve_drop_ratio']:.2f} times that of (13a) with constants.valve_contraction and valve_area: check them (the supply line's pressure is taken as the cylinder's plus that drop)")
         if vary_oil:
             # the moduli fitted alongside are reported, not written (`imm-ident fit
             # bulk-modulus` writes the oil section)
