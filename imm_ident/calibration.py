@@ -13,13 +13,13 @@ import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 from imm_ident import __version__
 from imm_ident.errors import BadInput, ImmIdentError
-from imm_ident.recipe import DEPENDS, Recipe, Tolerance, fitter_of, load_recipe
+from imm_ident.recipe import Recipe, Tolerance, fitter_of, load_recipe
 
 
 def _progress(machine: str, msg: str) -> None:
@@ -220,7 +220,7 @@ def calibrate_recipe(
     for sub in order:
         paths = recipe.fits[sub]
         t0 = time.perf_counter()
-        blocked = [k for k in failed if fitter_of(k) in DEPENDS.get(fitter_of(sub), ())]
+        blocked = [k for k in recipe.needs(sub) if k in failed]
         if blocked:
             outcome.fits.append(FitOutcome(sub, paths, False, 0.0, error=f"skipped: {', '.join(blocked)} failed"))
             failed.add(sub)
@@ -259,9 +259,9 @@ def calibrate_recipe(
             t.known = recipe.known.get(t.key)
         bad = [t for t in outcome.truth_checks if not t.passed]
         _progress(name, f"truth: {len(outcome.truth_checks) - len(bad)}/{len(outcome.truth_checks)} within tolerance"
-                  + "".join(f"\n    {t.key}: {t.error_text} (tolerance {t.tolerance})" + (" known: " + t.known if t.known else "")
+                  + "".join(f"\n    {t.key}: {t.error_text} (tolerance {t.tolerance})" + (" known: " + t.known if t.known is not None else "")
                             for t in bad)
-                  + "".join(f"\n    {t.key}: known to miss, but within tolerance now" for t in outcome.truth_checks if t.known and t.passed))
+                  + "".join(f"\n    {t.key}: known to miss, but within tolerance now" for t in outcome.truth_checks if t.known is not None and t.passed))
 
     if recipe.validate_logs and not failed:
         from imm_ident.replay import validate_log
@@ -301,7 +301,7 @@ def junit_cases(outcome: MachineOutcome) -> list:
         cases.append(Case(outcome.machine, f"fit {f.subsystem}", f.seconds, None if f.ok else (f.error or "fit failed")))
     for t in outcome.truth_checks:
         text = f"{t.key}: error {t.error_text}, tolerance {t.tolerance}"
-        if t.known and not t.passed:
+        if t.known is not None and not t.passed:
             cases.append(Case(outcome.machine, f"truth {t.key}", 0.0, skipped=f"known to miss ({t.known}): {text}"))
         else:
             cases.append(Case(outcome.machine, f"truth {t.key}", 0.0, None if t.passed else text))
@@ -317,16 +317,20 @@ def junit_cases(outcome: MachineOutcome) -> list:
     return cases
 
 
+def without_plot_data(o: "MachineOutcome") -> "MachineOutcome":
+    """`o` with its fits' plot data dropped: the figures are drawn, and what a plot needed
+    (models, closures) need not cross processes."""
+    for f in o.fits:
+        if f.result is not None:
+            f.result = replace(f.result, plot_data=None)
+    return o
+
+
 def _run_one(args: tuple) -> tuple[str, Any, str | None, int]:
     """Worker for parallel batches: returns (recipe, outcome or None, error text, exit)."""
-    from dataclasses import replace
-
     recipe, out_dir, baseline, plots = args
     try:
-        o = calibrate_recipe(recipe, out_dir=out_dir, baseline=baseline, plots=plots)
-        for f in o.fits:  # the figures are drawn; what a plot needed need not cross processes
-            if f.result is not None:
-                f.result = replace(f.result, plot_data=None)
+        o = without_plot_data(calibrate_recipe(recipe, out_dir=out_dir, baseline=baseline, plots=plots))
         return recipe, o, None, 0 if o.passed else 1
     except ImmIdentError as exc:
         return recipe, None, str(exc), exc.exit_code

@@ -89,6 +89,17 @@ class Recipe:
     def name(self) -> str:
         return self.machine.get("id") or self.path.stem
 
+    def needs(self, key: str) -> list[str]:
+        """The keys `key` waits for (see `fit_order`): of each fitter it depends on, the
+        keys the recipe lists before it, or all of them when none is listed before it."""
+        keys = list(self.fits)
+        out = []
+        for fitter in DEPENDS.get(fitter_of(key), ()):
+            same = [k for k in keys if fitter_of(k) == fitter]
+            before = [k for k in same if keys.index(k) < keys.index(key)]
+            out += before or same
+        return out
+
     def fit_order(self) -> list[str]:
         """The recipe's fits ordered so that each runs after those it depends on.
 
@@ -99,19 +110,11 @@ class Recipe:
         listed before it; otherwise the recipe's order is kept.
         """
         keys = list(self.fits)
-
-        def needs(key: str) -> list[str]:
-            out = []
-            for fitter in DEPENDS.get(fitter_of(key), ()):
-                same = [k for k in keys if fitter_of(k) == fitter]
-                before = [k for k in same if keys.index(k) < keys.index(key)]
-                out += before or same
-            return out
-
+        need = {k: self.needs(k) for k in keys}
         order: list[str] = []
         pending = list(keys)
         while pending:
-            ready = [k for k in pending if all(d in order for d in needs(k))]
+            ready = [k for k in pending if all(d in order for d in need[k])]
             if not ready:  # DEPENDS is acyclic; this guards against a future edit
                 raise RecipeError(f"fits depend on each other in a circle: {', '.join(pending)}", path=self.path)
             order.append(ready[0])

@@ -89,7 +89,7 @@ def write_report(path: Path, outcome: Any) -> Path:
             parts.append(f"<tr><td class='l'>{html.escape(tc.key)}</td><td>{_num(tc.fitted)}</td><td>{_num(tc.true)}</td>"
                          f"<td>{html.escape(tc.error_text)}</td><td>{html.escape(tc.tolerance)}</td>"
                          + ("<td class='pass'>pass</td></tr>" if tc.passed else
-                            f"<td class='warn'>known to miss: {html.escape(tc.known)}</td></tr>" if tc.known else
+                            f"<td class='warn'>known to miss: {html.escape(tc.known)}</td></tr>" if tc.known is not None else
                             "<td class='fail'>FAIL</td></tr>"))
         parts.append("</table></section>")
 

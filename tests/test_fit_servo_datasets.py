@@ -212,7 +212,7 @@ def test_fit_bulk_modulus_writes_nested_polymer_section(tmp_path):
     prof = tmp_path / "machine.yaml"
     shutil.copy(DATA / "truth.yaml", prof)
     logs = sorted(DATA.glob("melt_cushion_*.mcap"))
-    result, _, _ = run_fit("bulk-modulus", logs, prof)
+    result, _ = run_fit("bulk-modulus", logs, prof)
     write_result(prof, result, logs)
     pp = read_profile(prof)["polymers"]["PP"]
     assert pp["bulk_modulus"]["beta0"]["source"] == "fit/bulk_modulus"

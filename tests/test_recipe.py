@@ -114,6 +114,26 @@ def test_a_rerun_keeps_its_place_after_what_it_follows(tree):
     assert order.index("pump@refit") < order.index("filling")  # filling waits for every pump run
 
 
+def test_a_key_waits_for_the_runs_listed_before_it(tree):
+    """`needs` is the one rule: the order follows it, and so does the skip after a failure
+    (a filling listed before bulk-modulus@oil neither waits for it nor is skipped by it)."""
+    r = load_recipe(write(tree, """\
+        machine: {id: m1, drive: servo_pump}
+        constants: constants.yaml
+        fit:
+          friction: [logs/dry_run_*.mcap]
+          bulk-modulus: [logs/dry_run_*.mcap]
+          filling: [logs/inj_A_slow.mcap]
+          bulk-modulus@oil: [logs/dry_run_*.mcap]
+          pump: [logs/dry_run_*.mcap]
+    """))
+    assert "bulk-modulus@oil" not in r.needs("filling") and "bulk-modulus" in r.needs("filling")
+    order = r.fit_order()
+    for k in r.fits:
+        assert all(order.index(d) < order.index(k) for d in r.needs(k))
+    assert order.index("filling") < order.index("bulk-modulus@oil")
+
+
 def test_known_failures_must_name_a_tolerance(tree):
     bad = GOOD.replace("      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}",
                        "      tolerances: {friction.d_c: 3%, pump.dead_time: 0.001}\n      known: {friction.d_q: not excited}")
@@ -129,7 +149,7 @@ def test_outcome_of_a_worker_process_pickles(tmp_path):
     """--jobs N sends each machine's outcome back from its process."""
     import pickle
 
-    from imm_ident.calibration import FitOutcome, MachineOutcome
+    from imm_ident.calibration import FitOutcome, MachineOutcome, without_plot_data
     from imm_ident.fitters.base import Estimate, FitResult
 
     def local_model(x):  # what fitters keep for their plots: not picklable
@@ -138,7 +158,6 @@ def test_outcome_of_a_worker_process_pickles(tmp_path):
     o = MachineOutcome("m", tmp_path / "r.yaml", tmp_path / "p.yaml")
     res = FitResult("pump", ("pump",), {"inertia": Estimate(0.02, "kg m^2", 1e-4)}, plot_data={"model": local_model})
     o.fits = [FitOutcome("pump", [], True, 0.1, res)]
-    from dataclasses import replace
-
-    o.fits[0].result = replace(o.fits[0].result, plot_data=None)
-    assert pickle.loads(pickle.dumps(o)).fits[0].result.params["inertia"].value == 0.02
+    with pytest.raises(Exception):
+        pickle.dumps(o)  # the plot data holds a local function
+    assert pickle.loads(pickle.dumps(without_plot_data(o))).fits[0].result.params["inertia"].value == 0.02

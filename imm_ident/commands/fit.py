@@ -12,6 +12,8 @@ from typing import Annotated, Optional
 
 import typer
 
+from imm_ident.commands import parse_key_values as parse_options  # KEY=VALUE fitter settings
+
 SUBSYSTEMS = ("flow-valve", "relief-valve", "friction", "pump", "bulk-modulus", "filling", "flow-index")
 
 
@@ -39,7 +41,7 @@ def fit(
     if subsystem not in SUBSYSTEMS:
         raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(SUBSYSTEMS)})")
     extra = parse_options(option or [])
-    result, _, fitter = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold, options=extra)
+    result, fitter = run_fit(subsystem, logs, profile, channel_map=channel_map, polymer=polymer, mold=mold, options=extra)
 
     from imm_ident.fitters.base import dumps
 
@@ -63,15 +65,8 @@ def _options(polymer: str | None, mold: str | None) -> dict:
     return {k: v for k, v in (("polymer", polymer), ("mold", mold)) if v is not None}
 
 
-def parse_options(items: list[str]) -> dict:
-    """`KEY=VALUE` fitter settings (values read as YAML: numbers, booleans, text)."""
-    from imm_ident.commands import parse_key_values
-
-    return parse_key_values(items)
-
-
 def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None, options=None):
-    """Read inputs and run one fitter; returns (FitResult, logs, fitter). No file is written."""
+    """Read inputs and run one fitter; returns (FitResult, fitter). No file is written."""
     from imm_ident.fitters.base import get_fitter
     from imm_ident.logs import read_log
     from imm_ident.profile import read_profile
@@ -79,7 +74,7 @@ def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None
     prof = read_profile(profile)
     log_objs = [read_log(p, channel_map=channel_map) for p in logs]
     fitter = get_fitter(subsystem, **_options(polymer, mold), **(options or {}))
-    return fitter.fit(log_objs, prof), log_objs, fitter
+    return fitter.fit(log_objs, prof), fitter
 
 
 def write_result(profile: Path, result, logs: list[Path]) -> None:

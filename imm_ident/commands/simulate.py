@@ -13,6 +13,8 @@ from typing import Annotated, Any, Optional
 
 import typer
 
+from imm_ident.commands import parse_key_values as parse_options  # KEY=VALUE experiment settings
+
 VALVE_KINDS = ("flow_valve_sweep", "relief_valve_steps", "injection")
 SERVO_KINDS = ("dry_run", "melt_cushion", "injection")
 
@@ -66,13 +68,6 @@ def simulate(
     if seed is None:
         print("note: exact signals (no sensor layer); pass --seed N for measured-looking ones", file=sys.stderr)
     return 0
-
-
-def parse_options(items: list[str]) -> dict[str, Any]:
-    """`KEY=VALUE` strings to a dict, the value read as YAML (numbers, lists, mappings)."""
-    from imm_ident.commands import parse_key_values
-
-    return parse_key_values(items)
 
 
 def parse_units(text: str | None, channels: list[str]) -> dict[str, str] | None:
