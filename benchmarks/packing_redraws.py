@@ -50,7 +50,6 @@ def main() -> int:
     import imm_ident.datasets as ds
     import imm_ident.fitters.filling as filling
     from imm_ident.fitters.filling import FillingFitter
-    from imm_ident.sim.sensors import measure
 
     prof = ds.load_profile(ds.SERVO)
     keep = None if args.noisy is None else set(args.noisy.split(","))
@@ -59,20 +58,19 @@ def main() -> int:
         clean = [ds.simulate(p, prof) for p in plans]
         truth = prof["molds"][mold]
         passed = 0
+        def layer_of(plan, noisy):
+            """The plan's sensors, with the noise of those `--noisy` does not name (or of all) off."""
+            layer = ds.sensor_layer(plan)
+            if keep is not None or not noisy:
+                layer = dataclasses.replace(layer, sensors={k: v if noisy and k in keep else dataclasses.replace(v, noise=0.0) for k, v in layer.sensors.items()})
+            if args.drop:
+                layer = dataclasses.replace(layer, drop=tuple(layer.drop) + tuple(args.drop.split(",")))
+            return layer
+
         for seed in range(1, args.seeds + 1):
 
             def record(noisy):
-                logs = []
-                for plan, resp in zip(plans, clean):
-                    layer = ds.sensor_layer(plan)
-                    if keep is not None or not noisy:
-                        layer = dataclasses.replace(layer, sensors={k: v if noisy and k in keep else dataclasses.replace(v, noise=0.0) for k, v in layer.sensors.items()})
-                    if args.drop:
-                        layer = dataclasses.replace(layer, drop=tuple(layer.drop) + tuple(args.drop.split(",")))
-                    log = measure(resp, layer, seed=plan.seed + 1000 * seed)
-                    log.metadata = plan.metadata
-                    logs.append(ds.export_ready(log, ds.units_of(plan)))
-                return logs
+                return [ds.record_log(plan, resp, layer=layer_of(plan, noisy), seed=plan.seed + 1000 * seed) for plan, resp in zip(plans, clean)]
 
             logs = record(True)
             if args.pack_noise == "recorded":
@@ -110,15 +108,16 @@ def fit_with_packing_noise(filling, fitter, quiet_logs, logs, prof, mode, seed):
         done.append(log.name)
         p_quiet = np.interp(pr.sig.t, t, p)
         noise = pr.p_pack - p_quiet
-        slow = np.convolve(noise, np.ones(25) / 25, "same")
-        rng = np.random.default_rng(1000 * seed + len(done))
-        pr.p_pack = p_quiet + {
-            "none": 0.0 * noise,
-            "white": rng.normal(0.0, pr.sigma_pack, noise.size),
-            "flipped": -noise,
-            "slow": slow,
-            "fast": noise - slow,
-        }[mode]
+        if mode == "none":
+            noise = 0.0 * noise
+        elif mode == "white":
+            noise = np.random.default_rng(1000 * seed + len(done)).normal(0.0, pr.sigma_pack, noise.size)
+        elif mode == "flipped":
+            noise = -noise
+        elif mode in ("slow", "fast"):
+            slow = np.convolve(noise, np.ones(25) / 25, "same")
+            noise = slow if mode == "slow" else noise - slow
+        pr.p_pack = p_quiet + noise
         return warning
 
     done: list[str] = []

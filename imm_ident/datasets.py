@@ -568,8 +568,13 @@ def units_of(plan: LogPlan) -> dict[str, str]:
 def measured_log(plan: LogPlan, profile: dict | None = None):
     """The log of one plan as the machine's controller records it (still SI in memory)."""
     profile = load_profile(plan.machine) if profile is None else profile
-    clean = simulate(plan, profile)
-    log = measure(clean, sensor_layer(plan), seed=plan.seed)
+    return record_log(plan, simulate(plan, profile))
+
+
+def record_log(plan: LogPlan, clean, *, layer: SensorLayer | None = None, seed: int | None = None):
+    """`clean`, the plan's simulated response, through a sensor layer (the plan's unless
+    `layer`; seed the plan's unless `seed`): the log as the controller exports it."""
+    log = measure(clean, sensor_layer(plan) if layer is None else layer, seed=plan.seed if seed is None else seed)
     log.metadata = plan.metadata
     log.t0_ns = T0_NS + T_STEP_NS * PLANS.index(plan)
     return export_ready(log, units_of(plan))
