@@ -22,7 +22,7 @@ from scipy.optimize import brentq
 
 from imm_ident.logs.model import Channel, Log
 from imm_ident.models.antechamber import melt_pressure_derivative, polymer_bulk_modulus
-from imm_ident.models.curves import curve_knots, hermite_eval
+from imm_ident.models.curves import curve_knots, evaluate_knots
 from imm_ident.models.friction import cylinder_friction
 from imm_ident.models.mold import mold_flow, r_no_packing
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
@@ -73,7 +73,7 @@ def injection_log(
     r_fz, t1, t2 = _v(m, "r_fz"), _v(m, "t_fz1"), _v(m, "t_fz2")
     curve = m["r_no_x"]
     knots = curve_knots(curve)
-    r_x = lambda x: hermite_eval(*knots, x)  # noqa: E731
+    r_x = lambda x: evaluate_knots(knots, x)  # noqa: E731
     r_fe = float(r_x(x_fe))
     if x_switch is None:
         x_switch = x_fe + 0.0004

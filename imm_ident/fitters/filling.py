@@ -946,18 +946,15 @@ def fit_packing(
 
     from imm_ident.models.mold import mold_flow, r_no_packing
 
-    from imm_ident.models.curves import curve_knots, hermite_eval
+    from imm_ident.models.curves import curve_knots, evaluate_knots
 
-    knots = curve_knots(curve)
+    knots = curve_knots(curve)  # the same curve many times: knot slopes once
     at_fill_end: dict[float, float] = {}  # r_no,x at the fill ends tried: the optimiser repeats them
-
-    def evaluate_curve(_curve, x):  # the same curve many times: knot slopes once
-        return hermite_eval(*knots, x)
 
     def r_at(x_fe: float) -> float:
         r = at_fill_end.get(x_fe)
         if r is None:
-            r = at_fill_end[x_fe] = float(evaluate_curve(curve, x_fe))
+            r = at_fill_end[x_fe] = float(evaluate_knots(knots, x_fe))
         return r
 
     lo_fe = x_fe0 - (span if free_fill_end else 0.0)
@@ -1014,7 +1011,7 @@ def fit_packing(
         out["post_len"] = 0.0
         return out
 
-    r_fill = [evaluate_curve(curve, d[1]) for d in data]  # r_no,x at the measured positions
+    r_fill = [evaluate_knots(knots, d[1]) for d in data]  # r_no,x at the measured positions
 
     def model(v, d, r_x):
         """Modelled position on the samples of `d`: (21) integrated with (23), r_no,x(x_s)
@@ -1043,7 +1040,7 @@ def fit_packing(
         v = p.valuesdict()
         return np.concatenate([one_resid(v, d, rx) / d[4] for d, rx in zip(data, r_fill)])
 
-    r_fe0 = float(evaluate_curve(curve, x_fe0))
+    r_fe0 = r_at(x_fe0)
     ln_fe = math.log(r_fe0)
 
     def params(x_fe, ln_r_fz, t1, t2, vary_fe, d_fe=0.0):

@@ -125,6 +125,10 @@ def evaluate_curve(curve: Any, x):
     -------
     y : curve value(s) in the curve's y unit, same shape as `x`
     """
-    xk, yk, mk = curve_knots(curve)
-    out = hermite_eval(xk, yk, mk, x)
+    return evaluate_knots(curve_knots(curve), x)
+
+
+def evaluate_knots(knots: tuple[np.ndarray, np.ndarray, np.ndarray], x):
+    """`evaluate_curve` from the curve's `curve_knots`, for a curve evaluated many times."""
+    out = hermite_eval(*knots, x)
     return float(out) if np.ndim(out) == 0 else out

@@ -256,13 +256,11 @@ class ServoMachine:
         return antechamber.polymer_bulk_modulus(p_ac, *self.beta_ac)
 
     def r_no_x_at(self, x):
-        out = curves.hermite_eval(*self.r_no_x_knots, x)  # curves.evaluate_curve, knots kept
-        return float(out) if np.ndim(out) == 0 else out
+        return curves.evaluate_knots(self.r_no_x_knots, x)
 
     def eta_hm_at(self, dp):
-        """eta_hm at the pump's pressure rise dp [Pa] (eq. (9)), the curve's knots kept."""
-        out = curves.hermite_eval(*self.eta_hm_knots, dp)
-        return float(out) if np.ndim(out) == 0 else out
+        """eta_hm at the pump's pressure rise dp [Pa] (eq. (9))."""
+        return curves.evaluate_knots(self.eta_hm_knots, dp)
 
     # knots of the profile curves, computed once per machine (a replay would otherwise
     # spend a tenth of its time on them)
