@@ -40,22 +40,29 @@ def read_index(path: Path):
     return version, stamp, overloads
 
 
+def _skip_unless_the_cache_is_for_this_python():
+    """The shipped cache serves Python 3.11 and the numba version that built it."""
+    tag = f"py{sys.version_info.major}{sys.version_info.minor}"
+    if tag != "py311":
+        pytest.skip(f"the shipped cache is built for Python 3.11, this is {tag}")
+    version = read_index(next(CACHE_DIR.glob("*.nbi")))[0]
+    if version != numba.__version__:
+        pytest.skip(f"the shipped cache is built by numba {version}, this is {numba.__version__}")
+
+
 @pytest.mark.parametrize("module", [servo_kernel, _valve_kernel], ids=["servo", "valve"])
 def test_shipped_cache_matches_the_kernel_sources(module):
+    _skip_unless_the_cache_is_for_this_python()
     src = Path(module.__file__)
     digest = hashlib.sha256(src.read_bytes()).digest()
-    tag = f"py{sys.version_info.major}{sys.version_info.minor}"
     funcs = dispatchers(module)
     assert funcs
     for f in funcs:
         code = f.py_func.__code__
-        index = CACHE_DIR / f"{src.stem}.{f.py_func.__qualname__}-{code.co_firstlineno}.{tag}.nbi"
-        if tag != "py311":
-            pytest.skip(f"the shipped cache is built for Python 3.11, this is {tag}")
+        index = CACHE_DIR / f"{src.stem}.{f.py_func.__qualname__}-{code.co_firstlineno}.py311.nbi"
         assert index.exists(), f"{index.name} missing: {REBUILD}"
         version, stamp, overloads = read_index(index)
-        if version != numba.__version__:
-            pytest.skip(f"the shipped cache is built by numba {version}, this is {numba.__version__}")
+        assert version == numba.__version__, f"{index.name} built by numba {version}: {REBUILD}"
         assert stamp == digest, f"{index.name}: {REBUILD}"
         assert len(overloads) == 1, f"{index.name} holds {len(overloads)} signatures"
         (key,) = overloads
@@ -82,8 +89,7 @@ print(json.dumps(out))
 
 
 def test_fresh_install_loads_the_kernels_without_compiling(tmp_path):
-    if sys.version_info[:2] != (3, 11) or read_index(next(CACHE_DIR.glob("*.nbi")))[0] != numba.__version__:
-        pytest.skip("the shipped cache is for Python 3.11 and the numba that built it")
+    _skip_unless_the_cache_is_for_this_python()
     # the package as a new install has it: no __pycache__, another directory
     shutil.copytree(ROOT / "imm_ident", tmp_path / "imm_ident", ignore=shutil.ignore_patterns("__pycache__"))
     before = sorted(p.name for p in (tmp_path / "imm_ident" / "sim" / "kernel_cache").iterdir())

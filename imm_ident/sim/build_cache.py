@@ -26,7 +26,7 @@ sp = read_profile(root / "examples" / "demo-servo-01.yaml")
 resp = servo.run_experiment(sp, "injection", mold="A", polymer="PP")
 log = response_to_log(resp)
 m = servo.ServoMachine.from_profile(sp, polymer="PP", mold="A")
-servo.simulate(m, experiment="injection", inputs=ReplayInputs.from_log(log), x0={{"x_s": float(log["screw_position"].values[0])}})
+servo.simulate(m, experiment="injection", inputs=ReplayInputs.from_log(log))
 vp = read_profile(root / "examples" / "demo-valve-01.yaml")
 for kind in ("flow_valve_sweep", "relief_valve_steps", "injection"):
     valve.run_experiment(vp, kind)

@@ -387,7 +387,6 @@ class ValveMachine:
         vf = np.asarray(flow_valve_voltage, dtype=float)
         vr = np.asarray(relief_valve_voltage, dtype=float)
         vf, vr = _check_inputs(t, vf, vr)
-        t = np.ascontiguousarray(t)
         t_end = float(t[-1] if t_end is None else t_end)
         x_contact = self._check_position(x0, contact_position, fixed)
         decim = _decimation(dt, sample_rate)
