@@ -14,8 +14,9 @@ bundled recipe's fits, validation and truth checks. They run
 and the figures are: wall time, recipes per second per worker, the peak RSS of each
 worker (of the serial process), and the overhead against the serial run
 (wall x workers / serial wall - 1: the share of worker time not spent calibrating), and
-the CPU time of the serial process and of the workers (less sensitive than wall time to
-what else the machine runs).
+the CPU time of the serial process and of the workers with its overhead (workers' CPU /
+serial CPU - 1: what the engine costs in work, which what else the machine runs disturbs
+far less than wall time).
 The logs go to build/fleet-bench/ (made once, kept for the next run).
 """
 
@@ -39,6 +40,24 @@ RESULTS = ROOT / "benchmarks" / "results"
 RECIPES = {"demo-servo-01": ROOT / "recipes" / "demo-servo-01.yaml", "demo-valve-01": ROOT / "recipes" / "demo-valve-01.yaml"}
 
 
+def of_machine(plan, machine_id: str):
+    """`plan` whose logs name `machine_id` as their machine (the file's metadata), so that
+    `validate` takes them for that machine's logs; everything else, its seed included, is
+    the bundled plan's."""
+    import dataclasses
+
+    class Renamed(type(plan)):
+        @property
+        def metadata(self) -> dict[str, str]:
+            return {**super().metadata, "machine": machine_id}
+
+        @property
+        def seed(self) -> int:
+            return plan.seed
+
+    return Renamed(**{f.name: getattr(plan, f.name) for f in dataclasses.fields(plan)})
+
+
 def make_recipes(machine: str, seeds: range) -> list[Path]:
     """One recipe per seed for `machine`, its logs recorded anew; made once."""
     from ruamel.yaml import YAML
@@ -60,12 +79,14 @@ def make_recipes(machine: str, seeds: range) -> list[Path]:
         if s not in todo:
             continue
         d.mkdir(parents=True, exist_ok=True)
+        mid = f"{machine}-s{s}"
         for plan in plans:
-            log = D.record_log(plan, clean[plan.name], seed=plan.seed + 1000 * s)
+            t0_ns = D.T0_NS + D.T_STEP_NS * D.PLANS.index(plan)
+            plan = of_machine(plan, mid)
+            log = D.record_log(plan, clean[plan.name], seed=plan.seed + 1000 * s, t0_ns=t0_ns)
             for p in D.write_plan(plan, log, d / "_tmp"):
                 os.replace(p, d / p.name)
         shutil.rmtree(d / "_tmp", ignore_errors=True)
-        mid = f"{machine}-s{s}"
         start = Path(bundled.constants).read_text().replace(f"id: {machine}", f"id: {mid}")
         (d / "start.yaml").write_text(start)
         doc = {
@@ -139,7 +160,7 @@ def main() -> None:
             print(f"{w} workers: {got['wall']:.1f} s", file=sys.stderr, flush=True)
     print(f"{n} recipes ({args.servo} servo, {args.valve} valve), plots {'on' if args.plots else 'off'}, {os.cpu_count()} cores")
     print(f"{'run':<24} {'wall [s]':>9} {'CPU [s]':>8} {'recipes/s/worker':>17} {'peak RSS/worker [MiB]':>22} {'overhead':>9} "
-          f"{'exit codes':>11}")
+          f"{'CPU overhead':>13} {'exit codes':>11}")
     for row in rows:
         w = row["workers"]
         rss = row.get("rss_per_worker", [row.get("rss")])
@@ -147,7 +168,7 @@ def main() -> None:
         codes = ",".join(sorted({str(c) for c in row["codes"]}))
         print(f"{row['run']:<24} {row['wall']:>9.1f} {row.get('cpu', float('nan')):>8.1f} {n / row['wall'] / w:>17.3f} "
               f"{'/'.join(f'{r:.0f}' for r in rss):>22} "
-              f"{over:>+9.1%} {codes:>11}")
+              f"{over:>+9.1%} {row.get('cpu', float('nan')) / base.get('cpu', float('nan')) - 1.0:>+13.1%} {codes:>11}")
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "fleet.json").write_text(json.dumps({"recipes": n, "rows": rows}, indent=2))
 
