@@ -79,11 +79,14 @@ def on_common_grid(log: Any, names: Sequence[str]) -> tuple[np.ndarray, dict[str
     return t, {n: df[n].to_numpy(dtype=float) for n in names}
 
 
-def initial_rest(t: np.ndarray, cmd: np.ndarray, level_max: float, min_duration: float = 0.2) -> np.ndarray | None:
+def initial_rest(t: np.ndarray, cmd: np.ndarray, level_max: float, min_duration: float = 0.04, min_samples: int = 8) -> np.ndarray | None:
     """Mask of the rest before the first command above `level_max`, if long enough.
 
     Logs start with the machine unpressurised (pump flow shut off by the valve): those
-    samples read the sensors' zero, which is the reference against a constant offset.
+    samples read the sensors' zero, which is the reference against a constant offset. A
+    rest is taken however short (`min_samples` readings over `min_duration` s at least,
+    the zero reading's error says what it is worth): a log whose 0.1-0.25 s rest was
+    passed over kept its transducer's zero error in every plateau (issue 19).
     """
     above = np.nonzero(cmd > level_max)[0]
     if above.size == 0:
@@ -92,7 +95,7 @@ def initial_rest(t: np.ndarray, cmd: np.ndarray, level_max: float, min_duration:
     # leave the last 50 ms before the step out (line delay, filters)
     stop = t[k] - 0.05
     m = t <= stop
-    if m.sum() < 10 or stop - t[0] < min_duration:
+    if m.sum() < min_samples or stop - t[0] < min_duration:
         return None
     return m
 
