@@ -538,7 +538,8 @@ def fit_curve(V: np.ndarray, K: np.ndarray, sK: np.ndarray, *, interpolation: st
     kr = isotonic(k[rising], 1 / se[rising] ** 2)
     kx = [dz] + [float(V[i]) for i in rising]
     ky = [0.0] + [float(v) for v in kr]
-    ky_se = [0.0] + [float(s[i]) for i in rising]
+    # the knots' errors with the relative floor the fit itself takes for the flow balance
+    ky_se = [0.0] + [float(se[i]) for i in rising]
     sat_se, sat_note = None, None
     if saturated:
         grp = slice(j, n)
@@ -660,10 +661,17 @@ class FlowValveFitter:
         sweeps = [load_sweep(lg, p_limit=0.02 * p_sup, rest_level=self.rest_level, min_plateau=self.min_plateau) for lg in logs]
         for sw in sweeps:
             warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
+        # leakage (6.14) first: the decay of a trapped pressure needs no K_v, and the leak
+        # belongs in every plateau's flow balance (left out, it takes a constant flow off
+        # each K_v: -0.06 % at the top to -1.2 % at the lowest level on a zoo machine,
+        # 10-50 times the knots' errors)
+        c1, c1_se, c1_n = leakage_from_stalls(sweeps, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, rest_level=self.rest_level)
+        c1_known = c1 is not None and c1_se is not None and c1_se < 0.3 * abs(c1)
+        C_1 = C_1_prof if C_1_prof is not None else (c1 if c1_known else 0.0)
         # delay first: it sets where each plateau's window starts
         first_pass = []
         for sw in sweeps:
-            first_pass += plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1_prof or 0.0, delay=0.0, rest_level=self.rest_level)
+            first_pass += plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1, delay=0.0, rest_level=self.rest_level)
         moving_v = [pf.voltage for pf in first_pass if pf.moving]
         if not moving_v:
             raise BadInput(f"{logs[0].name}: no plateau of flow_valve_voltage moves the ram; is this a flow_valve_sweep?")
@@ -671,7 +679,7 @@ class FlowValveFitter:
         v_strong = min([pf.voltage for pf in first_pass if pf.K_v > 0.2 * kmax] or [max(moving_v)])
         delays = []
         for sw in sweeps:
-            W, _, _ = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1_prof or 0.0)
+            W, _, _ = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1)
             delays += [(sw.name, ts, d) for ts, d in step_delays(sw, W, rest_level=self.rest_level, min_rise_voltage=v_strong)]
         if delays:
             dd = np.array([d for *_, d in delays])
@@ -687,7 +695,7 @@ class FlowValveFitter:
             warnings.append("no step from rest onto an opening plateau: the line delay is not excited")
         flows = []
         for sw in sweeps:
-            flows += plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1_prof or 0.0, delay=tau, rest_level=self.rest_level)
+            flows += plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1, delay=tau, rest_level=self.rest_level)
         V = np.array([f.voltage for f in flows])
         K = np.array([f.K_v for f in flows])
         sK = np.array([f.K_v_stderr if np.isfinite(f.K_v_stderr) else np.nan for f in flows])
@@ -746,8 +754,7 @@ class FlowValveFitter:
             warnings.append("fewer than three moving plateaus: the orifice coefficient is not fitted")
             ores_fit = None
         # leakage (6.14): decay of a trapped pressure while the valve is shut and the ram stands
-        c1, c1_se, c1_n = leakage_from_stalls(sweeps, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, rest_level=self.rest_level)
-        if c1 is not None and c1_se is not None and c1_se < 0.3 * abs(c1):
+        if c1_known:
             params["leakage_coefficient"] = Estimate(c1, "m^3 s^-1 Pa^-1", c1_se)
         else:
             keep = C_1_prof if C_1_prof is not None else 0.0

@@ -7,7 +7,10 @@ command, before the melt contact. `standstill` finds such stretches, however sho
 the raw signals; `zero_reading` takes a transducer's mean there with its standard error;
 `pool_offsets` pools one sensor's readings over several logs and names the logs that
 disagree with the others beyond their noise (each such log is corrected with its own
-reading, never averaged in).
+reading, never averaged in). A zero error below the transducer's span clips the readings
+at its bottom code (`clipped_floor`); `zero_reading(..., floor=...)` then takes the
+censored-normal maximum-likelihood mean (`censored_mean`), not the mean of the clipped
+values, which would put the zero too high.
 """
 
 from __future__ import annotations
@@ -74,21 +77,96 @@ def standstill(t: np.ndarray, x: np.ndarray, *, speed: np.ndarray | None = None,
     return ~moving
 
 
-def zero_reading(log: str, t: np.ndarray, values: np.ndarray, mask: np.ndarray, *, min_samples: int = 8, limit: float = 5e5) -> ZeroReading | None:
+def clipped_floor(values: np.ndarray, *, min_count: int = 5, share: float = 0.01) -> float | None:
+    """The bottom code of a transducer whose readings pile up there, or None.
+
+    A zero error below the span's lower end (or a negative pressure the span does not
+    reach) clips the readings at the ADC's bottom code: the lowest value then repeats far
+    more often than the lowest value of unclipped noise does (once or twice). A pile-up
+    is at least `min_count` readings, and `share` of those below the median, at exactly
+    the lowest value.
+    """
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    if v.size < 2 * min_count:
+        return None
+    lo = float(v.min())
+    k = int(np.count_nonzero(v == lo))
+    below = int(np.count_nonzero(v < np.median(v)))
+    return lo if k >= max(min_count, share * below) else None
+
+
+def censored_mean(values: np.ndarray, floor: float, *, quantum: float = 0.0) -> tuple[float, float, float]:
+    """Mean, standard deviation and the mean's standard error of Gaussian readings of which
+    those at or below `floor` are clipped there (censored-normal maximum likelihood).
+
+    A clipped reading says only "at most `floor` + `quantum` / 2" (an ADC's bottom code
+    also holds the readings that round to it): its likelihood is Phi((floor + quantum / 2
+    - mu) / sigma), an unclipped one's the normal density. The error is the inverse of
+    the observed information (numerically), for independent readings.
+    """
+    from scipy.optimize import minimize
+    from scipy.special import log_ndtr
+
+    v = np.asarray(values, float)
+    cens = v <= floor
+    free = v[~cens]
+    floor = floor + 0.5 * quantum
+    n_c = int(cens.sum())
+    if free.size < 2:
+        raise ValueError("fewer than two readings above the clipping floor")
+
+    def nll(q: np.ndarray) -> float:
+        mu, ls = q
+        sg = math.exp(ls)
+        z = (free - mu) / sg
+        return float(0.5 * np.sum(z * z) + free.size * ls - n_c * log_ndtr((floor - mu) / sg))
+
+    sd0 = float(np.std(free, ddof=1)) or 1.0
+    res = minimize(nll, np.array([float(np.mean(free)) - 0.5 * sd0 * n_c / v.size, math.log(sd0)]), method="Nelder-Mead",
+                   options={"xatol": 1e-6 * sd0, "fatol": 1e-9, "maxiter": 2000})
+    mu, ls = res.x
+    sg = math.exp(ls)
+    # observed information by central differences
+    h = np.array([1e-3 * sg, 1e-3])
+    H = np.zeros((2, 2))
+    for i in range(2):
+        for j in range(2):
+            ei, ej = np.eye(2)[i] * h[i], np.eye(2)[j] * h[j]
+            H[i, j] = (nll(res.x + ei + ej) - nll(res.x + ei - ej) - nll(res.x - ei + ej) + nll(res.x - ei - ej)) / (4 * h[i] * h[j])
+    try:
+        se = math.sqrt(float(np.linalg.inv(H)[0, 0]))
+    except (np.linalg.LinAlgError, ValueError):
+        se = sg / math.sqrt(free.size)
+    return float(mu), float(sg), se
+
+
+def zero_reading(log: str, t: np.ndarray, values: np.ndarray, mask: np.ndarray, *, min_samples: int = 8, limit: float = 5e5,
+                 floor: float | None = None) -> ZeroReading | None:
     """A sensor's zero reading over the True stretches of `mask`, or None without one.
 
     Readings beyond `limit` [SI] are not taken for a zero error (5 bar: a transducer
     whose zero is off by more is broken, or the chamber is not at tank pressure). The
     mean, not the median (a median of Gaussian noise scatters 1.25 times as much), of the
     readings within 4 robust sigmas of their median (a spike the filters left).
+    `floor` [SI], the transducer's bottom code (`clipped_floor`): when readings of the
+    stretches sit at it, they are clipped, and the zero is their censored-normal mean
+    (`censored_mean`); None (the default) takes every reading at its value.
     """
     values = np.asarray(values, float)
-    mask = np.asarray(mask, bool) & (np.abs(values) < limit) & np.isfinite(values)
+    mask = np.asarray(mask, bool) & np.isfinite(values) & ((np.abs(values) < limit) | ((values <= floor) if floor is not None else False))
     pieces = [(i0, i1) for i0, i1 in runs(mask) if i1 - i0 >= min(min_samples, 3)]
     n = sum(i1 - i0 for i0, i1 in pieces)
     if n < min_samples:
         return None
     vals = np.concatenate([values[i0:i1] for i0, i1 in pieces])
+    t = np.asarray(t, float)
+    stretches = tuple((float(t[i0]), float(t[i1 - 1])) for i0, i1 in pieces)
+    if floor is not None and np.any(vals <= floor) and np.count_nonzero(vals > floor) >= 2:
+        infl = float(np.mean([effective_samples_factor(np.maximum(values[i0:i1], floor)) for i0, i1 in pieces]))
+        steps = np.diff(np.unique(vals))
+        mu, _, se = censored_mean(vals, floor, quantum=float(steps.min()) if steps.size else 0.0)
+        return ZeroReading(log, mu, se * math.sqrt(infl), int(vals.size), stretches)
     med = float(np.median(vals))
     s = 1.4826 * float(np.median(np.abs(vals - med)))
     inside = vals[np.abs(vals - med) <= 4.0 * s] if s > 0 else vals
@@ -101,8 +179,6 @@ def zero_reading(log: str, t: np.ndarray, values: np.ndarray, mask: np.ndarray, 
         q = np.diff(np.unique(values[mask]))
         sd = float(q.min()) / math.sqrt(12.0) if q.size else 0.0
     err = sd * math.sqrt(infl / inside.size)
-    t = np.asarray(t, float)
-    stretches = tuple((float(t[i0]), float(t[i1 - 1])) for i0, i1 in pieces)
     return ZeroReading(log, float(np.mean(inside)), err, int(inside.size), stretches)
 
 
