@@ -13,7 +13,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from imm_ident.errors import BadInput
 from imm_ident.fitters.flow_valve import FlowValveFitter
 from imm_ident.fitters.friction_valve import ValveFrictionFitter
 from imm_ident.fitters.relief_valve import ReliefValveFitter
@@ -106,8 +105,19 @@ def test_relief_valve_on_the_bundled_steps():
 
 
 def test_relief_valve_low_flow_alone_is_not_a_transient():
-    with pytest.raises(BadInput, match="rises freely"):
-        ReliefValveFitter().fit([log(RELIEF[1])], truth())
+    # the steady plateaus still give the calibration; the transient, which no step shows
+    # freely, is left out with the log named, not written and not the whole fit refused
+    prof = truth()
+    res = ReliefValveFitter().fit([log(RELIEF[1])], prof)
+    assert res.ok
+    assert not {"natural_frequency", "damping_ratio", "delay"} & set(res.params)
+    assert any(w.startswith(f"{RELIEF[1]}: no step rises freely") for w in res.warnings)
+    assert any("left out" in w and "natural_frequency" in w for w in res.warnings)
+    c = res.curves["calibration"]
+    rv = prof["relief_valve"]["calibration"]
+    inside = (np.array(c.x) >= min(rv["x"])) & (np.array(c.x) <= max(rv["x"]))
+    true = evaluate_curve((rv["x"], rv["y"], "linear"), np.array(c.x)[inside])
+    assert np.max(np.abs(np.array(c.y)[inside] / true - 1)) < 0.01
 
 
 def test_valve_friction_on_the_bundled_sweeps():

@@ -423,6 +423,42 @@ def fill_rate_fn(rl: ReliefLog, profile: dict):
     return lambda p: float(valve_flow(K, p_sup, p)) * beta / V_l
 
 
+def transient_params(tfit, wins, rls: Sequence[ReliefLog], sigma_p: float, dt: float):
+    """Natural frequency, damping ratio and delay (6.1.4.1) of the joint step fit `tfit`
+    over the free steps `wins`, the delay from the steps' own onsets (`delay_from_onsets`):
+    (correlations, warnings, {name: Estimate})."""
+    params: dict[str, Estimate] = {}
+    corr, warnings = correlation_warnings(tfit)
+    # the delay from each step's own onset and its command's stamps (delay_from_onsets)
+    intervals = {(rl.name, st.t_step): command_interval(rl, st) for rl in rls for st in rl.steps}
+    wn, z, d = (tfit.params[k].value for k in ("natural_frequency", "damping_ratio", "delay"))
+    onsets = delay_from_onsets(wins, [intervals[(nm, ts)] for _, _, ts, _, _, nm in wins], wn, z, d, sigma_p)
+    final = dict(tfit.params)
+    if onsets is not None:
+        final["natural_frequency"], final["damping_ratio"] = onsets.wn, onsets.zeta
+        if onsets.widened > 1.0:
+            warnings.append(f"the steps' onsets disagree beyond their errors: the delay's error is widened "
+                            f"{onsets.widened:.3g} times for them to agree")
+    for n, unit in (("natural_frequency", "rad/s"), ("damping_ratio", "1"), ("delay", "s")):
+        par = final[n]
+        se, note = lmfit_stderr(par)
+        if n == "delay" and onsets is not None:
+            se_d = onsets.stderr
+            if onsets.wn.value * dt > ALIAS_LIMIT * math.pi:
+                # a rise within a sample or two: its start is known to about a sample
+                se_d = math.hypot(se_d, dt)
+                warnings.append(f"the transient is barely resolved by the log's sampling (natural frequency "
+                                f"{onsets.wn.value:.4g} rad/s, above {ALIAS_LIMIT:g} of the Nyquist frequency; it may "
+                                "be an alias of a faster one): the delay is known to about one sample period")
+            params[n] = Estimate(onsets.value, unit, se_d, None)
+            continue
+        if at_bound(par):
+            warnings.append(f"{n} is at a bound of the fit")
+            se, note = None, "at a bound"
+        params[n] = Estimate(float(par.value), unit, se, note)
+    return corr, warnings, params
+
+
 class ReliefValveFitter:
     """Relief-valve calibration (two lines, three knots) and its second-order transient with delay.
 
@@ -542,45 +578,27 @@ class ReliefValveFitter:
             limited += int(bad.sum())
             wins = keep
             tp = tfit.params
+        if len(wins) < 2:  # one step alone does not determine the transient
+            wins = []
         if len(wins) < n_all:
             warnings.append(
                 f"{n_all - len(wins)} step(s) do not follow a free second-order response (the flow cannot fill the "
                 "line as fast) and are left out of the transient fit"
             )
-        if len(wins) < 2:
-            raise BadInput(f"{logs[0].name}: no relief-voltage step rises freely (the flow valve feeds too little); "
-                           "record relief_valve_steps at a larger flow (the thesis used 5 V)")
-        c2, w2 = correlation_warnings(tfit)
-        corr.update(c2)
-        warnings.extend(w2)
-        # the delay from each step's own onset and its command's stamps (delay_from_onsets)
-        intervals = {(rl.name, st.t_step): command_interval(rl, st) for rl in rls for st in rl.steps}
-        wn, z, d = (tfit.params[k].value for k in ("natural_frequency", "damping_ratio", "delay"))
-        onsets = delay_from_onsets(wins, [intervals[(nm, ts)] for _, _, ts, _, _, nm in wins], wn, z, d, sigma_p)
-        final = dict(tfit.params)
-        if onsets is not None:
-            final["natural_frequency"], final["damping_ratio"] = onsets.wn, onsets.zeta
-            if onsets.widened > 1.0:
-                warnings.append(f"the steps' onsets disagree beyond their errors: the delay's error is widened "
-                                f"{onsets.widened:.3g} times for them to agree")
+        free_logs = {w[-1] for w in wins}
+        for rl in rls:
+            if rl.steps and rl.name not in free_logs:
+                warnings.append(f"{rl.name}: no step rises freely (the flow valve feeds too little to fill the line as "
+                                "fast as the relief valve lets the pressure rise): left out of the transient fit")
         params: dict[str, Estimate] = {}
-        for n, unit in (("natural_frequency", "rad/s"), ("damping_ratio", "1"), ("delay", "s")):
-            par = final[n]
-            se, note = lmfit_stderr(par)
-            if n == "delay" and onsets is not None:
-                se_d = onsets.stderr
-                if onsets.wn.value * dt > ALIAS_LIMIT * math.pi:
-                    # a rise within a sample or two: its start is known to about a sample
-                    se_d = math.hypot(se_d, dt)
-                    warnings.append(f"the transient is barely resolved by the log's sampling (natural frequency "
-                                    f"{onsets.wn.value:.4g} rad/s, above {ALIAS_LIMIT:g} of the Nyquist frequency; it may "
-                                    "be an alias of a faster one): the delay is known to about one sample period")
-                params[n] = Estimate(onsets.value, unit, se_d, None)
-                continue
-            if at_bound(par):
-                warnings.append(f"{n} is at a bound of the fit")
-                se, note = None, "at a bound"
-            params[n] = Estimate(float(par.value), unit, se, note)
+        if not wins:
+            # the calibration stands on the steady plateaus; the transient is not determined
+            warnings.append("no relief-voltage step rises freely: natural_frequency, damping_ratio and delay are left "
+                            "out; record relief_valve_steps at a larger flow (the thesis used 5 V)")
+        else:
+            corr_t, warn_t, params = transient_params(tfit, wins, rls, sigma_p, dt)
+            corr.update(corr_t)
+            warnings.extend(warn_t)
         cal_curve = CurveEstimate(
             x=tuple(float(v) for v in kx), y=tuple(float(v) for v in ky), x_unit="V", y_unit="Pa",
             y_stderr=tuple(y_se) if all(np.isfinite(y_se)) else None, interpolation="linear",
@@ -588,18 +606,23 @@ class ReliefValveFitter:
         resid = P - model
         rmse = float(np.sqrt(np.mean(resid**2)))
         ss = float(np.sum((P - P.mean()) ** 2))
-        tr = np.concatenate([second_order_step(t, ts, a, b, params["natural_frequency"].value, params["damping_ratio"].value, params["delay"].value) - p for t, p, ts, a, b, _ in wins])
-        pall = np.concatenate([p for _, p, *_ in wins])
         metrics = {
             "rmse": rmse,
             "nrmse": rmse / float(np.ptp(P)) if np.ptp(P) > 0 else float("nan"),
             "r2": 1.0 - float(np.sum(resid**2)) / ss if ss > 0 else float("nan"),
-            "n_samples": int(pall.size),
             "n_plateaus": len(used),
             "n_steps": len(wins),
-            "transient_rmse": float(np.sqrt(np.mean(tr**2))),
-            "transient_r2": 1.0 - float(np.sum(tr**2)) / float(np.sum((pall - pall.mean()) ** 2)),
         }
+        checks = [better_than_constant(P, model, what="steady pressure per relief-voltage level")]
+        if params:
+            tr = np.concatenate([second_order_step(t, ts, a, b, params["natural_frequency"].value, params["damping_ratio"].value,
+                                                   params["delay"].value) - p for t, p, ts, a, b, _ in wins])
+            pall = np.concatenate([p for _, p, *_ in wins])
+            metrics["n_samples"] = int(pall.size)
+            metrics["transient_rmse"] = float(np.sqrt(np.mean(tr**2)))
+            metrics["transient_r2"] = 1.0 - float(np.sum(tr**2)) / float(np.sum((pall - pall.mean()) ** 2))
+            checks += [better_than_constant(pall, pall + tr, what="pressure over the steps"),
+                       *lmfit_checks(tfit, tres, what="pressure over the steps", sign=-1.0)]
         for rl in rls:
             if rl.offset:
                 metrics[f"offset_{rl.channel}" + ("" if len(rls) == 1 else f" ({rl.name})")] = rl.offset
@@ -608,9 +631,6 @@ class ReliefValveFitter:
         segs = tuple(Segment(q.log, q.w_start, q.w_end, f"steady {q.voltage:.3g} V") for q in used)
         segs += tuple(Segment(name, t[0], t[-1], "step") for t, _, _, _, _, name in wins)
         channel = sorted({rl.channel for rl in rls})
-        checks = [better_than_constant(P, model, what="steady pressure per relief-voltage level"),
-                  better_than_constant(pall, pall + tr, what="pressure over the steps"),
-                  *lmfit_checks(tfit, tres, what="pressure over the steps", sign=-1.0)]
         return judge(FitResult(
             subsystem=self.subsystem,
             section=("relief_valve",),
