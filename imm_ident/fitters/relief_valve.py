@@ -610,6 +610,7 @@ class ReliefValveFitter:
             "rmse": rmse,
             "nrmse": rmse / float(np.ptp(P)) if np.ptp(P) > 0 else float("nan"),
             "r2": 1.0 - float(np.sum(resid**2)) / ss if ss > 0 else float("nan"),
+            "n_samples": sum(int(np.count_nonzero((rl.t >= q.w_start) & (rl.t <= q.w_end))) for rl in rls for q in used if q.log == rl.name),
             "n_plateaus": len(used),
             "n_steps": len(wins),
         }
@@ -618,7 +619,7 @@ class ReliefValveFitter:
             tr = np.concatenate([second_order_step(t, ts, a, b, params["natural_frequency"].value, params["damping_ratio"].value,
                                                    params["delay"].value) - p for t, p, ts, a, b, _ in wins])
             pall = np.concatenate([p for _, p, *_ in wins])
-            metrics["n_samples"] = int(pall.size)
+            metrics["n_samples"] += int(pall.size)
             metrics["transient_rmse"] = float(np.sqrt(np.mean(tr**2)))
             metrics["transient_r2"] = 1.0 - float(np.sum(tr**2)) / float(np.sum((pall - pall.mean()) ** 2))
             checks += [better_than_constant(pall, pall + tr, what="pressure over the steps"),
