@@ -31,7 +31,7 @@ from imm_ident.errors import BadInput, ProfileError
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core.brackets import bracketed
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks
-from imm_ident.fitters.core.offsets import zero_reading
+from imm_ident.fitters.core.offsets import clipped_floor, zero_reading
 from imm_ident.fitters import segments as seg
 
 KV_UNIT = "m^3 s^-1 Pa^-0.5"
@@ -105,16 +105,29 @@ def zero_offset(values: np.ndarray, rest: np.ndarray | None, limit: float) -> tu
 
     The reading is the fitter core's (`core.offsets.zero_reading`, the same for every
     fitter); a rest that drifts is no zero, and an offset within 3 of its own standard
-    errors is left in (removing it would add the reading's noise for nothing).
+    errors is left in (removing it would add the reading's noise for nothing). A zero
+    error below the transducer's span clips the rest's readings at its bottom code
+    (`core.offsets.clipped_floor` over the whole log): their zero is then the censored
+    mean, and the drift is judged on the unclipped share of each half of the rest.
     """
     if rest is None:
         return 0.0, "no rest at zero pressure at the log start; a constant sensor offset is not removed"
     v = values[rest]
+    floor = clipped_floor(values)
+    if floor is not None and not np.any(v <= floor):
+        floor = None
     med = float(np.median(v))
     spread = 1.4826 * float(np.median(np.abs(v - med)))
-    drift = abs(float(np.median(v[: v.size // 2])) - float(np.median(v[v.size // 2 :])))
-    reading = zero_reading("", np.arange(values.size, dtype=float), values, rest, limit=limit)
-    if reading is None or drift > max(3 * spread, 1e-9 * limit):
+    if floor is None:
+        drift = abs(float(np.median(v[: v.size // 2])) - float(np.median(v[v.size // 2 :])))
+        steady = drift <= max(3 * spread, 1e-9 * limit)
+    else:  # a drifting zero moves the share of clipped readings between the halves
+        a, b = v[: v.size // 2] <= floor, v[v.size // 2 :] <= floor
+        pm = 0.5 * (float(np.mean(a)) + float(np.mean(b)))
+        se = math.sqrt(max(pm * (1 - pm), 0.25 / v.size) * (1 / a.size + 1 / b.size))
+        steady = abs(float(np.mean(a)) - float(np.mean(b))) <= 4 * se
+    reading = zero_reading("", np.arange(values.size, dtype=float), values, rest, limit=limit, floor=floor)
+    if reading is None or not steady:
         return 0.0, f"the rest at the log start is not at a steady zero (reads {med:.4g} Pa); no offset removed"
     if abs(reading.value) < 3 * reading.stderr:
         return 0.0, None
