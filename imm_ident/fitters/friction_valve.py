@@ -62,6 +62,14 @@ def stick_entries(t: np.ndarray, v: np.ndarray, speed: float) -> tuple[list[floa
     return out, sigma
 
 
+def robust_level(F: np.ndarray, se: np.ndarray) -> tuple[float, float]:
+    """The strokes' common level: their median, with the larger of the scatter's standard
+    error and the strokes' own errors combined (6.18 holds one F_c for every stroke)."""
+    Fc = float(np.median(F))
+    scatter = 1.4826 * float(np.median(np.abs(F - Fc)))
+    return Fc, max(1.2533 * scatter / math.sqrt(F.size), float(1.0 / math.sqrt(np.sum(1.0 / se**2))))
+
+
 def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5) -> FitResult:
     """Coulomb force and breakaway velocity of the valve machine's ram (6.18) from sweeps.
 
@@ -111,10 +119,30 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     F = np.array([r["F"] for r in steady])
     se = np.array([r["se"] for r in steady])
     speed = np.array([r["speed"] for r in steady])
-    # robust mean over the strokes (median, then the scatter as the error)
-    Fc = float(np.median(F))
-    scatter = 1.4826 * float(np.median(np.abs(F - Fc)))
-    Fc_se = max(1.2533 * scatter / math.sqrt(F.size), float(1.0 / math.sqrt(np.sum(1.0 / se**2))))
+    # robust mean over the strokes (median, then the scatter as the error), per log: each
+    # log carries its own transducer zero, so its strokes share that error
+    Fc, Fc_se = robust_level(F, se)
+    names = list(dict.fromkeys(r["log"] for r in steady))
+    if len(names) > 1:
+        per = {nm: robust_level(F[[r["log"] == nm for r in steady]], se[[r["log"] == nm for r in steady]]) for nm in names}
+        lv = np.array([v for v, _ in per.values()])
+        lse = np.array([e for _, e in per.values()])
+        w = 1.0 / lse**2
+        mean = float(np.sum(w * lv) / np.sum(w))
+        chi2 = float(np.sum(((lv - mean) / lse) ** 2))
+        from scipy.stats import chi2 as chi2_dist
+
+        if chi2 > chi2_dist.ppf(0.99, lv.size - 1):
+            # the logs' zeros disagree beyond their noise (a zero error not read right, a
+            # clipped rest): no log is preferred, the level is the logs' mean and its error
+            # their spread, and the logs are named
+            Fc = float(np.mean(lv))
+            Fc_se = max(float(np.std(lv, ddof=1)) / math.sqrt(lv.size), float(np.sqrt(np.mean(lse**2))))
+            warnings.append("the logs' Coulomb forces disagree beyond their noise (a transducer zero of one of them is off): "
+                            + ", ".join(f"{nm} {v:.5g} +/- {e:.2g} N" for nm, (v, e) in per.items())
+                            + "; F_c is their mean, its error their spread")
+        else:
+            Fc, Fc_se = mean, float(1.0 / math.sqrt(np.sum(w)))
     if F.size < 3:
         warnings.append(f"only {F.size} steady strokes: too few segments for F_c")
     # viscous friction is neglected by 6.18; say so when the strokes show it
