@@ -109,3 +109,33 @@ def test_pool_names_the_log_that_disagrees():
     po2 = pool_offsets(reads[:2])
     assert set(po2.own) == {"log0", "log1"} and po2.per_log == (reads[0].value, reads[1].value)
     assert "no majority" in offset_warnings("cylinder_pressure", po2, reads[:2])[0]
+
+
+def test_clipped_rest_gives_the_censored_zero():
+    # a zero error of -3.3 bar on a transducer whose bottom code is -3.1 bar: two thirds
+    # of the rest's readings sit at that code, their plain mean is far too high
+    from imm_ident.fitters.core.offsets import censored_mean, clipped_floor
+
+    rng = np.random.default_rng(4)
+    q = 500.0  # ADC step [Pa]
+    raw = np.round((-3.3e5 + 0.4e5 * rng.standard_normal(600)) / q) * q
+    floor = -3.1e5
+    v = np.maximum(raw, floor)
+    assert clipped_floor(v) == floor
+    assert clipped_floor(raw) is None  # unclipped noise does not pile up at its lowest value
+    mu, sd, se = censored_mean(v, floor, quantum=q)
+    assert abs(mu + 3.3e5) < 3 * se and se < 0.1 * 0.4e5
+    assert sd == pytest.approx(0.4e5, rel=0.15)
+    assert np.mean(v) + 3.3e5 > 10 * se  # what the plain mean would have given
+    r = zero_reading("a", np.arange(v.size) * 1e-3, v, np.ones(v.size, bool), floor=floor)
+    assert abs(r.value + 3.3e5) < 3 * r.stderr
+
+
+def test_initial_rest_however_short():
+    from imm_ident.fitters.flow_valve import initial_rest
+
+    t = np.arange(0.0, 2.0, 1e-3)
+    cmd = np.where(t < 0.12, 0.0, 5.0)  # a 0.12 s rest before the first command
+    m = initial_rest(t, cmd, 0.5)
+    assert m is not None and m.sum() == pytest.approx(70, abs=2)
+    assert initial_rest(t, np.where(t < 0.053, 0.0, 5.0), 0.5) is None  # 3 ms after the 50 ms margin: too short
