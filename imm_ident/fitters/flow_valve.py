@@ -79,6 +79,14 @@ def on_common_grid(log: Any, names: Sequence[str]) -> tuple[np.ndarray, dict[str
     return t, {n: df[n].to_numpy(dtype=float) for n in names}
 
 
+#: the largest believable transducer zero error, as a share of the supply pressure (of the
+#: relief valve's top setting for its fit): zero errors of 0.2-1 % of a transducer's full
+#: scale, two of them added where a log's zero drifted, on standard spans up to 1.8 times
+#: the supply pressure give up to 3.5 % (4.3 bar at 171 bar on a zoo machine); a rest that
+#: reads more is not at tank pressure
+ZERO_LIMIT = 0.05
+
+
 def initial_rest(t: np.ndarray, cmd: np.ndarray, level_max: float, min_duration: float = 0.04, min_samples: int = 8) -> np.ndarray | None:
     """Mask of the rest before the first command above `level_max`, if long enough.
 
@@ -671,7 +679,7 @@ class FlowValveFitter:
             "constants.actuator_volume_at_zero", "oil.bulk_modulus",
         ] + (["flow_valve.leakage_coefficient (leak term of the flow balance)"] if C_1_prof is not None else []) + list(self.channels)
 
-        sweeps = [load_sweep(lg, p_limit=0.02 * p_sup, rest_level=self.rest_level, min_plateau=self.min_plateau) for lg in logs]
+        sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * p_sup, rest_level=self.rest_level, min_plateau=self.min_plateau) for lg in logs]
         for sw in sweeps:
             warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
         # leakage (6.14) first: the decay of a trapped pressure needs no K_v, and the leak

@@ -27,7 +27,7 @@ from imm_ident.errors import BadInput
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.core.checks import finite, judge, unbiased
-from imm_ident.fitters.flow_valve import check_logs, load_sweep, plateau_flows, profile_value
+from imm_ident.fitters.flow_valve import ZERO_LIMIT, check_logs, load_sweep, plateau_flows, profile_value
 
 CHANNELS = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
 
@@ -92,7 +92,7 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     delay = profile_value(profile, "flow_valve", "delay", needed_by=who, required=False) or 0.0
     warnings: list[str] = []
     rows = []
-    sweeps = [load_sweep(lg, p_limit=0.02 * p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
+    sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
     for sw in sweeps:
         warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
         flows = plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=0.0, delay=delay, rest_level=rest_level)

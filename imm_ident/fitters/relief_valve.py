@@ -25,6 +25,7 @@ from imm_ident.fitters import segments as seg
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks
 from imm_ident.fitters.flow_valve import (
+    ZERO_LIMIT,
     check_logs,
     correlation_warnings,
     initial_rest,
@@ -487,7 +488,7 @@ class ReliefValveFitter:
             if "line_pressure" not in lg and "cylinder_pressure" not in lg:
                 lg.require("line_pressure", needed_by="fit relief-valve; record it in the relief_valve_steps log")
         p_max = ((profile.get("constants") or {}).get("relief_pressure_max") or {}).get("value")
-        p_limit = 0.02 * float(p_max) if p_max else 5e5
+        p_limit = ZERO_LIMIT * float(p_max) if p_max else 5e5
         warnings: list[str] = []
         rls = [load_relief_log(lg, min_plateau=self.min_plateau, rest_level=self.rest_level, p_limit=p_limit) for lg in logs]
         plats: list[ReliefPlateau] = []
