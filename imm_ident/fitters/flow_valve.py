@@ -109,7 +109,15 @@ def initial_rest(t: np.ndarray, cmd: np.ndarray, level_max: float, min_duration:
 
 
 def zero_offset(values: np.ndarray, rest: np.ndarray | None, limit: float) -> tuple[float, str | None]:
-    """Constant sensor offset read during a rest at zero pressure, or 0 with a reason.
+    """Constant sensor offset read during a rest at zero pressure, or 0 with a reason
+    (`zero_offset_reading` without the error)."""
+    off, _, note = zero_offset_reading(values, rest, limit)
+    return off, note
+
+
+def zero_offset_reading(values: np.ndarray, rest: np.ndarray | None, limit: float) -> tuple[float, float, str | None]:
+    """Constant sensor offset read during a rest at zero pressure, the error of the zero
+    it leaves (the reading's, or the offset left in), and None; or 0, 0 and a reason.
 
     The reading is the fitter core's (`core.offsets.zero_reading`, the same for every
     fitter); a rest that drifts is no zero, and an offset within 3 of its own standard
@@ -119,7 +127,7 @@ def zero_offset(values: np.ndarray, rest: np.ndarray | None, limit: float) -> tu
     mean, and the drift is judged on the unclipped share of each half of the rest.
     """
     if rest is None:
-        return 0.0, "no rest at zero pressure at the log start; a constant sensor offset is not removed"
+        return 0.0, 0.0, "no rest at zero pressure at the log start; a constant sensor offset is not removed"
     v = values[rest]
     floor = clipped_floor(values)
     if floor is not None and not np.any(v <= floor):
@@ -136,10 +144,10 @@ def zero_offset(values: np.ndarray, rest: np.ndarray | None, limit: float) -> tu
         steady = abs(float(np.mean(a)) - float(np.mean(b))) <= 4 * se
     reading = zero_reading("", np.arange(values.size, dtype=float), values, rest, limit=limit, floor=floor)
     if reading is None or not steady:
-        return 0.0, f"the rest at the log start is not at a steady zero (reads {med:.4g} Pa); no offset removed"
+        return 0.0, 0.0, f"the rest at the log start is not at a steady zero (reads {med:.4g} Pa); no offset removed"
     if abs(reading.value) < 3 * reading.stderr:
-        return 0.0, None
-    return reading.value, None
+        return 0.0, math.hypot(reading.value, reading.stderr), None
+    return reading.value, reading.stderr, None
 
 
 def robust_line(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float, float]:

@@ -32,7 +32,7 @@ from imm_ident.fitters.flow_valve import (
     lmfit_stderr,
     on_common_grid,
     at_bound,
-    zero_offset,
+    zero_offset_reading,
 )
 
 
@@ -70,6 +70,7 @@ class ReliefLog:
     Vf: np.ndarray | None = None  # flow-valve voltage on the same grid, when logged
     cmd_t: np.ndarray | None = None  # the relief command's own stamps and values, as logged
     cmd_v: np.ndarray | None = None
+    offset_stderr: float = 0.0  # error of the zero the offset leaves [Pa] (0: unknown)
 
 
 def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit: float) -> ReliefLog:
@@ -79,9 +80,9 @@ def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit:
     t, d = on_common_grid(log, names)
     if "flow_valve_voltage" in d:
         rest = initial_rest(t, d["flow_valve_voltage"], rest_level)
-        off, note = zero_offset(d[channel], rest, p_limit)
+        off, off_se, note = zero_offset_reading(d[channel], rest, p_limit)
     else:
-        off, note = 0.0, "no flow_valve_voltage channel to find the unpressurised start; a constant sensor offset is not removed"
+        off, off_se, note = 0.0, 0.0, "no flow_valve_voltage channel to find the unpressurised start; a constant sensor offset is not removed"
     p = d[channel] - off
     Vr = d["relief_valve_voltage"]
     # plateaus only where the pump feeds (after the first opening of the flow valve)
@@ -95,7 +96,7 @@ def load_relief_log(log: Any, *, min_plateau: float, rest_level: float, p_limit:
         steps = [s for s in steps if s.t_step > t_open]
     cmd = log["relief_valve_voltage"]
     return ReliefLog(log.name, t, Vr, p, channel, pls, steps, off, note, d.get("flow_valve_voltage"),
-                     np.asarray(cmd.t, dtype=float), np.asarray(cmd.values, dtype=float))
+                     np.asarray(cmd.t, dtype=float), np.asarray(cmd.values, dtype=float), off_se)
 
 
 def steady_pressures(rl: ReliefLog, settle_fraction: float = 0.4) -> list[ReliefPlateau]:
@@ -522,6 +523,9 @@ class ReliefValveFitter:
         for n in ("y0", "yb", "y1"):
             se, _ = lmfit_stderr(cal.params[n])
             y_se.append(float("nan") if se is None else se)
+        # every plateau of a log shares its zero's error: the knots move with it
+        off_se = math.sqrt(float(np.mean([rl.offset_stderr**2 for rl in rls if any(q.log == rl.name for q in used)])))
+        y_se = [math.hypot(v, off_se) for v in y_se]
         corr, cw = correlation_warnings(cal)
         # the breakpoint's pressure follows its voltage along the lines: say that, not "hardly told apart"
         warnings.extend(
