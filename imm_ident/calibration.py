@@ -280,7 +280,7 @@ def calibrate_recipe(
             try:
                 v = validate_log(fitted, logs_for([p])[0], min_fit=recipe.min_fit_percent,
                                  plot_dir=plot_dir / "validation" if plots else None)
-                vo = ValidationOutcome(p, v.channels, v.plots)
+                vo = ValidationOutcome(p, v.channels, v.plots, error=v.error)
             except ImmIdentError as exc:
                 vo = ValidationOutcome(p, [], error=str(exc))
             outcome.validations.append(vo)

@@ -142,8 +142,11 @@ def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, ch
 
     if result["errors"]:
         raise ProfileInvalid([ProfileIssue(e["key"], e["line"], e["message"]) for e in result["errors"]], path=profile)
-    if result["missing"]:
-        raise BadInput(f"cannot simulate: missing {'; '.join(result['missing'])}", path=profile)
+    from imm_ident.fitters.core.upstream import defaults
+
+    blocking = [m for m in result["missing"] if m not in defaults()]  # the replay takes the others' defaults
+    if blocking:
+        raise BadInput(f"cannot simulate: missing {'; '.join(blocking)}", path=profile)
     prof = read_profile(profile)
     outcomes = [validate_log(prof, read_log(p, channel_map=channel_map), min_fit=thresholds, plot_dir=plots) for p in logs]
     passed = all(o.passed for o in outcomes)
@@ -153,6 +156,9 @@ def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, ch
         typer.echo(json.dumps({"profile": str(profile), "passed": passed, "logs": [o.to_json() for o in outcomes]}, indent=2))
     else:
         for o in outcomes:
+            if o.error is not None:  # the replay itself failed: no channel to compare
+                typer.echo(f"{o.log}: replay failed: {o.error}")
+                continue
             typer.echo(f"{o.log}:")
             typer.echo(f"  {'channel':<18} {'fit %':>7} {'min %':>6} {'rmse':>10} {'max error':>10} {'at [s]':>7}  unit")
             for c in o.channels:
@@ -164,10 +170,13 @@ def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, ch
                 print(f"plot: {pth}", file=sys.stderr)
         n = sum(len(o.channels) for o in outcomes)
         bad = sum(not c.passed for o in outcomes for c in o.channels)
-        typer.echo(f"{profile}: {'PASS' if passed else 'FAIL'}: {n - bad}/{n} channels of {len(outcomes)} log(s) at or above their thresholds")
+        failed = sum(o.error is not None for o in outcomes)
+        typer.echo(f"{profile}: {'PASS' if passed else 'FAIL'}: {n - bad}/{n} channels of {len(outcomes)} log(s) at or above their thresholds"
+                   + (f", {failed} replay(s) failed" if failed else ""))
     cases = [Case(str(profile), f"{Path(o.log).name} {c.channel}",
                   failure=None if c.passed else f"fit {c.overall.fit_percent:.2f} % below threshold {c.threshold:g} %")
              for o in outcomes for c in o.channels]
+    cases += [Case(str(profile), f"{Path(o.log).name} replay", failure=f"replay failed: {o.error}") for o in outcomes if o.error is not None]
     if junit is not None:
         write(junit, cases)
     annotate(cases, str(profile))

@@ -58,6 +58,13 @@ O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRL
 N_OUT = 14
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
+# The Jacobian is also refreshed when the screw speed has moved by more than JAC_DV of its
+# magnitude (and of v_reg) since the last one: near v = 0 the friction's slope (d_c / v_t0
+# of eq. (2), the |v|^(n-1) of the screw friction (3)-(4)) changes by orders of magnitude
+# within a step's speed change, and a step with the slope of a few steps before is
+# unstable there (a replay's packing phase chattered at +-0.1 m/s at h = 1 ms). Replays
+# only: controller runs (the datasets) keep the steps they were made with.
+JAC_DV = 0.5
 
 
 def liquid_inverse_constants(b0, b1, b2, p0):
@@ -547,6 +554,7 @@ def simulate_kernel(
     hn = 0
     hs = 0
     n_since_jac = 0
+    v_jac = y[1]
     ctrl_on = C[C_ON] > 0.0
     tdt = P[I_TDT]
     Tc = h * sub
@@ -640,9 +648,11 @@ def simulate_kernel(
                     tc = t + thc * hh
                     nc, _, _ = series_hint(tc, np_T, np_V, cnt, hn)
                     xc, _, _ = series_hint(tc, sv_T, sv_V, sv_T.size, hs)
-                    if it == 0 and (n_since_jac >= jac_every or not g_fresh):
+                    if it == 0 and (n_since_jac >= jac_every or not g_fresh
+                                    or (not ctrl_on and abs(y[1] - v_jac) > JAC_DV * max(abs(v_jac), P[I_VREG]))):
                         jstate[0] = 1.0
                         n_since_jac = 0
+                        v_jac = y[1]
                     ros2_step(t, y, thc * hh, P, rx, ry, rm, na, nc, xa, xc, at_stop, contact, filled, t_fe, r_fe, ytry, work, J, W, perm, scale, jstate)
                     for i in range(5):
                         if not math.isfinite(ytry[i]):
