@@ -13,9 +13,9 @@ them (noise, transducer zero errors, any rate):
   the pump standing and no melt in contact (the chamber and the supply line at tank
   pressure, the melt decompressed, eq. (22)); valve machine: at rest before the flow
   valve's first command beyond its dead zone (both chambers at tank pressure). The
-  readings are the fitters' (`fitters.core.offsets.zero_reading`); one within three of
-  its standard errors of zero is taken as none. The log's channels are corrected by
-  them wherever they are read: for the initial state and in the comparison;
+  readings are the fitters' (`fitters.core.offsets.zero_reading`); one within
+  ZERO_SIGMAS of its standard errors of zero is taken as none. The log's channels are
+  corrected by them wherever they are read: for the initial state and in the comparison;
 - the initial state at the start of each replayed piece (`initial_states`): over a rest
   at the start the mean of its samples, else the intercept of a straight line through
   the first 10 ms of samples (never a single noisy sample); pressures from the corrected
@@ -68,6 +68,14 @@ STATE = {
 #: section 9 (1 % FS) on the largest standard transducers (600 bar hydraulic, 5000 bar melt).
 ZERO_LIMIT = {"cylinder_pressure": 1.2e6, "pump_pressure": 1.2e6, "line_pressure": 1.2e6, "melt_pressure": 1.0e7}
 
+#: A zero reading this many of its standard errors from zero is a zero error. At three a
+#: transducer without one is corrected by a reading of noise on one channel in 370
+#: (a valve sweep of the zoo: -0.24 bar read on a true zero from a 0.2 s rest at 250 Hz,
+#: and its cylinder pressure fitted 6 points under its noise floor); at four on one in
+#: 16000, while the zero errors of machine-ranges.md section 9 are tens of standard errors.
+ZERO_SIGMAS = 4.0
+#: a servo replay's step resolves the hydraulic natural frequency: h omega <= H_OMEGA
+H_OMEGA = 0.4
 #: [s] the straight line through the first samples of a piece that starts moving
 START_WINDOW = 0.01
 #: [Pa] a start this far below zero gauge is named in a warning (noise stays well inside)
@@ -212,8 +220,8 @@ def _rest_end(profile: Mapping, drive: str, log: Any, t0: float, t1: float) -> f
 def zero_errors(profile: Mapping, log: Any) -> dict[str, float]:
     """Each pressure transducer's zero error [Pa] that the log's rests show (module doc).
 
-    A channel without such a rest, or whose reading is within three of its standard
-    errors of zero, is left out (no correction).
+    A channel without such a rest, or whose reading is within ZERO_SIGMAS of its
+    standard errors of zero, is left out (no correction).
     """
     log = _prepared(profile, log)
     return _zero_errors(profile, _drive(profile), log)
@@ -236,7 +244,7 @@ def _zero_errors(profile: Mapping, drive: str, log: Any) -> dict[str, float]:
         ch = log[name]
         mask = np.interp(ch.t, x.t, rest.astype(float), left=0.0, right=0.0) > 0.999
         r = zero_reading(log.name, ch.t, ch.values, mask, limit=limit)
-        if r is not None and abs(r.value) > 3.0 * r.stderr:
+        if r is not None and abs(r.value) > ZERO_SIGMAS * r.stderr:
             out[name] = r.value
     return out
 
@@ -429,10 +437,21 @@ def _replay_servo(profile: dict, log: Any, state: Mapping[str, float]):
     machine = ServoMachine.from_profile(profile, polymer=polymer, mold=log.mold if exp == "injection" else None)
     if exp == "melt_cushion":
         machine = machine.with_cushion(_melt_contact(log))
-    resp = simulate(machine, experiment=exp, inputs=log, x0=dict(state), metadata={"log": log.name})
+    resp = simulate(machine, experiment=exp, inputs=log, x0=dict(state), metadata={"log": log.name}, h=replay_step(machine))
     _finite(resp, ("screw_position", "screw_velocity", "cylinder_pressure", "pump_pressure", "melt_pressure", "motor_torque"),
             "servo")
     return resp
+
+
+def replay_step(machine: Any) -> float:
+    """[s] The servo replay's step: the simulator's replay step (H_REPLAY, 1 ms), shorter
+    where the machine's hydraulic natural frequency needs it (h omega <= H_OMEGA, the
+    rule the zoo's machines are simulated by). A stiffer machine stepped at 1 ms rings at
+    the friction's kink near v = 0: a zoo machine (omega ~ 2000 1/s) chattered at +-0.1
+    m/s through its packing, its pressures 50 % off, where at 0.17 ms they fit 99 %."""
+    from imm_ident.sim.servo import H_REPLAY, hydraulic_frequency
+
+    return min(H_REPLAY, H_OMEGA / hydraulic_frequency(machine))
 
 
 def _replay_valve(profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):

@@ -273,6 +273,17 @@ class ServoMachine:
         return curves.curve_knots(self.eta_hm)
 
 
+def hydraulic_frequency(m: ServoMachine) -> float:
+    """[rad/s] The highest natural frequency of the moving mass of eq. (5) between its
+    springs: the oil of both cylinders' chambers at their smallest volume (eq. (12):
+    beta0 (2 A_ci)^2 / (2 V_ci0)) and, with melt in the barrel, the melt at the smallest
+    antechamber (eq. (21) at x_s = 0, p_ac = 0: A_ac beta0 / (x_s0 + r_s beta0))."""
+    k = (2.0 * m.A_ci) ** 2 * m.beta_ci[0] / (2.0 * m.V_ci0)
+    if m.melt_model != "none" and m.beta_ac[0] > 0.0:
+        k += m.A_ac * m.beta_ac[0] / (m.x_s0 + m.r_s * m.beta_ac[0])
+    return math.sqrt(k / m.m_s)
+
+
 def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V_REG) -> tuple[np.ndarray, ...]:
     """(P, rx, ry, rm, ex, ey, em): the kernel's parameter vector and curve knots."""
     from imm_ident.sim import servo_kernel as k
