@@ -1,6 +1,7 @@
 """Does the true profile pass validation on its own machine's held-out logs? (issue 19)
 
     python benchmarks/replay_truth.py --seed 1 --jobs 2 [--drive servo_pump] [--members zoo-1-000,issue19-valve]
+    python benchmarks/replay_truth.py --seed 1 --jobs 2 --thresholds noise
 
 Each zoo member's truth.yaml is replayed (`imm_ident.replay.validate_log`) against the
 logs its recipe holds out for validation, with the recipe's thresholds. The truth is the
@@ -8,6 +9,10 @@ machine the logs were made with, so a log that fails here is a replay that is wr
 (its initial state, a zero error, a rate), not a fit. Prints one line per failed log and
 the share of logs and of members that pass, per drive. Reads the zoo from
 `.zoo-cache/seed-S/machines` (generate it with benchmarks/zoo.py first).
+
+`--thresholds noise`: instead of the thresholds in the member's recipe.yaml, those the
+zoo writes now (`datagen.zoo.min_fit`: the bundled ones, capped below what each log's
+sensor noise leaves a perfect model), for members generated before it did.
 """
 
 from __future__ import annotations
@@ -22,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
-def replay_member(folder: str) -> dict:
+def replay_member(folder: str, noise_seed: int | None = None) -> dict:
     """Validate truth.yaml of one member on its recipe's validation logs."""
     from imm_ident.calibration import load_recipe
     from imm_ident.errors import ImmIdentError
@@ -34,10 +39,13 @@ def replay_member(folder: str) -> dict:
     recipe = load_recipe(folder / "recipe.yaml")
     truth = read_profile(folder / "truth.yaml")
     out = {"machine": folder.name, "drive": truth["machine"]["drive"], "logs": []}
+    thresholds = recipe.min_fit_percent
+    if noise_seed is not None:
+        thresholds = noise_thresholds(folder, recipe, noise_seed)
     for p in recipe.validate_logs:
         t0 = time.process_time()
         try:
-            v = validate_log(truth, read_log(p, channel_map=recipe.channel_map), min_fit=recipe.min_fit_percent)
+            v = validate_log(truth, read_log(p, channel_map=recipe.channel_map), min_fit=thresholds)
             passed, error = v.passed, getattr(v, "error", None)
             channels = {c.channel: round(c.overall.fit_percent, 1) for c in v.channels}
         except ImmIdentError as exc:
@@ -49,6 +57,21 @@ def replay_member(folder: str) -> dict:
     return out
 
 
+def noise_thresholds(folder: Path, recipe, seed: int) -> dict[str, float]:
+    """The thresholds `datagen.zoo.write_member` writes for this member now (its draw
+    again, its held-out logs as written)."""
+    import json
+
+    from datagen import zoo
+    from imm_ident.logs import read_log
+
+    card = json.loads((folder / "card.json").read_text())
+    tail = folder.name.rsplit("-", 1)[-1]
+    m = zoo.member(seed, int(tail) if tail.isdigit() else folder.name, card.get("attempt", 0))
+    held = [(s, read_log(folder / s.plan.name, channel_map=recipe.channel_map)) for s in m.logs if s.plan.validation]
+    return zoo.min_fit(m, held)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=1)
@@ -56,6 +79,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--drive", choices=("servo_pump", "valve"))
     ap.add_argument("--members", default="", help="comma-separated member names (default: all)")
+    ap.add_argument("--thresholds", choices=("recipe", "noise"), default="recipe",
+                    help="the recipe's thresholds, or those the zoo writes now (see above)")
     a = ap.parse_args(argv)
     machines = (a.cache or ROOT / ".zoo-cache" / f"seed-{a.seed}") / "machines"
     folders = sorted(p for p in machines.iterdir() if (p / "truth.yaml").exists())
@@ -68,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
         folders = [p for p in folders if json.loads((p / "card.json").read_text())["drive"] == a.drive]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=a.jobs) as ex:
-        results = list(ex.map(replay_member, [str(p) for p in folders]))
+        results = list(ex.map(replay_member, [str(p) for p in folders], [a.seed if a.thresholds == "noise" else None] * len(folders)))
     for r in results:
         for v in r["logs"]:
             if not v["passed"]:

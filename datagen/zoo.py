@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 import zlib
@@ -230,8 +231,55 @@ def tolerances(design: Design) -> dict[str, str]:
     return out
 
 
-def recipe_text(m: Member) -> str:
-    """The member's recipe: the bundled recipe's fits on this machine's logs."""
+#: the bundled recipes' validation thresholds [%]
+MIN_FIT = {"servo_pump": {"cylinder_pressure": 95.0, "screw_position": 95.0},
+           "valve": {"screw_position": 95.0, "line_pressure": 85.0, "cylinder_pressure": 75.0}}
+#: [percent points] a member's threshold stays this far below what its logs' own sensor
+#: noise leaves a perfect model (`noise_ceiling`)
+NOISE_MARGIN = 5.0
+
+
+def noise_ceiling(profile: dict, log, layer, name: str) -> float | None:
+    """The fit percent (cli.md: 100 (1 - ||e|| / ||y - mean y||)) of a perfect model on
+    channel `name` of a recorded log, e the channel's sensor error alone (white noise and
+    quantisation, `Sensor`), over the samples a replay compares (`imm_ident.replay.pieces`);
+    None when the log lacks the channel."""
+    from imm_ident.replay import pieces
+    from imm_ident.sim.sensors import Sensor
+
+    if name not in log.channels:
+        return None
+    s = layer.sensors.get(name) or Sensor()
+    var = s.noise**2 + sum(q * q / 12.0 for q in (s.lsb, s.resolution) if q)
+    ch = log[name]
+    inside = np.zeros(ch.t.size, bool)
+    for t0, t1 in pieces(profile, log):
+        inside |= (ch.t >= t0) & (ch.t <= t1)
+    y = ch.values[inside]
+    spread = float(np.linalg.norm(y - y.mean())) if y.size else 0.0
+    return 100.0 * (1.0 - np.sqrt(var * y.size) / spread) if spread > 0 else None
+
+
+def min_fit(m: Member, held: list) -> dict[str, float]:
+    """The validation thresholds of a member: the bundled recipe's, each capped at
+    NOISE_MARGIN below the lowest `noise_ceiling` of its channel over the held-out logs
+    (`held`: (LogSpec, recorded log) pairs), rounded to whole percent, not below zero. The
+    zoo's noise is 0.5-3x the bundled machines'; at 3x a small pressure swing leaves even
+    the true profile under the bundled figure, and a threshold no profile can reach tells
+    nothing."""
+    out = {}
+    for name, bundled in MIN_FIT[m.drive].items():
+        ceilings = [c for spec, log in held if (c := noise_ceiling(m.design.profile, log, spec.layer, name)) is not None]
+        cap = math.floor(min(ceilings) - NOISE_MARGIN + 0.5) if ceilings else bundled
+        out[name] = float(max(0.0, min(bundled, cap)))
+    return out
+
+
+def recipe_text(m: Member, thresholds: dict[str, float] | None = None) -> str:
+    """The member's recipe: the bundled recipe's fits on this machine's logs, validated
+    with `thresholds` (default: the bundled recipe's, MIN_FIT)."""
+    thresholds = MIN_FIT[m.drive] if thresholds is None else thresholds
+    gate = "{" + ", ".join(f"{k}: {v:g}" for k, v in thresholds.items()) + "}"
     fitted = [s.plan for s in m.logs if not s.plan.validation]
     held = [s.plan.name for s in m.logs if s.plan.validation]
 
@@ -254,13 +302,12 @@ def recipe_text(m: Member) -> str:
         lines.append("options:")
         for mold in m.design.molds:
             lines.append(f"  {'filling' if mold == first else 'filling@' + mold}: {{mold: {mold}}}")
-        lines += ["validate:", f"  logs: [{', '.join(held)}]", "  min_fit_percent: {cylinder_pressure: 95, screw_position: 95}"]
+        lines += ["validate:", f"  logs: [{', '.join(held)}]", f"  min_fit_percent: {gate}"]
     else:
         sweeps = names(lambda p: p.experiment == "flow_valve_sweep")
         lines += [f"  flow-valve: {sweeps}", f"  relief-valve: {names(lambda p: p.experiment == 'relief_valve_steps')}",
                   f"  friction: {sweeps}",
-                  "validate:", f"  logs: [{', '.join(held)}]",
-                  "  min_fit_percent: {screw_position: 95, line_pressure: 85, cylinder_pressure: 75}"]
+                  "validate:", f"  logs: [{', '.join(held)}]", f"  min_fit_percent: {gate}"]
     lines += ["truth:", "  profile: truth.yaml", "  tolerances:"]
     lines += [f"    {k}: {v}" for k, v in tolerances(m.design).items()]
     lines.append(f"output: out/{m.name}.yaml")
@@ -298,15 +345,17 @@ def write_member(m: Member, out: Path) -> Path:
 
     folder = out / m.name
     folder.mkdir(parents=True, exist_ok=True)
-    durations = {}
+    durations, held = {}, []
     for spec in m.logs:
         clean = ds.simulate(spec.plan, m.design.profile)
         log = ds.record_log(spec.plan, clean, layer=spec.layer, seed=spec.seed, t0_ns=spec.t0_ns, units=m.transducers.units)
         ds.write_plan(spec.plan, log, out, units=m.transducers.units)
         durations[spec.plan.name] = round(log.duration, 3)
+        if spec.plan.validation:
+            held.append((spec, log))
     write_profile(folder / "truth.yaml", m.design.profile)
     write_profile(folder / "start.yaml", start_profile(m.design))
-    (folder / "recipe.yaml").write_text(recipe_text(m), encoding="utf-8")
+    (folder / "recipe.yaml").write_text(recipe_text(m, min_fit(m, held)), encoding="utf-8")
     info = card(m, durations)
     (folder / "README.md").write_text(readme(m, info), encoding="utf-8")
     (folder / "card.json").write_text(json.dumps(info, indent=1, sort_keys=True) + "\n", encoding="utf-8")
