@@ -128,3 +128,20 @@ def test_a_failed_simulation_is_a_failed_validation_naming_the_log(member, monke
     out = capsys.readouterr()
     line = next(s for s in out.out.splitlines() if "replay failed" in s)
     assert line.startswith(str(log.path)) and "Traceback" not in out.err
+
+
+def test_a_profile_without_v_t0_replays_with_the_fitters_default(member):
+    import copy
+
+    from imm_ident.fitters.core.upstream import defaults
+    from imm_ident.replay import validate_log
+
+    m, held, _ = member
+    if m.drive != "servo_pump":
+        pytest.skip("the valve model has no friction.v_t0")
+    prof = copy.deepcopy(m.design.profile)
+    del prof["friction"]["v_t0"]
+    v = validate_log(prof, held[0][2])
+    assert v.error is None and v.channels
+    (w,) = [w for w in v.warnings if "friction.v_t0" in w]
+    assert f"{defaults()['friction.v_t0'].value:g} m/s" in w
