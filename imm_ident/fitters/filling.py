@@ -57,6 +57,8 @@ from imm_ident.fitters.melt import (
 )
 
 R_UNIT = "Pa s^n m^-n"
+# the largest relative noise of q_no at which a sample enters ln r_no (see `prepare`)
+MAX_REL_FLOW_SD = 0.25
 
 
 # --------------------------------------------------------------------------------------
@@ -114,6 +116,37 @@ def compression_offset(p_gauge: np.ndarray, x_s: np.ndarray, c: ProcessConstants
     return x - np.asarray(x_s, dtype=float)
 
 
+def pressure_rise(p_raw: np.ndarray, i_move: int, sigma: float, dt: float, *, valid: np.ndarray | None = None,
+                  hold: float = 0.01, persist: float = 0.03, z: float = 6.0) -> int:
+    """First sample at or after `i_move` from which the melt pressure stays clearly above
+    its level at the start of the stroke (-1 if it never does).
+
+    By (22) of [1] the pressure is p0 until the screw touches the melt. A threshold
+    relative to the peak (a share of it) is no contact detector: after a runner of low
+    resistance the filling pressure can lie below 5 % of a packing test's peak, and the
+    whole runner stretch was then taken for the baseline (its pressure for the sensor's
+    zero, the gate for the contact). Here the reference is the median of the samples
+    before the stroke (or its first `hold` [s] when there are none), and the rise the
+    first sample whose forward mean over `hold` [s] exceeds it by `z` of that mean's
+    noise (`sigma` [Pa] white) and stays above for `persist` [s]: a spike of a few
+    samples (the stroke's acceleration in the force balance (1)) is not the contact.
+    """
+    p = np.asarray(p_raw, dtype=float)
+    ok = np.ones(p.size, dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
+    m = max(3, int(round(hold / dt)))
+    k = max(m, int(round(persist / dt)))
+    before = p[max(0, i_move - 10 * m) : i_move]
+    before = before[ok[max(0, i_move - 10 * m) : i_move]]
+    ref = float(np.median(before)) if before.size >= 3 else float(np.median(p[i_move : i_move + m]))
+    cs = np.concatenate([[0.0], np.cumsum(np.where(ok, p, ref))])
+    fwd = (cs[m:] - cs[:-m]) / m  # fwd[i]: mean of p[i : i + m]
+    above = (fwd > ref + z * sigma / math.sqrt(m)) & ok[: fwd.size]
+    # persistent: above at every one of the next k samples
+    run = np.convolve(above.astype(float), np.ones(k), "valid") >= k - 0.5
+    i = _first(run, i_move)
+    return i
+
+
 def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "filling") -> Prepared:
     """Steps 1-3 of the module docstring for one log."""
     from imm_ident.models.mold import filling_resistance_from_flow
@@ -126,8 +159,9 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     i_move = _first((-v > 0.3 * vmax) & sig.valid)
     p = sig.p_ac
     pmax = float(np.max(p[i_move:][sig.valid[i_move:]]))
-    # rough rise: 5 % of the peak; the baseline before it is ambient by (22)
-    i_rise = _first((p > 0.05 * pmax) & sig.valid, i_move)
+    # the rise: where the pressure leaves the level it had when the stroke began; the
+    # baseline before it is ambient by (22)
+    i_rise = pressure_rise(sig.p_raw, i_move, max(sig.sigma_p, 1.0), sig.dt, valid=sig.valid)
     guard = max(2, int(round(0.5 * sig.window / sig.dt)))
     base_end = i_rise - guard
     # a controller's cycle export may start with the stroke: one sample at rest is a baseline
@@ -171,6 +205,12 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
         ln_r = np.log(r)
         sd = np.hypot(sigma / np.maximum(p_s, 1.0), n * sd_q / np.maximum(q, 1e-30))
     bad = ~np.isfinite(ln_r) | ~sig.valid | (q <= 0) | (p_s <= 3 * sigma)
+    # ln q_no is linear in the flow's noise only while that is small against the flow: where
+    # the screw creeps (a slow stroke stalling against the mold) q_no from (21) is mostly
+    # noise, the samples with q <= 0 are dropped and the rest overstate the flow; with a
+    # small n that is a small sd of ln r (inside the 0.3 cut of `build_curve`) but a bias
+    # that the bins' medians take in (ln r -0.4 over the last 0.1 mm of a creeping stroke)
+    bad |= sd_q > MAX_REL_FLOW_SD * q
     # the contact transient: most of the stroke still compresses the melt, and the
     # smoothed derivatives are biased within a window of the kink at the contact
     bad |= (q < 0.6 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
