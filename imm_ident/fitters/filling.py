@@ -44,6 +44,7 @@ from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks, unbiased
+from imm_ident.fitters.core.stats import effective_samples_factor
 from imm_ident.fitters.melt import (
     MeltSignals,
     ProcessConstants,
@@ -753,7 +754,13 @@ class FillingFitter:
                     pack = pk
             if pack is None:
                 pack = pk
-            elif pack.get("x_fe") is not None:
+            elif pack.get("x_fe_at_edge"):
+                # the freed fill end ran to the edge of its 20 um: the chi-square profile's
+                # minimum stands, and the packing parameters are fitted from it
+                pack = fit_packing(preps, curve_dict, c, x_fe, compliance_terms=2, judge_fit=True)
+            if sd_fe is not None and "inflate" in pack:
+                sd_fe *= math.sqrt(pack["inflate"])  # the profile's chi-square, from correlated residuals too
+            if pack["ok"] and pack.get("x_fe") is not None:
                 x_fe = pack["x_fe"]
                 if pack.get("x_fe_stderr") is not None:
                     sd_fe = math.hypot(pack["x_fe_stderr"], sd_fe) if sd_fe is not None else pack["x_fe_stderr"]
@@ -1152,12 +1159,19 @@ def fit_packing(
     assert best is not None
     p = best.params
     r_fz = math.exp(p["ln_r_fz"].value)
+    # the position residuals are correlated over many samples (the model is an integral,
+    # its misses drift): lmfit's standard errors, for white residuals, scaled by the
+    # square root of the samples per independent one, per log
+    v0 = p.valuesdict()
+    infl = float(np.average([effective_samples_factor(one_resid(v0, d, rx)) for d, rx in zip(data, r_fill)],
+                            weights=[d[0].size for d in data]))
+    out["inflate"] = infl
     params: dict[str, Estimate] = {}
     lm_names = {"r_fz": "ln_r_fz", "t_fz1": "t_fz1", "t_fz2": "t_fz2"}
     for k in names:
         par = p[lm_names[k]]
         val = r_fz if k == "r_fz" else par.value
-        se = par.stderr
+        se = par.stderr * math.sqrt(infl) if par.stderr is not None else None
         if k == "r_fz" and se is not None:
             se = r_fz * se  # lmfit gives the stderr of ln r_fz: chain rule
         note = None
@@ -1188,8 +1202,8 @@ def fit_packing(
     for nm in ("ln_r_fz", "t_fz1", "t_fz2"):
         judged[nm].set(vary=False)
     if judge_fit:
-        out["checks"] = [c for c in lmfit_checks(best, resid, what="packing positions", starts=tried) if c.name != "bounds"]
-        out["checks"] += [c for c in lmfit_checks(judged, resid, what="packing positions") if c.name == "bounds"]
+        out["checks"] = [c for c in lmfit_checks(best, resid, what="packing positions", starts=tried, inflate=infl) if c.name != "bounds"]
+        out["checks"] += [c for c in lmfit_checks(judged, resid, what="packing positions", inflate=infl) if c.name == "bounds"]
     out["rmse"] = float(np.sqrt(np.mean(res**2)))
     out["params"] = params
     out["chisqr"] = float(best.chisqr)
@@ -1197,7 +1211,7 @@ def fit_packing(
     out["d_ln_r_fe"] = float(v["d_ln_r_fe"])
     out["k_comp"], out["k_comp1"] = float(v["k_comp"]), float(v["k_comp1"])
     se_fe = p["d_ln_r_fe"].stderr
-    out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) else None
+    out["d_ln_r_fe_stderr"] = float(se_fe * math.sqrt(infl)) if se_fe is not None and math.isfinite(se_fe) else None
     out["values"] = {"r_fe": r_at(v["x_fe"]) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
     out["model"] = [d[1] - one_resid(v, d, rx) for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
@@ -1207,7 +1221,7 @@ def fit_packing(
         out["x_fe"] = float(xp.value)
         at_bound = min(xp.value - lo_fe, hi_fe - xp.value) < 1e-3 * span
         out["x_fe_at_edge"] = bool(at_bound)
-        out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr)
+        out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr * math.sqrt(infl))
         if at_bound:
             out["warnings"].append("fill end from the packing fit at the edge of its search range around the change point")
     return out
