@@ -124,6 +124,11 @@ def cushion_samples(log: Any, profile: dict[str, Any], polymer: str, warnings: l
         p_g = melt_pressure_from_force(sig, profile, polymer, warnings, used)
         sigma_p = noise_sigma(sig.raw["cylinder_pressure"]) * 2 * constant(profile, "cylinder_area", "bulk-modulus") / (math.pi / 4 * constant(profile, "screw_diameter", "bulk-modulus") ** 2)
         source = "force balance (1)"
+    zero = cushion_zero(p_g, sigma_p, sig.dt, skip=sig.window_a)
+    if zero is not None:
+        p_g = p_g - zero
+        if abs(zero) > max(3.0 * sigma_p, 1e5):
+            warnings.append(f"{log.name}: melt pressure ({source}) {zero / 1e5:+.2f} bar before the melt contact taken as a sensor offset and removed")
     dp = np.gradient(p_g, sig.dt)
     x = sig.smooth("screw_position")
     v = np.gradient(x, sig.dt)
@@ -147,6 +152,34 @@ def cushion_samples(log: Any, profile: dict[str, Any], polymer: str, warnings: l
     # contact: the position where the melt pressure first rises
     i_c = int(np.argmax(ok))
     return CushionData(log.name, sig.t[ok], p_g[ok] + p0, dp[ok], x[ok], v[ok], block[ok], sig.dt, max(sigma_p, 1.0), float(x[i_c]), source)
+
+
+def cushion_zero(p_g: np.ndarray, sigma_p: float, dt: float, *, skip: int = 0, limit: float = 1e7, min_samples: int = 8) -> float | None:
+    """The melt pressure's zero error [Pa] from the samples before the melt contact, where
+    the melt is at ambient pressure (22); None when the log has no such stretch.
+
+    A melt sensor's zero error is a percent or two of its range, tens of bar: taken as
+    pressure it shifts beta(p) of (20) and, above the 20 bar contact threshold, puts the
+    approach to the melt among the compression samples. The contact is where the
+    pressure leaves its level at the start of the log (`filling.pressure_rise`); a start
+    further than `limit` [Pa] or a tenth of the peak from zero is not at ambient (a log
+    cut inside the compression) and gives None.
+    """
+    from imm_ident.fitters.filling import pressure_rise
+
+    p = np.asarray(p_g, float)[skip:]
+    if p.size < 2 * min_samples:
+        return None
+    i_rise = pressure_rise(p, 0, max(sigma_p, 1.0), dt)
+    if i_rise < min_samples:
+        return None
+    base = p[: i_rise - max(1, int(round(0.01 / dt)))]
+    if base.size < min_samples:
+        return None
+    zero = float(np.median(base))
+    if abs(zero) > min(limit, 0.1 * float(np.max(p))):
+        return None
+    return zero
 
 
 class BulkModulusFitter:
