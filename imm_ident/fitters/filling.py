@@ -89,6 +89,7 @@ class Prepared:
     sigma_pack: float = math.nan  # noise of p_pack [Pa]
     pack_source: str = ""
     x_quantum: float = 0.0  # the encoder count [m] (0: none seen)
+    offset_sd: float = 0.0  # standard error of `offset` [Pa]
 
 
 def _first(mask: np.ndarray, start: int = 0) -> int:
@@ -170,8 +171,11 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
         raise LogError("melt contact not found: the melt pressure does not rise during the injection stroke", path=log.path)
     # the stroke before the contact; the screw at rest before it when that is short
     base_start = i_move if base_end - i_move >= 5 else 0
-    offset = float(np.median(sig.p_raw[base_start:base_end]))
+    base = sig.p_raw[base_start:base_end]
+    offset = float(np.median(base))
     sigma = max(sig.sigma_p, 1.0)
+    # a median's standard error over the baseline's independent samples
+    offset_sd = 1.2533 * sigma * math.sqrt(effective_samples_factor(base) / base.size) if base.size > 1 else sigma
     p_raw = sig.p_raw - offset
     p_s = sig.p_ac - offset
     sig = MeltSignals(**{**sig.__dict__, "p_raw": p_raw, "p_ac": p_s})
@@ -221,7 +225,7 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     ch = log["screw_position"]
     x_raw = np.interp(sig.t, ch.t, ch.values)
     return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q,
-                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum(ch.values))
+                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum(ch.values), offset_sd=offset_sd)
 
 
 def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window: float, max_rms: float = 3e5) -> str | None:

@@ -36,6 +36,33 @@ from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_che
 from imm_ident.fitters.melt import bulk_modulus, process_constants
 
 
+def zero_error(zd: np.ndarray, w: np.ndarray, gid: np.ndarray, n_bins: int, y: np.ndarray, log_of: Sequence[int], offset_sd: Sequence[float]) -> float:
+    """The standard error of n from the logs' pressure zeros [1].
+
+    Each log's zero comes from its short stroke before the melt contact (`filling.prepare`)
+    and is uncertain by `offset_sd` [Pa]; it shifts all of that log's ln(p_ac - p0) by
+    about offset_sd / p, which the fit of n cannot average out (one speed per log: a zero
+    error of 1 bar at 130 bar against a 6-fold speed ratio is 0.005 in n). The shift of
+    n, the slope of the weighted least squares on the bin-demeaned points, per log, added
+    in quadrature.
+    """
+    log_of = np.asarray(log_of)
+    sxx = float(np.sum(w**2 * zd**2))
+    if sxx <= 0:
+        return 0.0
+    total = 0.0
+    for k, sd in enumerate(offset_sd):
+        m = log_of == k
+        if not m.any() or not sd > 0:
+            continue
+        dy = np.where(m, sd / np.exp(y), 0.0)
+        for j in range(n_bins):
+            g = gid == j
+            dy[g] -= np.average(dy[g], weights=w[g] ** 2)
+        total += (float(np.sum(w**2 * zd * dy)) / sxx) ** 2
+    return math.sqrt(total)
+
+
 class FlowIndexFitter:
     """Flow behaviour index n of (3), (23) from injections at two or more speeds.
 
@@ -186,6 +213,8 @@ class FlowIndexFitter:
             se, note = None, "too few matched segments for an error bar"
         else:
             se = float(se) * math.sqrt(max(npts - 1, 1) / dof)  # the bin means used dof too
+        if se is not None:
+            se = math.hypot(se, zero_error(zd, w, gid, n_bins, y, [rows[i][2] for g in use for i in g], [pr.offset_sd for pr in preps]))
         par = res.params["flow_index"]
         if min(par.value - par.min, par.max - par.value) < 1e-6:
             se, note = None, "at a bound"
