@@ -44,6 +44,7 @@ from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks, unbiased
+from imm_ident.fitters.core.stats import effective_samples_factor
 from imm_ident.fitters.melt import (
     MeltSignals,
     ProcessConstants,
@@ -57,6 +58,8 @@ from imm_ident.fitters.melt import (
 )
 
 R_UNIT = "Pa s^n m^-n"
+# the largest relative noise of q_no at which a sample enters ln r_no (see `prepare`)
+MAX_REL_FLOW_SD = 0.25
 
 
 # --------------------------------------------------------------------------------------
@@ -86,6 +89,7 @@ class Prepared:
     sigma_pack: float = math.nan  # noise of p_pack [Pa]
     pack_source: str = ""
     x_quantum: float = 0.0  # the encoder count [m] (0: none seen)
+    offset_sd: float = 0.0  # standard error of `offset` [Pa]
 
 
 def _first(mask: np.ndarray, start: int = 0) -> int:
@@ -114,6 +118,37 @@ def compression_offset(p_gauge: np.ndarray, x_s: np.ndarray, c: ProcessConstants
     return x - np.asarray(x_s, dtype=float)
 
 
+def pressure_rise(p_raw: np.ndarray, i_move: int, sigma: float, dt: float, *, valid: np.ndarray | None = None,
+                  hold: float = 0.01, persist: float = 0.03, z: float = 6.0) -> int:
+    """First sample at or after `i_move` from which the melt pressure stays clearly above
+    its level at the start of the stroke (-1 if it never does).
+
+    By (22) of [1] the pressure is p0 until the screw touches the melt. A threshold
+    relative to the peak (a share of it) is no contact detector: after a runner of low
+    resistance the filling pressure can lie below 5 % of a packing test's peak, and the
+    whole runner stretch was then taken for the baseline (its pressure for the sensor's
+    zero, the gate for the contact). Here the reference is the median of the samples
+    before the stroke (or its first `hold` [s] when there are none), and the rise the
+    first sample whose forward mean over `hold` [s] exceeds it by `z` of that mean's
+    noise (`sigma` [Pa] white) and stays above for `persist` [s]: a spike of a few
+    samples (the stroke's acceleration in the force balance (1)) is not the contact.
+    """
+    p = np.asarray(p_raw, dtype=float)
+    ok = np.ones(p.size, dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
+    m = max(3, int(round(hold / dt)))
+    k = max(m, int(round(persist / dt)))
+    before = p[max(0, i_move - 10 * m) : i_move]
+    before = before[ok[max(0, i_move - 10 * m) : i_move]]
+    ref = float(np.median(before)) if before.size >= 3 else float(np.median(p[i_move : i_move + m]))
+    cs = np.concatenate([[0.0], np.cumsum(np.where(ok, p, ref))])
+    fwd = (cs[m:] - cs[:-m]) / m  # fwd[i]: mean of p[i : i + m]
+    above = (fwd > ref + z * sigma / math.sqrt(m)) & ok[: fwd.size]
+    # persistent: above at every one of the next k samples
+    run = np.convolve(above.astype(float), np.ones(k), "valid") >= k - 0.5
+    i = _first(run, i_move)
+    return i
+
+
 def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "filling") -> Prepared:
     """Steps 1-3 of the module docstring for one log."""
     from imm_ident.models.mold import filling_resistance_from_flow
@@ -126,8 +161,9 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     i_move = _first((-v > 0.3 * vmax) & sig.valid)
     p = sig.p_ac
     pmax = float(np.max(p[i_move:][sig.valid[i_move:]]))
-    # rough rise: 5 % of the peak; the baseline before it is ambient by (22)
-    i_rise = _first((p > 0.05 * pmax) & sig.valid, i_move)
+    # the rise: where the pressure leaves the level it had when the stroke began; the
+    # baseline before it is ambient by (22)
+    i_rise = pressure_rise(sig.p_raw, i_move, max(sig.sigma_p, 1.0), sig.dt, valid=sig.valid)
     guard = max(2, int(round(0.5 * sig.window / sig.dt)))
     base_end = i_rise - guard
     # a controller's cycle export may start with the stroke: one sample at rest is a baseline
@@ -135,8 +171,11 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
         raise LogError("melt contact not found: the melt pressure does not rise during the injection stroke", path=log.path)
     # the stroke before the contact; the screw at rest before it when that is short
     base_start = i_move if base_end - i_move >= 5 else 0
-    offset = float(np.median(sig.p_raw[base_start:base_end]))
+    base = sig.p_raw[base_start:base_end]
+    offset = float(np.median(base))
     sigma = max(sig.sigma_p, 1.0)
+    # a median's standard error over the baseline's independent samples
+    offset_sd = 1.2533 * sigma * math.sqrt(effective_samples_factor(base) / base.size) if base.size > 1 else sigma
     p_raw = sig.p_raw - offset
     p_s = sig.p_ac - offset
     sig = MeltSignals(**{**sig.__dict__, "p_raw": p_raw, "p_ac": p_s})
@@ -171,6 +210,12 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
         ln_r = np.log(r)
         sd = np.hypot(sigma / np.maximum(p_s, 1.0), n * sd_q / np.maximum(q, 1e-30))
     bad = ~np.isfinite(ln_r) | ~sig.valid | (q <= 0) | (p_s <= 3 * sigma)
+    # ln q_no is linear in the flow's noise only while that is small against the flow: where
+    # the screw creeps (a slow stroke stalling against the mold) q_no from (21) is mostly
+    # noise, the samples with q <= 0 are dropped and the rest overstate the flow; with a
+    # small n that is a small sd of ln r (inside the 0.3 cut of `build_curve`) but a bias
+    # that the bins' medians take in (ln r -0.4 over the last 0.1 mm of a creeping stroke)
+    bad |= sd_q > MAX_REL_FLOW_SD * q
     # the contact transient: most of the stroke still compresses the melt, and the
     # smoothed derivatives are biased within a window of the kink at the contact
     bad |= (q < 0.6 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
@@ -180,7 +225,7 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     ch = log["screw_position"]
     x_raw = np.interp(sig.t, ch.t, ch.values)
     return Prepared(sig, i_move, i_f0, x_f0, x_f0_sd, t_f0, offset, q, ln_r, sd, sd_q,
-                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum(ch.values))
+                    x_raw=x_raw, p_pack=p_raw, sigma_pack=sig.sigma_p, pack_source=sig.source, x_quantum=_quantum(ch.values), offset_sd=offset_sd)
 
 
 def packing_pressure(log, pr: Prepared, c_fb: ProcessConstants | None, *, window: float, max_rms: float = 3e5) -> str | None:
@@ -713,7 +758,13 @@ class FillingFitter:
                     pack = pk
             if pack is None:
                 pack = pk
-            elif pack.get("x_fe") is not None:
+            elif pack.get("x_fe_at_edge"):
+                # the freed fill end ran to the edge of its 20 um: the chi-square profile's
+                # minimum stands, and the packing parameters are fitted from it
+                pack = fit_packing(preps, curve_dict, c, x_fe, compliance_terms=2, judge_fit=True)
+            if sd_fe is not None and "inflate" in pack:
+                sd_fe *= math.sqrt(pack["inflate"])  # the profile's chi-square, from correlated residuals too
+            if pack["ok"] and pack.get("x_fe") is not None:
                 x_fe = pack["x_fe"]
                 if pack.get("x_fe_stderr") is not None:
                     sd_fe = math.hypot(pack["x_fe_stderr"], sd_fe) if sd_fe is not None else pack["x_fe_stderr"]
@@ -1112,12 +1163,19 @@ def fit_packing(
     assert best is not None
     p = best.params
     r_fz = math.exp(p["ln_r_fz"].value)
+    # the position residuals are correlated over many samples (the model is an integral,
+    # its misses drift): lmfit's standard errors, for white residuals, scaled by the
+    # square root of the samples per independent one, per log
+    v0 = p.valuesdict()
+    infl = float(np.average([effective_samples_factor(one_resid(v0, d, rx)) for d, rx in zip(data, r_fill)],
+                            weights=[d[0].size for d in data]))
+    out["inflate"] = infl
     params: dict[str, Estimate] = {}
     lm_names = {"r_fz": "ln_r_fz", "t_fz1": "t_fz1", "t_fz2": "t_fz2"}
     for k in names:
         par = p[lm_names[k]]
         val = r_fz if k == "r_fz" else par.value
-        se = par.stderr
+        se = par.stderr * math.sqrt(infl) if par.stderr is not None else None
         if k == "r_fz" and se is not None:
             se = r_fz * se  # lmfit gives the stderr of ln r_fz: chain rule
         note = None
@@ -1148,8 +1206,8 @@ def fit_packing(
     for nm in ("ln_r_fz", "t_fz1", "t_fz2"):
         judged[nm].set(vary=False)
     if judge_fit:
-        out["checks"] = [c for c in lmfit_checks(best, resid, what="packing positions", starts=tried) if c.name != "bounds"]
-        out["checks"] += [c for c in lmfit_checks(judged, resid, what="packing positions") if c.name == "bounds"]
+        out["checks"] = [c for c in lmfit_checks(best, resid, what="packing positions", starts=tried, inflate=infl) if c.name != "bounds"]
+        out["checks"] += [c for c in lmfit_checks(judged, resid, what="packing positions", inflate=infl) if c.name == "bounds"]
     out["rmse"] = float(np.sqrt(np.mean(res**2)))
     out["params"] = params
     out["chisqr"] = float(best.chisqr)
@@ -1157,7 +1215,7 @@ def fit_packing(
     out["d_ln_r_fe"] = float(v["d_ln_r_fe"])
     out["k_comp"], out["k_comp1"] = float(v["k_comp"]), float(v["k_comp1"])
     se_fe = p["d_ln_r_fe"].stderr
-    out["d_ln_r_fe_stderr"] = float(se_fe) if se_fe is not None and math.isfinite(se_fe) else None
+    out["d_ln_r_fe_stderr"] = float(se_fe * math.sqrt(infl)) if se_fe is not None and math.isfinite(se_fe) else None
     out["values"] = {"r_fe": r_at(v["x_fe"]) * math.exp(v["d_ln_r_fe"]), "r_fz": r_fz, "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
     out["model"] = [d[1] - one_resid(v, d, rx) for d, rx in zip(data, r_fill)]
     ends = [d[0][-1] - model(v, d, rx)[1] for d, rx in zip(data, r_fill)]
@@ -1167,7 +1225,7 @@ def fit_packing(
         out["x_fe"] = float(xp.value)
         at_bound = min(xp.value - lo_fe, hi_fe - xp.value) < 1e-3 * span
         out["x_fe_at_edge"] = bool(at_bound)
-        out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr)
+        out["x_fe_stderr"] = None if (xp.stderr is None or at_bound or not math.isfinite(xp.stderr)) else float(xp.stderr * math.sqrt(infl))
         if at_bound:
             out["warnings"].append("fill end from the packing fit at the edge of its search range around the change point")
     return out
