@@ -250,6 +250,30 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment), spikes)
 
 
+def quieter_velocity(sig: Signals) -> Signals:
+    """`sig` with v and a from whichever of screw_velocity and the derivative of
+    screw_position is the less noisy (a velocity transducer at 250 Hz scatters by
+    0.4 mm/s where a 1 um encoder's derivative over 25 ms scatters by 0.01 mm/s).
+
+    The noise of each is its deviation from itself smoothed over 0.1 s, robustly (the
+    transients move both alike). Only when the log has both; `sig` unchanged otherwise.
+    """
+    from dataclasses import replace
+
+    if sig.velocity_derived or sig.x is None or "screw_velocity" not in sig.raw:
+        return sig
+    v_x = smooth(sig.raw["screw_position"], sig.window, 1, sig.dt)
+    wide = odd_window(1.0 / sig.dt, 0.1)
+
+    def noise(v: np.ndarray) -> float:
+        return float(np.median(np.abs(v - smooth(v, wide, 0, sig.dt))))
+
+    if noise(v_x) >= noise(sig.v):
+        return sig
+    a_x = np.gradient(np.gradient(smooth(sig.raw["screw_position"], sig.window_a, 0, sig.dt), sig.dt), sig.dt)
+    return replace(sig, v=v_x, a=a_x, velocity_derived=True)
+
+
 def zero_flow_reading(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2) -> ZeroReading | None:
     """The zero error of a pressure sensor from the standstills of a dry run.
 
@@ -352,7 +376,7 @@ def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, m
     A_ci = constant(profile, "cylinder_area", "friction")
     m_s = constant(profile, "moving_mass", "friction")
     x_stop = constant(profile, "end_stop_position", "friction") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
-    sig = prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction")
+    sig = quieter_velocity(prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction"))
     info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt, "spikes": sum((sig.spikes or {}).values())}
     reading = zero_flow_reading(sig, "cylinder_pressure", x_stop)
     info["reading"] = reading
@@ -369,20 +393,35 @@ def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, m
         # smoothing windows reach over the edges of a stroke: leave half a window out
         h = sig.window_a // 2
         sel[i0 + h : max(i0 + h, i1 - h)] = True
-    # constant-velocity plateaus: |a| small for at least 0.1 s
+    # constant-velocity plateaus: |a| small for at least 0.1 s, and the velocity smoothed
+    # over 0.1 s within 10 % (+ 0.5 mm/s) of its mean (the 25 ms velocity's own noise,
+    # a velocity transducer's or an encoder's at a slow rate, would hide a plateau)
     plateaus = []
     if sel.any():
         vs = np.abs(sig.v[sel])
-        a_wide = smooth(sig.v, odd_window(1.0 / sig.dt, 0.1), 1, sig.dt)
+        w_wide = odd_window(1.0 / sig.dt, 0.1)
+        v_wide = smooth(sig.v, w_wide, 0, sig.dt)
+        a_wide = smooth(sig.v, w_wide, 1, sig.dt)
         a_thr = max(0.02, 0.05 * float(np.percentile(np.abs(a_wide[sel]), 99)))
         flat = sel & (np.abs(a_wide) < a_thr)
         for i0, i1 in runs(flat):
             if (i1 - i0) * sig.dt >= 0.1:
-                vv = sig.v[i0:i1]
+                vv = v_wide[i0:i1]
                 if np.ptp(vv) < 0.1 * np.abs(vv).mean() + 5e-4:
-                    plateaus.append((float(sig.t[i0]), float(sig.t[i1 - 1]), float(np.mean(vv)), float(np.median(force[i0:i1]))))
+                    vm = plateau_velocity(sig, i0, i1)
+                    plateaus.append((float(sig.t[i0]), float(sig.t[i1 - 1]), vm, float(np.median(force[i0:i1]))))
         info["v_range"] = (float(vs.min()), float(vs.max()))
     return StrokeData(log.name, sig.t[sel], sig.v[sel], force[sel], plateaus), info
+
+
+def plateau_velocity(sig: Signals, i0: int, i1: int) -> float:
+    """Mean screw velocity [m/s] over samples i0..i1-1: the distance travelled over the
+    time (the position's noise over the plateau's length, not the velocity's per sample);
+    the mean of the velocity channel when the log has no position."""
+    if sig.x is None or i1 - i0 < 2:
+        return float(np.mean(sig.v[i0:i1]))
+    t, x = sig.t[i0:i1], sig.raw["screw_position"][i0:i1]
+    return float(np.polyfit(t - t[0], x, 1)[0])
 
 
 def plateau_line(plateaus: Sequence[tuple]) -> tuple[float, float] | None:
@@ -420,6 +459,31 @@ def overlap_offset(log: StrokeData, values: dict[str, float], v_range: tuple[flo
     r = log.force[m] - cylinder_friction(log.v[m], values["d_v"], values["d_q"], values["d_c"], values["v_t0"])  # eq. (2)
     infl = effective_samples_factor(r)
     return float(np.mean(r)), float(np.std(r, ddof=1) * math.sqrt(infl / r.size))
+
+
+def on_plateau(d: StrokeData) -> np.ndarray:
+    """True for the samples of `d` on one of its constant-velocity plateaus."""
+    m = np.zeros(d.t.size, bool)
+    for t0, t1, _, _ in d.plateaus:
+        m |= (d.t >= t0) & (d.t <= t1)
+    return m
+
+
+def balanced_subsample(v: np.ndarray, n: int, bins: int = 24) -> np.ndarray:
+    """Indices of about `n` samples spread evenly over log |v| (at most n / occupied bins
+    from each of `bins` bins, evenly strided within it): a long slow plateau of one log
+    (80 % of all samples, say) would otherwise decide a robust fit alone and call the
+    other speeds outliers."""
+    lv = np.log(np.maximum(np.abs(v), 1e-12))
+    edges = np.linspace(lv.min(), lv.max() + 1e-12, bins + 1)
+    b = np.clip(np.digitize(lv, edges) - 1, 0, bins - 1)
+    occupied = np.unique(b)
+    cap = max(1, n // occupied.size)
+    out = []
+    for k in occupied:
+        idx = np.flatnonzero(b == k)
+        out.append(idx[:: max(1, idx.size // cap)])
+    return np.sort(np.concatenate(out))
 
 
 def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None = None, const: bool = False) -> tuple[np.ndarray, float]:
@@ -511,8 +575,8 @@ class FrictionFitter:
         grid = np.geomspace(1e-3 * vmax, 0.5 * vmax, 40)
         costs = []
         # the robust search runs on a subsample; the final fit uses every sample
-        stride = max(1, v.size // 3000)
-        vs_, Fs_ = v[::stride], F[::stride]
+        sub = balanced_subsample(v, 3000)
+        vs_, Fs_ = v[sub], F[sub]
         # no zero-flow stretch in any log: the sensor's zero error becomes a free force
         # offset c = -2 A_ci offset, kept only if the strokes determine it
         free_offset = pooled is None
@@ -573,8 +637,18 @@ class FrictionFitter:
                 best, best_cost = r, c
         # outliers out, then a plain least-squares fit for the covariance
         res0 = residual(best.params, v, F)
-        sigma = 1.4826 * float(np.median(np.abs(res0 - np.median(res0)))) or 1.0
-        keep = np.abs(res0) < self.outlier_sigma * sigma
+        # each log's plateaus and its transients against their own scatter about their own
+        # median (a level of a whole log is the checks' business): on a plateau
+        # the force is the pressure's noise alone, in a transient also the inertia term's
+        # (a second derivative of the position); one scale for both, set by the long quiet
+        # plateaus, would call every transient an outlier
+        group = np.concatenate([2 * k + on_plateau(d) for k, d in enumerate(data)])
+        keep = np.ones(v.size, bool)
+        for g in np.unique(group):
+            m = group == g
+            centre = float(np.median(res0[m]))
+            sigma = 1.4826 * float(np.median(np.abs(res0[m] - centre))) or 1.0
+            keep[m] = np.abs(res0[m] - centre) < self.outlier_sigma * sigma
         n_out = int((~keep).sum())
         final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
         fitted_offset = None
