@@ -356,7 +356,7 @@ class BulkModulusFitter:
 
     # ----------------------------------------------------------------------------------
     def _fit_oil(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
-        from imm_ident.fitters.pump import fit_volume_balance, oil_poly, pooled_flow_samples, supply_metrics
+        from imm_ident.fitters.pump import ETA_PRIORS, fit_volume_balance, oil_poly, pooled_flow_samples, priors, supply_metrics
 
         warnings: list[str] = []
         eta0 = parameter(profile, ("pump", "eta_vol0"), "bulk-modulus", "pump")
@@ -382,9 +382,15 @@ class BulkModulusFitter:
         sup = oil_poly(profile, "supply_line")
         if cyl is None:
             raise BadInput("profile has no oil.cylinder bulk modulus: against the end stop only the sum of the cylinder's and the supply line's compliance is seen; give the cylinder's (a steel chamber: about the oil's own modulus)")
+        # a fitted eta_vol is no exact value: against the end stop the pump's leakage and
+        # the supply line's compliance trade off, and eta_voln's error belongs in beta1's
+        # (issue 19: taken as exact, beta1 = 8.15 +/- 0.20 against 5.38 on zoo-1-006)
+        prior = priors(profile, ETA_PRIORS)
+        if prior:
+            warnings.append("the profile's fitted " + " and ".join(f"pump.{k}" for k in prior) + " fitted again alongside the oil, each held to its value within its stderr")
         final, keep, resid, model, vb_checks = fit_volume_balance(
             comp, profile, vary_eta=False, vary_oil=True, p_voln=p_voln, eta=(eta0, etan),
-            oil={"cylinder": cyl, **({"supply_line": sup} if sup else {})}, needed_by="bulk-modulus", vary=("supply_line",),
+            oil={"cylinder": cyl, **({"supply_line": sup} if sup else {})}, needed_by="bulk-modulus", vary=("supply_line",), prior=prior,
         )
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)

@@ -89,6 +89,28 @@ def oil_poly(profile: dict[str, Any], cavity: str) -> tuple[float, float, float]
         return None
 
 
+def priors(profile: dict[str, Any], paths: dict[str, tuple[str, ...]]) -> dict[str, tuple[float, float]]:
+    """`fit_volume_balance`'s priors: {name: (value, stderr)} for each profile value of
+    `paths` ({name: key path}) that carries a standard error (fitted by an earlier fit).
+    A value without one (a data sheet's, a default) is not among them: it stays fixed."""
+    out = {}
+    for name, path in paths.items():
+        node: Any = profile
+        try:
+            for k in path:
+                node = node[k]
+            value, err = float(node["value"]), float(node["stderr"])
+        except (KeyError, TypeError, ValueError):
+            continue
+        if math.isfinite(err) and err > 0:
+            out[name] = (value, err)
+    return out
+
+
+OIL_PRIORS = {f"{cav}_{k}": ("oil", cav, k) for cav in ("cylinder", "supply_line") for k in ("beta0", "beta1")}
+ETA_PRIORS = {k: ("pump", k) for k in ("eta_vol0", "eta_voln")}
+
+
 def density_ratio(p_abs: np.ndarray, beta: Sequence[float], p0: float) -> np.ndarray:
     """rho(p)/rho(p0) of the liquid oil, eq. (6) of [1] integrated."""
     from imm_ident.models.oil import compressibility_integral
@@ -373,7 +395,7 @@ def flow_metrics(samples: list[FlowSamples], values: dict[str, float], model, ke
     return fit_metrics(y, yf, nvarys)
 
 
-def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str, vary: tuple[str, ...] = ("cylinder", "supply_line")):
+def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, vary_eta: bool, vary_oil: bool, p_voln: float, eta: tuple[float, float] | None, oil: dict[str, tuple[float, float, float]] | None, needed_by: str, vary: tuple[str, ...] = ("cylinder", "supply_line"), prior: dict[str, tuple[float, float]] | None = None):
     """lmfit of the block-summed volume balance for eta_vol0, eta_voln and/or the oil bulk moduli.
 
     First a robust fit (soft_l1) of each block's relative residual, (pumped - consumed
@@ -384,6 +406,11 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
     next); the residuals are whitened with the Cholesky factor of that covariance, run by
     run. Treated as independent, those errors cost a factor 2-3 in the standard error of
     eta_voln when the supply line's modulus is fitted alongside.
+
+    `prior` maps oil parameters (`supply_line_beta1`, ...) to a value and standard error
+    known from an earlier fit: they vary, each held to its value by a residual
+    (parameter - value) / stderr beside the blocks', so that its error goes into eta_vol
+    instead of a fitted value being taken as exact.
 
     Returns (lmfit result, kept blocks, whitened residuals of the kept blocks, model, the
     `core.checks` of the result).
@@ -407,6 +434,12 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         pars.add(f"{cav}_beta0", value=b[0], min=1e8, max=5e9, vary=vary_oil and cav in vary)
         pars.add(f"{cav}_beta1", value=max(b[1], 0.0), min=0.0, max=50.0, vary=vary_oil and cav in vary)
         pars.add(f"{cav}_beta2", value=b[2], min=-1e-6, max=1e-6, vary=False)
+    prior = {k: v for k, v in (prior or {}).items() if k in pars and v[1] > 0}
+    for k in prior:
+        pars[k].set(vary=True)
+
+    def prior_residual(p) -> np.ndarray:
+        return np.array([(p[k] - m) / e for k, (m, e) in prior.items()])
 
     def model(p, s):
         return flow_model(
@@ -440,7 +473,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
             Q = block_sums(s, pump)
             out.append((Q - block_sums(s, cons)) / np.maximum(np.abs(Q), 1e-12))
         r = np.concatenate(out) / sig_all
-        return r if keep is None else r[keep]
+        return np.r_[r if keep is None else r[keep], prior_residual(p)]
 
     starts = [pars]
     if vary_oil:
@@ -455,7 +488,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         c = float(np.sum(np.sqrt(1.0 + residual(r.params) ** 2 / 4.0)))
         if c < best_c:
             best, best_c = r, c
-    z = residual(best.params)
+    z = residual(best.params)[: sig_all.size]
     keep = np.abs(z - np.median(z)) < 5.0 * max(1.0, 1.4826 * float(np.median(np.abs(z - np.median(z)))))
 
     # generalised least squares of the kept blocks, run by run
@@ -484,10 +517,10 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
             pump, cons = model(p, s)
             d = block_sums(s, pump) - block_sums(s, cons)
             out.extend(solve_triangular(L, d[g], lower=True) for g, L in mats)
-        return np.concatenate(out) if out else np.zeros(0)
+        return np.r_[np.concatenate(out) if out else np.zeros(0), prior_residual(p)]
 
     final = lmfit.minimize(residual_gls, best.params, method="leastsq")
-    resid = residual_gls(final.params)
+    resid = residual_gls(final.params)[: -len(prior) or None]
     # the fit's judgement of itself: on the whitened residuals, against the starts
     checks = lmfit_checks(final, residual_gls, what="volume balance per block", starts=starts, sign=-1.0)
     return final, keep, resid, model, checks
@@ -701,9 +734,16 @@ class PumpFitter:
             p_voln_given = False
         # only the moduli the profile lacks are fitted alongside (a given cylinder modulus
         # stays given: against the end stop only the sum of the two compliances shows)
+        # a fitted modulus (on the dry runs, `fit bulk-modulus`) is no exact value: its
+        # error goes into eta_voln, with which the supply line's compliance trades off at
+        # the end stop (issue 19: beta1 = 2.43 +/- 0.43 against 4 moved eta_voln by seven
+        # of its standard errors when taken as exact)
+        prior = priors(profile, OIL_PRIORS)
+        if prior:
+            warnings.append("the profile's fitted oil moduli (" + ", ".join(k.replace("_beta", ".beta") for k in prior) + ") fitted again alongside eta_vol, each held to its value within its stderr")
         final, keep, resid, model, vb_checks = fit_volume_balance(
             samples, profile, vary_eta=True, vary_oil=vary_oil, p_voln=p_voln, eta=None, oil={k: v for k, v in oil.items() if v is not None}, needed_by="pump",
-            vary=tuple(k for k, v in oil.items() if v is None) or ("cylinder", "supply_line"),
+            vary=tuple(k for k, v in oil.items() if v is None) or ("cylinder", "supply_line"), prior=prior,
         )
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)
