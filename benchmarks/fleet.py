@@ -4,7 +4,7 @@
 
 The recipes are the bundled machines under other seeds of the sensor layer: every log
 of the bundled recipes simulated once per machine and recorded again with a new seed per
-recipe (`imm_ident.datasets.record_log`), each recipe with its own machine id, the
+recipe (`datagen.bundled.record_log`), each recipe with its own machine id, the
 bundled recipe's fits, validation and truth checks. They run
 
 - serially, in one fresh process (`calibrate_many` with one job: the baseline),
@@ -62,7 +62,7 @@ def make_recipes(machine: str, seeds: range) -> list[Path]:
     """One recipe per seed for `machine`, its logs recorded anew; made once."""
     from ruamel.yaml import YAML
 
-    from imm_ident import datasets as D
+    from datagen import bundled as D
     from imm_ident.recipe import load_recipe
 
     bundled = load_recipe(RECIPES[machine])

@@ -47,7 +47,7 @@ def main() -> int:
     ap.add_argument("--pack-noise", choices=("recorded", *PACK_NOISE), default="recorded", help="noise of the packing fit's pressure")
     args = ap.parse_args()
 
-    import imm_ident.datasets as ds
+    import datagen.bundled as ds
     import imm_ident.fitters.filling as filling
     from imm_ident.fitters.filling import FillingFitter
 

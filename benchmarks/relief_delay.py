@@ -43,7 +43,7 @@ def draw_machine(base: dict, rng: np.random.Generator, wn: tuple[float, float], 
 
 
 def recorded_steps(profile: dict, rate: float, seed: int):
-    from imm_ident.datasets import VALVE_SENSORS
+    from imm_ident.sim.presets import VALVE_SENSORS
     from imm_ident.sim import valve
     from imm_ident.sim.sensors import measure
 

@@ -7,7 +7,7 @@
 shared/spec/machine-ranges.md), `datagen.machines` draws servo-pump and valve machines
 by the consistency rules, `datagen.experiments` the experiments each one runs and the
 sensors that record them, `datagen.zoo` puts a machine's folder together (truth,
-starting profile, logs, recipe). The bundled datasets' machinery
-(`imm_ident.datasets`: programs, packing programs, sensor layers, `record_log`) does
-the simulating and recording.
+starting profile, logs, recipe). The bundled datasets' machinery (`datagen.bundled`:
+programs, packing programs, `record_log`) does the simulating and recording, through
+the sensor layers of `imm_ident.sim.presets`.
 """

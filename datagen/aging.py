@@ -96,7 +96,7 @@ def months(series: str, true_eta_voln: float, true_d_c: float) -> list[Month]:
 
 
 def _truth() -> dict:
-    from imm_ident.datasets import load_profile
+    from datagen.bundled import load_profile
 
     return load_profile(MACHINE)
 
@@ -131,7 +131,7 @@ def _write_recipe(path: Path, recipe, constants: Path) -> None:
 def make_month(month: Month, work: Path, out: Path) -> Path:
     """Record and calibrate one month; the bundled profile it wrote."""
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    from imm_ident import datasets as D
+    from datagen import bundled as D
     from imm_ident.calibration import calibrate_recipe
 
     target = out / month.series / f"{month.name}.yaml"

@@ -6,8 +6,8 @@ relief-valve steps), shaped at random within what such a test looks like on a re
 machine: speed staircases with random speeds, plateau lengths and standstills, end-stop
 holds at random pressure levels and hold times, packing programs sized from the mold,
 voltage grids of random steps, pull-backs of random speed. The experiments are
-`imm_ident.datasets.LogPlan`s, so the bundled datasets' machinery simulates them
-(`imm_ident.datasets.simulate`: packing programs, standstills, stalls, pull-backs).
+`datagen.bundled.LogPlan`s, so the bundled datasets' machinery simulates them
+(`datagen.bundled.simulate`: packing programs, standstills, stalls, pull-backs).
 
 Each log is recorded through its own `SensorLayer` (`imm_ident.sim.sensors`): a base
 rate of 100 Hz-2 kHz drawn per log, slower fieldbus channels, the machine's
@@ -26,7 +26,7 @@ import numpy as np
 
 from datagen.machines import BAR, MM, Design, log_uniform, sig, uniform
 from datagen.ranges import RANGES
-from imm_ident import datasets as ds
+from datagen import bundled as ds
 from imm_ident.models.flow_valve import flow_coefficient
 from imm_ident.models.relief_valve import relief_calibration
 from imm_ident.sim.sensors import Sensor, SensorLayer

@@ -35,7 +35,7 @@ import numpy as np
 
 from datagen import experiments as ex
 from datagen.machines import BAR, MM, Design, draw_servo, draw_valve
-from imm_ident import datasets as ds
+from datagen import bundled as ds
 from imm_ident.errors import ImmIdentError
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -138,7 +138,7 @@ def sensors(rate: float, cylinder_offset: float = 0.0) -> SensorLayer:
 
 def dry_run_log(profile: dict, run: DryRun):
     """One dry run simulated, a standstill of `run.rest` put before it, and recorded."""
-    from imm_ident.datasets import with_rest
+    from datagen.bundled import with_rest
     from imm_ident.sim import servo
 
     opts = {
@@ -164,7 +164,7 @@ CUSHIONS = (("cushion_small_500Hz", 500.0, 0.015, 21), ("cushion_large_1000Hz", 
 
 def cushion_log(profile: dict, name: str, rate: float, cushion: float, seed: int):
     """One melt cushion test (nozzle shut, 170 bar hydraulic, PP), a standstill before it, recorded."""
-    from imm_ident.datasets import with_rest
+    from datagen.bundled import with_rest
     from imm_ident.sim import servo
 
     opts = {"dt_out": 1.0e-3, "h": 2.5e-4, "cushion": cushion, "peak_pressure": 17 * MPA, "ramp_time": 2.0, "hold_time": 0.5,

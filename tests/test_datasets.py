@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from imm_ident import datasets as ds
+from datagen import bundled as ds
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "datasets"

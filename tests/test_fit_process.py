@@ -305,11 +305,11 @@ def _simulated_250hz(mold: str):
     recorded at 250 Hz, with doubled sensor noise and without the melt sensor."""
     import dataclasses
 
-    ds = pytest.importorskip("imm_ident.datasets")
+    ds = pytest.importorskip("datagen.bundled")
     from imm_ident.sim.sensors import measure
 
     if not all(hasattr(ds, a) for a in ("PLANS", "SERVO", "SERVO_SENSORS", "simulate", "load_profile")):
-        pytest.skip("imm_ident.datasets has no injection plans to simulate")
+        pytest.skip("datagen.bundled has no injection plans to simulate")
 
     prof = ds.load_profile(ds.SERVO)
     plans = [p for p in ds.PLANS if p.experiment == "injection" and p.mold == mold and not p.validation]

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from imm_ident.datasets import VALVE_SENSORS
+from imm_ident.sim.presets import VALVE_SENSORS
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.relief_valve import ReliefValveFitter, command_interval, load_relief_log
 from imm_ident.profile import read_profile

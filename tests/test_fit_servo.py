@@ -192,7 +192,7 @@ def setpoint(log, t_dt):
 
 
 def sensors(rate=1000.0, noise=1.0, p_offset=0.0, drop=(), p_noise=0.05e5):
-    """Sensor layer like the bundled datasets' (imm_ident.datasets), but with a quieter
+    """Sensor layer like the bundled datasets' (datagen.bundled), but with a quieter
     cylinder pressure transducer (`p_noise`, default 0.05 bar): the friction tolerances
     of issue 7 (d_v within 3 %) are below what 0.25 bar noise allows from one stroke
     (see test_friction_error_bars_at_dataset_noise)."""

@@ -242,7 +242,7 @@ def slow_logs():
     from dataclasses import replace
     from pathlib import Path as P
 
-    datasets = pytest.importorskip("imm_ident.datasets")
+    datasets = pytest.importorskip("datagen.bundled")
     from imm_ident.sim.sensors import SensorLayer, measure
 
     prof = datasets.load_profile(datasets.SERVO)

@@ -24,7 +24,7 @@ RELIEF = ["relief_valve_steps_5V.mcap", "relief_valve_steps_2V.csv"]
 
 pytestmark = pytest.mark.skipif(
     not all((DATA / n).exists() for n in [*SWEEPS, *RELIEF, "truth.yaml"]),
-    reason="datasets/demo-valve-01 is not generated (python -m imm_ident.datasets)",
+    reason="datasets/demo-valve-01 is not generated (python -m datagen.bundled)",
 )
 
 _LOGS: dict = {}

@@ -16,7 +16,7 @@ from datagen import experiments as ex
 from datagen import zoo
 from datagen.machines import BAR, MM, draw_servo, draw_valve
 from datagen.ranges import CLASSES, POLYMERS, RANGES, machine_class
-from imm_ident import datasets as ds
+from datagen import bundled as ds
 from imm_ident.models.curves import evaluate_curve
 from imm_ident.profile.io import check_plain
 

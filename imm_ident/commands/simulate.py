@@ -187,12 +187,7 @@ def run_simulation(
 
 def _measure(log, drive: str, seed: int):
     """Record the clean log through the sensor layer of the bundled datasets."""
-    from imm_ident.errors import NotImplementedYet
+    from imm_ident.sim.presets import sensor_layer
+    from imm_ident.sim.sensors import measure
 
-    try:
-        from imm_ident.datasets import SERVO_SENSORS, VALVE_SENSORS
-        from imm_ident.sim.sensors import measure
-    except ImportError:  # pragma: no cover
-        raise NotImplementedYet("simulate --seed: the sensor layer is not available") from None
-    layer = VALVE_SENSORS if drive == "valve" else SERVO_SENSORS
-    return measure(log, layer, seed=int(seed))
+    return measure(log, sensor_layer(drive), seed=int(seed))
