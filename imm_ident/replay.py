@@ -540,7 +540,7 @@ def _unit(name: str) -> str:
 
 
 def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, offsets: Mapping[str, float], outdir: Path) -> list[Path]:
-    from imm_ident.fitters.plotting import save, subplots
+    from imm_ident.plotting import save, subplots
 
     n = len(comps)
     if n == 0:

@@ -12,7 +12,7 @@ from pathlib import Path
 import matplotlib
 matplotlib.use("svg")  # the user's choice, before anything of imm_ident draws
 import numpy as np
-from imm_ident.fitters import plotting
+from imm_ident import plotting
 from imm_ident.sim.response import Response
 
 out = Path(sys.argv[1])

@@ -16,7 +16,7 @@ from imm_ident.validation import compare_channel
 
 
 def _png(path: Path) -> Path:
-    from imm_ident.fitters.plotting import subplots
+    from imm_ident.plotting import subplots
 
     fig, ax = subplots(figsize=(3, 2))
     ax.plot([0, 1, 2], [0, 1, 4])

@@ -478,7 +478,7 @@ class BulkModulusFitter:
 
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        from imm_ident.fitters.plotting import pyplot, save
+        from imm_ident.plotting import pyplot, save
 
         plt = pyplot()
 

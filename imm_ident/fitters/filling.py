@@ -859,7 +859,7 @@ class FillingFitter:
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
         """filling.png: r_no,x with bins, knots and residuals; the packing fit; p_ac(t)."""
-        from imm_ident.fitters.plotting import pyplot, save
+        from imm_ident.plotting import pyplot, save
 
         plt = pyplot()
 

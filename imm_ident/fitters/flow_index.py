@@ -252,7 +252,7 @@ class FlowIndexFitter:
         return upstream.marginalise(result, c.defaults, lambda prof: self.fit(logs, prof), profile)
 
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        from imm_ident.fitters.plotting import pyplot, save
+        from imm_ident.plotting import pyplot, save
 
         plt = pyplot()
 

@@ -841,7 +841,7 @@ class FlowValveFitter:
         ), checks)
 
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        from imm_ident.fitters import plotting
+        from imm_ident import plotting
 
         return plotting.flow_valve_figures(result, Path(outdir))
 

@@ -809,7 +809,7 @@ class FrictionFitter:
             return plot_valve_friction(result, outdir)
         if not isinstance(result.plot_data, dict) or "v" not in result.plot_data:
             return []
-        from imm_ident.fitters.plotting import pyplot, save
+        from imm_ident.plotting import pyplot, save
 
         plt = pyplot()
 

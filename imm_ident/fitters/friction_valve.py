@@ -234,6 +234,6 @@ class ValveFrictionFitter:
 
 def plot_valve_friction(result: FitResult, outdir: Path) -> list[Path]:
     """The standard figure of the valve friction fit (PNG paths)."""
-    from imm_ident.fitters import plotting
+    from imm_ident import plotting
 
     return plotting.friction_valve_figures(result, Path(outdir))

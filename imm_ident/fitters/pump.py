@@ -1014,7 +1014,7 @@ class PumpFitter:
 
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        from imm_ident.fitters.plotting import pyplot, save
+        from imm_ident.plotting import pyplot, save
 
         plt = pyplot()
 

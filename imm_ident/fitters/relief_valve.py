@@ -689,6 +689,6 @@ class ReliefValveFitter:
         return best.params["wn"].value, best.params["z"].value, best.params["d"].value
 
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        from imm_ident.fitters import plotting
+        from imm_ident import plotting
 
         return plotting.relief_valve_figures(result, Path(outdir))

@@ -37,13 +37,10 @@ class Response:
         pyplot and the process's backend alone; `fig.savefig(...)` writes it, a notebook
         shows it when it is a cell's value.
         """
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
+        from imm_ident.plotting import subplots
 
         names = list(self.signals) if names is None else names
-        fig = Figure(figsize=(8, 1.8 * len(names)))
-        FigureCanvasAgg(fig)
-        axes = fig.subplots(len(names), 1, sharex=True, squeeze=False)
+        fig, axes = subplots(len(names), 1, sharex=True, squeeze=False, figsize=(8, 1.8 * len(names)))
         for a, name in zip(axes[:, 0], names):
             a.plot(self.t, self.signals[name], lw=1)
             a.set_ylabel(name, fontsize=8)
