@@ -818,20 +818,13 @@ def response_to_log(response: Response, metadata: Mapping | None = None, *, chan
     channels : names to include (default: every canonical channel the response has;
         melt_pressure only if asked for or the polymer is in the barrel)
     """
-    from imm_ident.logs.model import Channel, Log
+    from imm_ident.logs.from_response import response_to_log as adapt
 
-    md = {k_: str(v) for k_, v in response.meta.items() if k_ in ("experiment", "machine", "mold", "polymer") and v}
-    md.update({k_: str(v) for k_, v in (metadata or {}).items()})
     names = list(channels) if channels is not None else [n for n in LOG_CHANNELS if n in response.signals]
-    if channels is None and "polymer" not in md:
+    if channels is None and (metadata or {}).get("polymer") is None and not response.meta.get("polymer"):
         names = [n for n in names if n != "melt_pressure"]
-    chans = {}
-    for n in names:
-        if n not in response.signals:
-            raise BadInput(f"response has no signal '{n}'")
-        vals = gauge(response, n) if n in PRESSURES else np.asarray(response[n], dtype=float)
-        chans[n] = Channel(name=n, t=np.asarray(response.t, dtype=float), values=np.asarray(vals, dtype=float), source="imm_ident.sim.servo", unit=LOG_CHANNELS.get(n, ""))
-    return Log(path=None, format="sim", metadata=md, channels=chans)
+    return adapt(response, names, LOG_CHANNELS, pressures=PRESSURES, ambient_pressure=float(response.meta.get("p0", 101325.0)),
+                 source="imm_ident.sim.servo", metadata=metadata)
 
 
 # ---- ready-made experiments ------------------------------------------------------------

@@ -715,17 +715,7 @@ def response_to_log(resp: Response, metadata: Mapping[str, str]):
     -------
     imm_ident.logs.Log with the channels of `LOG_CHANNELS`
     """
-    from imm_ident.logs.model import Channel, Log
+    from imm_ident.logs.from_response import response_to_log as adapt
 
-    p0 = float(resp.meta.get("ambient_pressure", 101325.0))
-    channels = {}
-    for name, unit in LOG_CHANNELS.items():
-        vals = np.asarray(resp.signals[name], dtype=float)
-        if name in ("line_pressure", "cylinder_pressure"):
-            vals = vals - p0  # logs hold gauge pressure
-        channels[name] = Channel(name=name, t=np.asarray(resp.t, dtype=float), values=vals, source="sim", unit=unit)
-    meta = {str(k): str(v) for k, v in metadata.items() if v is not None}
-    meta.setdefault("machine", str(resp.meta.get("machine", "")))
-    if "experiment" in resp.meta:
-        meta.setdefault("experiment", str(resp.meta["experiment"]))
-    return Log(path=None, format="sim", metadata=meta, channels=channels)
+    return adapt(resp, LOG_CHANNELS, LOG_CHANNELS, pressures=("line_pressure", "cylinder_pressure"),
+                 ambient_pressure=float(resp.meta.get("ambient_pressure", 101325.0)), source="sim", metadata=metadata)
