@@ -8,34 +8,11 @@ subprocess.
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from imm_ident.logs import Channel, Log, write_log
-
-
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "imm_ident", "inspect", *map(str, args)], capture_output=True, text=True)
-
-
-@pytest.fixture
-def cli(capsys):
-    """`imm-ident inspect ...` in this process; a CompletedProcess-like result."""
-    from imm_ident.cli import main
-
-    def call(*args):
-        try:
-            main(["inspect", *map(str, args)])
-            code = 0
-        except SystemExit as e:
-            code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
-        out = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out.out, out.err)
-
-    return call
 
 
 def _dry_run(tmp_path, suffix=".mcap", **kw):
@@ -52,9 +29,9 @@ def _dry_run(tmp_path, suffix=".mcap", **kw):
     return write_log(tmp_path / f"dry{suffix}", log, **kw)
 
 
-def test_inspect_table(tmp_path):
+def test_inspect_table(run_cli, tmp_path):
     p = _dry_run(tmp_path, units={"cylinder_pressure": "bar"})
-    r = run(p)
+    r = run_cli("inspect", p)
     assert r.returncode == 0, r.stderr
     out = r.stdout
     assert "mcap (json), 3 channels, duration 2.999 s" in out
@@ -70,7 +47,7 @@ def test_inspect_json_and_counts(tmp_path, cli):
     rows = [f"{t:.3f},{'NaN' if i == 5 else i}" for i, t in enumerate(np.r_[np.arange(0, 1, 0.01), np.arange(2, 3, 0.01)])]
     rows.insert(10, rows[9])  # one duplicate row
     p.write_text("# experiment: dry_run\n# machine: m\ntime [s],pump_speed [rpm]\n" + "\n".join(rows) + "\n")
-    r = cli(p, "--json")
+    r = cli("inspect", p, "--json")
     assert r.returncode == 0, r.stderr
     rec = json.loads(r.stdout)["logs"][0]
     assert rec["format"].startswith("csv")
@@ -88,7 +65,7 @@ def test_inspect_with_map(tmp_path, cli):
     p = _dry_run(tmp_path, suffix=".csv", rename={"cylinder_pressure": "P_ist"}, units={"cylinder_pressure": "bar"})
     m = tmp_path / "m.yaml"
     m.write_text("channels:\n  cylinder_pressure: {source: P_ist, unit: bar}\n")
-    r = cli(p, "--map", m, "--json")
+    r = cli("inspect", p, "--map", m, "--json")
     assert r.returncode == 0, r.stderr
     names = [c["name"] for c in json.loads(r.stdout)["logs"][0]["channels"]]
     assert "cylinder_pressure" in names and "P_ist" not in names
@@ -120,7 +97,7 @@ def test_bad_input_is_one_line_exit_2(tmp_path, cli, name, content, message):
         p.write_bytes(data[: len(data) // 2])
     elif content is not None:
         p.write_bytes(content)
-    r = cli(p)
+    r = cli("inspect", p)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert message in r.stderr
     assert str(p) in r.stderr
@@ -132,12 +109,12 @@ def test_map_naming_missing_source_exit_2(tmp_path, cli):
     p = _dry_run(tmp_path)
     m = tmp_path / "m.yaml"
     m.write_text("channels:\n  pump_speed: {source: /pump/rpm, unit: rpm}\n")
-    r = cli(p, "--map", m)
+    r = cli("inspect", p, "--map", m)
     assert r.returncode == 2
     assert "names source '/pump/rpm' for 'pump_speed'" in r.stderr
 
 
-def test_bad_input_through_a_real_subprocess(tmp_path):
+def test_bad_input_through_a_real_subprocess(run_cli, tmp_path):
     data = _mcap_bytes(tmp_path)
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(data[: len(data) // 2])
@@ -146,7 +123,7 @@ def test_bad_input_through_a_real_subprocess(tmp_path):
     unit = tmp_path / "unit.csv"
     unit.write_bytes(b"time [s],cylinder_pressure [barr]\n0,1\n")
     for p, message in ((cut, "truncated or corrupt MCAP"), (notime, "no time column"), (unit, "unknown unit 'barr'")):
-        r = run(p)
+        r = run_cli("inspect", p)
         assert r.returncode == 2, (p, r.stdout, r.stderr)
         assert message in r.stderr and str(p) in r.stderr
         assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1

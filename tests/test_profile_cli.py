@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 from xml.etree import ElementTree as ET
 
@@ -14,10 +12,6 @@ import pytest
 from imm_ident.profile import SCHEMA_FILE, json_schema
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
-
-
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "imm_ident", *map(str, args)], capture_output=True, text=True)
 
 
 def test_shipped_schema_is_the_generated_one():
@@ -32,8 +26,8 @@ def test_examples_point_editors_at_the_shipped_schema():
         assert (ex.parent / "../imm_ident/profile/schema.json").resolve() == SCHEMA_FILE.resolve()
 
 
-def test_schema_command_prints_the_schema():
-    r = run("schema")
+def test_schema_command_prints_the_schema(run_cli):
+    r = run_cli("schema")
     assert r.returncode == 0, r.stderr
     schema = json.loads(r.stdout)
     assert schema == json.loads(SCHEMA_FILE.read_text())
@@ -56,21 +50,21 @@ def test_examples_validate_against_the_json_schema():
 
 
 @pytest.mark.parametrize("name", ["demo-servo-01.yaml", "demo-valve-01.yaml"])
-def test_validate_complete_example_exits_0(name: str):
-    r = run("validate", EXAMPLES / name)
+def test_validate_complete_example_exits_0(run_cli, name: str):
+    r = run_cli("validate", EXAMPLES / name)
     assert r.returncode == 0, r.stderr
     lines = r.stdout.strip().splitlines()
     assert len(lines) == 1 and "valid and complete for simulation" in lines[0]
 
 
-def test_validate_incomplete_exits_1_and_says_what_is_missing(tmp_path: Path):
+def test_validate_incomplete_exits_1_and_says_what_is_missing(run_cli, tmp_path: Path):
     p = tmp_path / "p.yaml"
     text = (EXAMPLES / "demo-servo-01.yaml").read_text()
     start = text.index("pump:\n")
     end = text.index("oil:\n")
     p.write_text(text[:start] + text[end:].replace("  B:\n    # paper", "  B:\n    # (PE)\n    # paper").replace(
         "polymer: PP\n    fill_start: {value: 0.050", "polymer: PE\n    fill_start: {value: 0.050"))
-    r = run("validate", p, "--junit", tmp_path / "j.xml")
+    r = run_cli("validate", p, "--junit", tmp_path / "j.xml")
     assert r.returncode == 1, r.stderr
     assert r.stdout.count("\n") == 1
     assert "valid but incomplete for simulation" in r.stdout
@@ -82,12 +76,12 @@ def test_validate_incomplete_exits_1_and_says_what_is_missing(tmp_path: Path):
     assert "pump (the whole section)" in cases["simulation-ready"].find("failure").text
 
 
-def test_validate_malformed_exits_2_with_the_line(tmp_path: Path):
+def test_validate_malformed_exits_2_with_the_line(run_cli, tmp_path: Path):
     p = tmp_path / "bad.yaml"
     text = (EXAMPLES / "demo-valve-01.yaml").read_text()
     p.write_text(text.replace("damping_ratio: {value: 0.45, unit: '1'", "damping_ratio: {value: 0.45, unit: '%'"))
     line = text[: text.index("damping_ratio:")].count("\n") + 1
-    r = run("validate", p, "--json", "--junit", tmp_path / "j.xml")
+    r = run_cli("validate", p, "--json", "--junit", tmp_path / "j.xml")
     assert r.returncode == 2
     assert r.stderr.strip() == f"error: {p}: line {line}: relief_valve.damping_ratio.unit: wrong unit '%': expected '1'"
     out = json.loads(r.stdout)
@@ -98,10 +92,10 @@ def test_validate_malformed_exits_2_with_the_line(tmp_path: Path):
     assert "relief_valve.damping_ratio.unit" in suite.find("testcase/failure").text
 
 
-def test_validate_json_of_a_valid_profile(tmp_path: Path):
+def test_validate_json_of_a_valid_profile(run_cli, tmp_path: Path):
     p = tmp_path / "v.yaml"
     shutil.copy(EXAMPLES / "demo-valve-01.yaml", p)
-    r = run("validate", p, "--json")
+    r = run_cli("validate", p, "--json")
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out["valid"] and out["complete"] and out["drive"] == "valve" and out["missing"] == []
@@ -114,14 +108,14 @@ def test_validate_json_of_a_valid_profile(tmp_path: Path):
         (["--min-fit", "cylinder_pressure=120"], "PERCENT in 0..100"),
     ],
 )
-def test_validate_options_give_exit_2(args: list[str], message: str):
-    r = run("validate", EXAMPLES / "demo-servo-01.yaml", *args)
+def test_validate_options_give_exit_2(run_cli, args: list[str], message: str):
+    r = run_cli("validate", EXAMPLES / "demo-servo-01.yaml", *args)
     assert r.returncode == 2
     assert message in r.stderr and "Traceback" not in r.stderr
 
 
-def test_validate_missing_file_exits_2(tmp_path: Path):
-    r = run("validate", tmp_path / "nope.yaml")
+def test_validate_missing_file_exits_2(run_cli, tmp_path: Path):
+    r = run_cli("validate", tmp_path / "nope.yaml")
     assert r.returncode == 2
     assert r.stderr.strip() == f"error: {tmp_path / 'nope.yaml'}: no such profile"
 

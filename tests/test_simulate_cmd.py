@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import copy
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -18,13 +16,9 @@ from imm_ident.logs import read_log
 VALVE = Path(__file__).parents[1] / "examples" / "demo-valve-01.yaml"
 
 
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "imm_ident", *args], capture_output=True, text=True)
-
-
-def test_flow_valve_sweep_to_mcap_in_machine_units(tmp_path):
+def test_flow_valve_sweep_to_mcap_in_machine_units(run_cli, tmp_path):
     out = tmp_path / "sweep.mcap"
-    r = run("simulate", str(VALVE), "--experiment", "flow_valve_sweep", "--option", "voltages=[1.0, 5.0]",
+    r = run_cli("simulate", str(VALVE), "--experiment", "flow_valve_sweep", "--option", "voltages=[1.0, 5.0]",
             "--units", "bar,mm", "-o", str(out))
     assert r.returncode == 0, r.stderr
     assert "wrote" in r.stdout and "Traceback" not in r.stderr
@@ -37,9 +31,9 @@ def test_flow_valve_sweep_to_mcap_in_machine_units(tmp_path):
     assert np.median(pa) == pytest.approx(4e5, rel=1e-3)
 
 
-def test_relief_valve_steps_to_csv_measured(tmp_path):
+def test_relief_valve_steps_to_csv_measured(run_cli, tmp_path):
     out = tmp_path / "steps.csv"
-    r = run("simulate", str(VALVE), "-e", "relief_valve_steps", "--duration", "4", "--seed", "7",
+    r = run_cli("simulate", str(VALVE), "-e", "relief_valve_steps", "--duration", "4", "--seed", "7",
             "--units", "bar", "-o", str(out))
     assert r.returncode == 0, r.stderr
     header = [ln for ln in out.read_text().splitlines() if not ln.startswith("#")][0]
@@ -51,8 +45,8 @@ def test_relief_valve_steps_to_csv_measured(tmp_path):
     assert log.duration == pytest.approx(4.0, abs=0.01)
 
 
-def test_bad_voltage_is_one_line_exit_2(tmp_path):
-    r = run("simulate", str(VALVE), "-e", "relief_valve_steps", "--option", "voltages=[1, 11]", "-o", str(tmp_path / "x.mcap"))
+def test_bad_voltage_is_one_line_exit_2(run_cli, tmp_path):
+    r = run_cli("simulate", str(VALVE), "-e", "relief_valve_steps", "--option", "voltages=[1, 11]", "-o", str(tmp_path / "x.mcap"))
     assert r.returncode == 2
     assert "voltages must lie in 0-10 V" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "x.mcap").exists()

@@ -1,0 +1,81 @@
+"""Fixtures shared by the tests: the bundled data, the CLI run two ways.
+
+- `repo_root`: the checkout; `servo_data`, `valve_data`: the bundled datasets' folders
+  (datasets/demo-*-01); `servo_truth`, `valve_truth`: their true profiles, read and
+  checked, a fresh mapping for each test.
+- `run_cli(*args, cwd=None, env=None, timeout=600)`: `python -m imm_ident ARGS` through a
+  real subprocess (what a user runs: the console entry, its exit code, stdout and
+  stderr apart); arguments may be paths.
+- `cli(*args)`: the same command in this process through `imm_ident.cli.main`, with the
+  same exit codes and one-line errors; a `subprocess.CompletedProcess` too, and fast.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="session")
+def repo_root() -> Path:
+    return ROOT
+
+
+@pytest.fixture(scope="session")
+def servo_data() -> Path:
+    return ROOT / "datasets" / "demo-servo-01"
+
+
+@pytest.fixture(scope="session")
+def valve_data() -> Path:
+    return ROOT / "datasets" / "demo-valve-01"
+
+
+@pytest.fixture(scope="session")
+def _truths() -> dict[str, dict]:
+    from imm_ident.profile import read_profile
+
+    return {m: read_profile(ROOT / "datasets" / m / "truth.yaml") for m in ("demo-servo-01", "demo-valve-01")}
+
+
+@pytest.fixture
+def servo_truth(_truths) -> dict:
+    return copy.deepcopy(_truths["demo-servo-01"])
+
+
+@pytest.fixture
+def valve_truth(_truths) -> dict:
+    return copy.deepcopy(_truths["demo-valve-01"])
+
+
+@pytest.fixture(scope="session")
+def run_cli():
+    def run(*args, cwd: str | Path | None = None, env: dict[str, str] | None = None,
+            timeout: float = 600) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "imm_ident", *map(str, args)], capture_output=True, text=True,
+                              cwd=cwd, env=None if env is None else {**os.environ, **env}, timeout=timeout)
+
+    return run
+
+
+@pytest.fixture
+def cli(capsys):
+    from imm_ident.cli import main
+
+    def call(*args) -> subprocess.CompletedProcess:
+        try:
+            main([str(a) for a in args])
+            code = 0
+        except SystemExit as e:
+            code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        out = capsys.readouterr()
+        return subprocess.CompletedProcess(list(args), code, out.out, out.err)
+
+    return call
