@@ -7,8 +7,6 @@ import json
 import math
 import re
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -149,38 +147,34 @@ def valve_profile_with_the_servo_id(path: Path) -> Path:
     return path
 
 
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "imm_ident", "trend", *args], capture_output=True, text=True, timeout=300)
-
-
-def test_bad_input_is_exit_2_naming_the_profile(tmp_path):
+def test_bad_input_is_exit_2_naming_the_profile(run_cli, tmp_path):
     good = [str(p) for p in series("stationary")[:2]]
     mixed = valve_profile_with_the_servo_id(tmp_path / "other.yaml")
-    r = run(*good, str(mixed))
+    r = run_cli("trend", *good, str(mixed))
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert f"{mixed}: machine 'demo-servo-01' is drive 'valve' here but 'servo_pump'" in r.stderr
     start = ROOT / "recipes" / "demo-servo-01.start.yaml"  # no fits, so no time
-    r = run(good[0], str(start))
+    r = run_cli("trend", good[0], str(start))
     assert r.returncode == 2 and f"{start}: no `created` time" in r.stderr
-    r = run()
+    r = run_cli("trend")
     assert r.returncode == 2 and "PROFILE" in r.stderr
     with pytest.raises(BadInput, match="no profiles given"):
         T.group([])
-    r = run(*good, "--baseline", str(mixed))
+    r = run_cli("trend", *good, "--baseline", str(mixed))
     assert r.returncode == 2 and "baseline is drive 'valve'" in r.stderr
-    r = run(str(tmp_path / "missing.yaml"))
+    r = run_cli("trend", str(tmp_path / "missing.yaml"))
     assert r.returncode == 2 and "missing.yaml: no such profile" in r.stderr
 
 
 # --- outputs ----------------------------------------------------------------------------
 
 
-def test_cli_exit_1_json_junit_and_self_contained_html(tmp_path):
+def test_cli_exit_1_json_junit_and_self_contained_html(run_cli, tmp_path):
     page = tmp_path / "trend" / "fleet.html"
     junit = tmp_path / "trend.xml"
     paths = [str(p) for p in series("aging")[4:9]]  # two months before the onset, three after
     (short,) = T.trend(paths)
-    r = run(*paths, "--json", "--html", str(page), "--junit", str(junit))
+    r = run_cli("trend", *paths, "--json", "--html", str(page), "--junit", str(junit))
     assert r.returncode == 1, r.stderr
     out = json.loads(r.stdout)
     (m,) = out["machines"]
@@ -199,11 +193,11 @@ def test_cli_exit_1_json_junit_and_self_contained_html(tmp_path):
         assert "data:image/png;base64," in text
     assert "href='fleet-demo-servo-01.html'" in page.read_text()
     text = machine_page.read_text()
-    assert text.count("<img ") == len(T._groups(short))
+    assert text.count("<img ") == len(T.outputs._groups(short))
     assert "pump wear or internal leakage" in text and "pump.p_voln" in text
 
 
-def test_several_machines_are_grouped_by_id(tmp_path, stationary):
+def test_several_machines_are_grouped_by_id(run_cli, tmp_path, stationary):
     other = tmp_path / "press-9"
     other.mkdir()
     paths = []
@@ -214,6 +208,6 @@ def test_several_machines_are_grouped_by_id(tmp_path, stationary):
     results = T.trend([str(p) for p in series("aging")[:3]] + paths)
     assert [r.machine for r in results] == ["demo-servo-01", "press-9"]
     assert [len(r.profiles) for r in results] == [2, 2]
-    r = run(*[str(p) for p in series("aging")[:3]], *paths, "--html", str(tmp_path / "f.html"))
+    r = run_cli("trend", *[str(p) for p in series("aging")[:3]], *paths, "--html", str(tmp_path / "f.html"))
     assert r.returncode == 0
     assert {p.name for p in tmp_path.glob("f*.html")} == {"f.html", "f-demo-servo-01.html", "f-press-9.html"}
