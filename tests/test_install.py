@@ -74,6 +74,48 @@ def read_only(path: Path) -> None:
             p.chmod(p.stat().st_mode & ~(stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH))
 
 
+def wheel_venv(base: Path, exe: str) -> tuple[Path, Path]:
+    """A wheel of this checkout, installed (not editable) into a fresh venv `base/venv`
+    whose dependencies come from this environment's site-packages: its python and its
+    site-packages."""
+    dist = base / "dist"
+    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w", str(dist), str(ROOT)],
+                       capture_output=True, text=True, cwd=base)
+    assert r.returncode == 0, r.stdout + r.stderr
+    (wheel,) = dist.glob("imm_ident-*.whl")
+    venv = base / "venv"
+    subprocess.run([exe, "-m", "venv", "--without-pip", str(venv)], check=True, capture_output=True, cwd=base)
+    py = venv / "bin" / "python"
+    r = subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", "--no-deps", "--no-index", str(wheel)],
+                       capture_output=True, text=True, cwd=base)
+    assert r.returncode == 0, r.stdout + r.stderr
+    site = Path(subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                               capture_output=True, text=True, check=True).stdout.strip())
+    # the dependencies from this environment, after the venv's own site-packages
+    deps = dict.fromkeys(sysconfig.get_paths()[k] for k in ("purelib", "platlib"))
+    (site / "zz_imm_ident_test_deps.pth").write_text("".join(f"{d}\n" for d in deps))
+    return py, site
+
+
+def test_installed_package_calibrates_the_valve_recipe_from_another_directory(tmp_path):
+    """`pip install .` (not editable) into a fresh venv, then the README's valve
+    calibration from a folder that is not the checkout: the wheel holds what a run needs,
+    and nothing of the dataset tooling."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("NUMBA_", "PYTHON", "VIRTUAL_ENV"))}
+    env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache")
+    py, site = wheel_venv(tmp_path, sys.executable)
+    work = tmp_path / "elsewhere"
+    work.mkdir()
+    where = subprocess.run([str(py), "-c", "import imm_ident; print(imm_ident.__file__)"], capture_output=True, text=True, env=env, cwd=work)
+    assert where.stdout.strip().startswith(str(site)), where.stdout + where.stderr  # the installed copy, not this checkout
+    assert not (site / "datagen").exists() and not (site / "imm_ident" / "datasets.py").exists()
+    r = subprocess.run([str(py.parent / "imm-ident"), "calibrate", str(ROOT / "recipes" / "demo-valve-01.yaml"), "--out", "out"],
+                       capture_output=True, text=True, env=env, cwd=work, timeout=1800)
+    assert r.returncode == 0, r.stdout + r.stderr[-3000:]
+    assert "demo-valve-01: PASS" in r.stdout, r.stdout
+    assert (work / "out" / "demo-valve-01.yaml").is_file() and (work / "out" / "demo-valve-01-report.html").is_file()
+
+
 def test_installed_read_only_package_runs_as_another_user_and_caches_its_kernel():
     if not hasattr(os, "geteuid") or os.geteuid() != 0:
         _cannot("not root")
@@ -86,23 +128,8 @@ def test_installed_read_only_package_runs_as_another_user_and_caches_its_kernel(
         env["PATH"] = "/usr/bin:/bin"
         exe = interpreter_for_nobody(env, base)
 
-        # a wheel of this checkout, installed (not editable) into a fresh venv
-        dist = base / "dist"
-        r = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w", str(dist), str(ROOT)],
-                           capture_output=True, text=True, cwd=base)
-        assert r.returncode == 0, r.stdout + r.stderr
-        (wheel,) = dist.glob("imm_ident-*.whl")
+        py, site = wheel_venv(base, exe)
         venv = base / "venv"
-        subprocess.run([exe, "-m", "venv", "--without-pip", str(venv)], check=True, capture_output=True, cwd=base)
-        py = venv / "bin" / "python"
-        r = subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", "--no-deps", "--no-index", str(wheel)],
-                           capture_output=True, text=True, cwd=base)
-        assert r.returncode == 0, r.stdout + r.stderr
-        site = Path(subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                                   capture_output=True, text=True, check=True).stdout.strip())
-        # the dependencies from this environment, after the venv's own site-packages
-        deps = dict.fromkeys(sysconfig.get_paths()[k] for k in ("purelib", "platlib"))
-        (site / "zz_imm_ident_test_deps.pth").write_text("".join(f"{d}\n" for d in deps))
         readable_by_all(venv)
         read_only(venv)
         cli = venv / "bin" / "imm-ident"
