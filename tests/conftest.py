@@ -8,6 +8,10 @@
   stderr apart); arguments may be paths.
 - `cli(*args)`: the same command in this process through `imm_ident.cli.main`, with the
   same exit codes and one-line errors; a `subprocess.CompletedProcess` too, and fast.
+
+The long round trips (simulate or read the bundled logs, fit, recover; whole
+calibrations) are marked `slow`, by module below or by their own marker: CI and the
+README's test command run them; `-m "not slow"` leaves them out for a quick run.
 """
 
 from __future__ import annotations
@@ -21,6 +25,16 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: modules of long round trips: every test in them is `slow`
+SLOW_MODULES = ("test_fit_servo_datasets", "test_fit_valve_datasets", "test_fit_robustness", "test_fit_relief_delay",
+                "test_fleet")
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    for item in items:
+        if item.path.stem in SLOW_MODULES:
+            item.add_marker(pytest.mark.slow)
 
 
 @pytest.fixture(scope="session")
