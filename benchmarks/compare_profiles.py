@@ -8,7 +8,8 @@ own process (`imm-ident calibrate RECIPE --out TMP --json`, plots included, so t
 broken figure fails too) into a temporary folder. Then:
 
 - the verdicts must be equal: the machine's pass/fail, each fit's ok, each truth
-  check's pass/fail, each validated channel's pass/fail;
+  check's pass/fail, each validated channel's pass/fail, and the figures drawn (a plot
+  that fails is reported, not fatal, so the files are compared by name);
 - every fitted value must agree with the baseline's within the baseline's own standard
   error (`|new - old| <= stderr`); a value without one (given, default, at a bound)
   must be equal to 1e-9 relative; a curve's x must be equal and each y within its
@@ -47,9 +48,12 @@ def calibrate(recipe: Path, out: Path) -> dict[str, Any]:
     return summary
 
 
-def verdicts(summary: dict[str, Any]) -> dict[str, Any]:
-    """What decides pass/fail, by name, from a `calibrate --json` summary."""
+def verdicts(summary: dict[str, Any], out: Path) -> dict[str, Any]:
+    """What decides pass/fail, by name, from a `calibrate --json` summary, and the
+    figures written into `out`."""
+    plots = out / f"{summary['machine']}-plots"
     return {
+        "figures": sorted(str(p.relative_to(plots)) for p in plots.rglob("*.png")),
         "passed": summary["passed"],
         "fits": {f["subsystem"]: f["ok"] for f in summary["fits"]},
         "truth": {t["key"]: t["passed"] for t in summary["truth"]},
@@ -107,6 +111,9 @@ def compare_profiles(new: dict[str, Any], old: dict[str, Any]) -> list[str]:
 
 def compare_verdicts(new: dict[str, Any], old: dict[str, Any]) -> list[str]:
     diffs = [] if new["passed"] == old["passed"] else [f"verdict {new['passed']} against {old['passed']}"]
+    if "figures" in old and new["figures"] != old["figures"]:
+        diffs.append(f"figures: {sorted(set(old['figures']) - set(new['figures']))} missing, "
+                     f"{sorted(set(new['figures']) - set(old['figures']))} new")
     for group in ("fits", "truth", "validation"):
         for k in sorted(new[group].keys() | old[group].keys()):
             if new[group].get(k) != old[group].get(k):
@@ -128,7 +135,7 @@ def main() -> int:
             summary = calibrate(recipe.resolve(), Path(tmp))
             name = summary["machine"]
             profile_path = Path(summary["profile"])
-            new_v = verdicts(summary)
+            new_v = verdicts(summary, Path(tmp))
             if args.record:
                 BASELINE.mkdir(parents=True, exist_ok=True)
                 (BASELINE / f"{name}.yaml").write_text(profile_path.read_text())

@@ -129,7 +129,7 @@ fits:
       - 36 outlier samples (beyond 5 sigma) left out
       - screw_velocity derived from screw_position (smoothing derivative)
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:47:56Z"
+    created: "2026-12-17T08:14:30Z"
   - subsystem: pump
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -172,7 +172,7 @@ fits:
       - 'profile lacks oil.supply_line: fitted jointly with eta_vol (linear in pressure), not written (`imm-ident fit bulk-modulus` writes the oil section): oil.supply_line: beta0 = 6e+08 Pa +/- 3.6e+05, beta1 = 3.99 +/- 0.066'
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:48:38Z"
+    created: "2026-12-17T08:15:31Z"
   - subsystem: bulk_modulus
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
@@ -201,7 +201,7 @@ fits:
       x_s0_fitted_stderr: 4.496812688694291e-4
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:48:59Z"
+    created: "2026-12-17T08:16:12Z"
   - subsystem: bulk_modulus
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -232,7 +232,7 @@ fits:
     warnings:
       - 'oil.cylinder held at the profile''s value (only the sum of both compliances is seen against the end stop)'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:49:17Z"
+    created: "2026-12-17T08:16:45Z"
   - subsystem: pump
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -269,7 +269,7 @@ fits:
     warnings:
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:49:32Z"
+    created: "2026-12-17T08:17:15Z"
   - subsystem: flow_index
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
@@ -284,7 +284,7 @@ fits:
       n_points: 56
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:49:48Z"
+    created: "2026-12-17T08:17:52Z"
   - subsystem: filling
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
@@ -304,7 +304,7 @@ fits:
       - 'r_fz and t_fz2 correlated (+0.994): the packing phase does not separate them well'
       - 't_fz1 and t_fz2 correlated (+0.968): the packing phase does not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:51:10Z"
+    created: "2026-12-17T08:20:15Z"
   - subsystem: filling
     logs:
       - {path: /tmp/core/base/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
@@ -324,4 +324,4 @@ fits:
       - 'r_fz and t_fz2 correlated (+0.997): the packing phase does not separate them well'
       - 't_fz1 and t_fz2 correlated (+0.984): the packing phase does not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:52:31Z"
+    created: "2026-12-17T08:23:47Z"

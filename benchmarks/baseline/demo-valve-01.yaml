@@ -58,7 +58,7 @@ fits:
       n_steps: 21
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:53:34Z"
+    created: "2026-12-17T08:28:32Z"
   - subsystem: relief_valve
     logs:
       - {path: /tmp/core/base/datasets/demo-valve-01/relief_valve_steps_2V.csv, sha256: "afc771126d20c026f3fd574be6109d85b676329c10570d93f4283c0df5267183"}
@@ -77,7 +77,7 @@ fits:
       - 'the breakpoint''s voltage and pressure are correlated (+0.999): it moves along the lines; both still have their own error bars'
       - 8 step(s) do not follow a free second-order response (the flow cannot fill the line as fast) and are left out of the transient fit
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:53:56Z"
+    created: "2026-12-17T08:30:03Z"
   - subsystem: friction
     logs:
       - {path: /tmp/core/base/datasets/demo-valve-01/flow_valve_sweep_1.mcap, sha256: "bde2425b96daf00606c34a6abd6265b1c1ed953cbe4641e1237f8e15f433e192"}
@@ -92,4 +92,4 @@ fits:
       n_stick_slip: 8
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T07:54:05Z"
+    created: "2026-12-17T08:30:46Z"
