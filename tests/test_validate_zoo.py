@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from datagen import zoo
-from imm_ident import datasets as ds
+from datagen import bundled as ds
 
 SEED = 3
 #: a servo and a valve member of a seed the zoo benchmark does not use, and the issue's
