@@ -35,7 +35,7 @@ from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
 from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_warnings, pool_offsets, runs, standstill, zero_reading
 from imm_ident.fitters.core.checks import Check, at_bound, better_than_constant, better_than_start, finite, groups_unbiased, judge, pushed_to_bound, share_kept, unbiased
-from imm_ident.fitters.core.stats import effective_samples_factor
+from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
 from imm_ident.fitters.core.upstream import has_parameter, parameter
 
 __all__ = ["PooledOffset", "ZeroReading", "effective_samples_factor", "has_parameter", "offset_warnings", "parameter", "pool_offsets", "runs"]
@@ -463,10 +463,15 @@ def overlap_offset(log: StrokeData, values: dict[str, float], v_range: tuple[flo
 
 def on_plateau(d: StrokeData) -> np.ndarray:
     """True for the samples of `d` on one of its constant-velocity plateaus."""
-    m = np.zeros(d.t.size, bool)
-    for t0, t1, _, _ in d.plateaus:
-        m |= (d.t >= t0) & (d.t <= t1)
-    return m
+    return plateau_index(d) > 0
+
+
+def plateau_index(d: StrokeData) -> np.ndarray:
+    """1 + the index of the plateau each sample of `d` lies on, 0 for the transients."""
+    k = np.zeros(d.t.size, int)
+    for j, (t0, t1, _, _) in enumerate(d.plateaus):
+        k[(d.t >= t0) & (d.t <= t1)] = j + 1
+    return k
 
 
 def balanced_subsample(v: np.ndarray, n: int, bins: int = 24) -> np.ndarray:
@@ -650,33 +655,55 @@ class FrictionFitter:
             sigma = 1.4826 * float(np.median(np.abs(res0[m] - centre))) or 1.0
             keep[m] = np.abs(res0[m] - centre) < self.outlier_sigma * sigma
         n_out = int((~keep).sum())
-        final = lmfit.minimize(residual, best.params, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
+        # the final fit weighted per plateau (and per log's transients): each one's mean
+        # force is known to its scatter over its effective samples plus a spread between
+        # plateaus (core.stats.group_weights); by sample count a long slow plateau of one
+        # 2 kHz log decided d_v and d_q alone (zoo-1-044: d_q -31 %, 3 of its errors)
+        plateau_of = np.concatenate([plateau_index(d) + 1000 * k for k, d in enumerate(data)])[keep]
+        sw = np.ones(int(keep.sum()))
+
+        def wresidual(pars, vv, FF):
+            return residual(pars, vv, FF) * sw
+
+        def wjacobian(pars, vv, FF):
+            return jacobian(pars, vv, FF) * sw[:, None]
+
+        # the plateaus and the transients (whose levels carry the inertia term's errors
+        # too) each with their own spread between groups
+        transient = plateau_of % 1000 == 0
+        final = best
+        for _ in range(3):
+            r_k = residual(final.params, v[keep], F[keep])
+            weights = np.empty(r_k.size)
+            weights[~transient], tau2 = group_weights(r_k[~transient], plateau_of[~transient], sum(final.params[n].vary for n in final.params))
+            weights[transient], tau2_t = group_weights(r_k[transient], plateau_of[transient], 0)
+            sw = np.sqrt(weights)
+            final = lmfit.minimize(wresidual, final.params, args=(v[keep], F[keep]), method="leastsq", Dfun=wjacobian, scale_covar=False)
         fitted_offset = None
         if free_offset:
             A_ci = constant(profile, "cylinder_area", "friction")
             e_c = final.params["force_offset"].stderr
             c_dc = (final.params["force_offset"].correl or {}).get("d_c", 1.0)
-            infl0 = effective_samples_factor(residual(final.params, v[keep], F[keep]))
-            if e_c is not None and np.isfinite(e_c) and e_c * math.sqrt(infl0) / (2 * A_ci) < 1e4 and abs(c_dc) < 0.995:
-                fitted_offset = (-final.params["force_offset"].value / (2 * A_ci), e_c * math.sqrt(infl0) / (2 * A_ci))
+            if e_c is not None and np.isfinite(e_c) and e_c / (2 * A_ci) < 1e4 and abs(c_dc) < 0.995:
+                fitted_offset = (-final.params["force_offset"].value / (2 * A_ci), e_c / (2 * A_ci))
                 warnings.append(
                     f"cylinder-pressure offset fitted as a free parameter (no zero-flow stretch): {fitted_offset[0] / 1e5:+.3f} +/- {fitted_offset[1] / 1e5:.3f} bar"
                 )
             else:
                 pars = final.params.copy()
                 pars["force_offset"].set(value=0.0, vary=False)
-                final = lmfit.minimize(residual, pars, args=(v[keep], F[keep]), method="leastsq", Dfun=jacobian)
+                final = lmfit.minimize(wresidual, pars, args=(v[keep], F[keep]), method="leastsq", Dfun=wjacobian, scale_covar=False)
                 warnings.append("no log has a zero-flow stretch and the strokes do not determine a pressure offset: taken as zero; a sensor offset would go into d_c")
         resid = residual(final.params, v[keep], F[keep])
         inflate = effective_samples_factor(resid)
         names = ["d_v", "d_q", "d_c", "v_t0"]
-        errs, corr, atb = lmfit_report(final, names, inflate)
+        errs, corr, atb = lmfit_report(final, names)  # the weights carry the correlated scatter
         vals = {n: float(final.params[n].value) for n in names}
         if pooled is not None:
             # the pressure offset's own error moves the force of a log as a whole: its
             # share of each parameter's variance, by the linearised fit (J^+ of the shift)
             src = np.concatenate([np.full(d.v.size, k) for k, d in enumerate(data)])[keep]
-            J = -jacobian(final.params, v[keep], F[keep])[:, :4]
+            J = -wjacobian(final.params, v[keep], F[keep])[:, :4]
             readings = [i["reading"] for i in infos]
             own = {k: readings[k].stderr for k in range(len(infos)) if pooled.own_reading(k, readings)} | overlap
             # the logs sharing the pool's offset move together; each log with its own alone
@@ -685,7 +712,7 @@ class FrictionFitter:
             add = np.zeros(4)
             for g, so in zip(groups, sig_o):
                 if g.any():
-                    sens = np.linalg.lstsq(J, g.astype(float), rcond=None)[0]
+                    sens = np.linalg.lstsq(J, g * sw, rcond=None)[0]
                     add += (sens * 2.0 * A_ci * so) ** 2
             for j, n in enumerate(names):
                 if errs[n] is not None:
@@ -737,7 +764,7 @@ class FrictionFitter:
                 segments.append(Segment(d.log, t0, t1, f"constant velocity {1e3 * vm:.4g} mm/s"))
             for t0, t1 in info["still"]:
                 segments.append(Segment(d.log, t0, t1, "zero flow (pressure offset)"))
-        checks = self._checks(final, start_params, residual, jacobian, v, F, keep, data, plateaus, inflate)
+        checks = self._checks(final, start_params, residual, (wresidual, wjacobian), v, F, keep, data, plateaus, inflate)
         return judge(FitResult(
             subsystem="friction",
             section=("friction",),
@@ -753,7 +780,7 @@ class FrictionFitter:
         ), checks)
 
     @staticmethod
-    def _checks(final: Any, starts: Sequence[Any], residual: Any, jacobian: Any, v: np.ndarray, F: np.ndarray, keep: np.ndarray, data: Sequence[StrokeData], plateaus: Sequence[tuple], inflate: float) -> list[Check]:
+    def _checks(final: Any, starts: Sequence[Any], residual: Any, weighted: tuple[Any, Any], v: np.ndarray, F: np.ndarray, keep: np.ndarray, data: Sequence[StrokeData], plateaus: Sequence[tuple], inflate: float) -> list[Check]:
         """The friction fit's judgement of itself (`core.checks`), on every sample.
 
         Better than a constant over all samples (the outliers included: a fit that calls
@@ -761,7 +788,10 @@ class FrictionFitter:
         a level of their own, overall and per log and plateau (a log whose pressure zero
         is off by 1 bar sits 2 A_ci 1e5 N off the others); every parameter at a bound
         pushed there by the data; the final parameters at least as good as the best start.
+        The last two judge the sum the fit minimised, that of `weighted` (the residual and
+        its Jacobian with the per-plateau weights, on the kept samples).
         """
+        wresidual, wjacobian = weighted
         r_all = residual(final.params, v, F)
         r = r_all[keep]
         sigma = float(np.std(r, ddof=1)) if r.size > 1 else 0.0
@@ -783,21 +813,22 @@ class FrictionFitter:
             groups_unbiased(r_all, [g & keep for g in groups], labels, what="friction force", sigma=sigma),
         ]
         names = [n for n in final.params if final.params[n].vary]
+        rw = wresidual(final.params, v[keep], F[keep])
         J = None
         for j, n in enumerate(names):
             p = final.params[n]
             if J is None and at_bound(p):
-                J = -jacobian(final.params, v[keep], F[keep])
+                J = -wjacobian(final.params, v[keep], F[keep])
             if J is not None:
-                out.append(pushed_to_bound(n, p.value, p.min, p.max, r, -J[:, j], sigma=sigma, inflate=inflate))
-        cost = float(np.sum(r**2))
+                out.append(pushed_to_bound(n, p.value, p.min, p.max, rw, -J[:, j], sigma=float(np.std(rw, ddof=1)), inflate=effective_samples_factor(rw)))
+        cost = float(np.sum(rw**2))
         cost0 = np.inf
         for p0 in starts:
             p0 = p0.copy()
             for n in final.params:  # the start under the final fit's constraints
                 if not final.params[n].vary:
                     p0[n].set(value=final.params[n].value, vary=False)
-            cost0 = min(cost0, float(np.sum(residual(p0, v[keep], F[keep]) ** 2)))
+            cost0 = min(cost0, float(np.sum(wresidual(p0, v[keep], F[keep]) ** 2)))
         out.append(better_than_start(cost, cost0, what="friction sum of squares"))
         return out
 
