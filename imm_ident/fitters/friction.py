@@ -788,8 +788,10 @@ class FrictionFitter:
         a level of their own, overall and per log and plateau (a log whose pressure zero
         is off by 1 bar sits 2 A_ci 1e5 N off the others); every parameter at a bound
         pushed there by the data; the final parameters at least as good as the best start.
-        The last two judge the sum the fit minimised, that of `weighted` (the residual and
-        its Jacobian with the per-plateau weights, on the kept samples).
+        The overall level, the bounds and the start judge the sum the fit minimised, that
+        of `weighted` (the residual and its Jacobian with the per-plateau weights, on the
+        kept samples): a fit weighted per plateau leaves the plain mean off zero where the
+        long plateaus lie off the short ones.
         """
         wresidual, wjacobian = weighted
         r_all = residual(final.params, v, F)
@@ -805,15 +807,15 @@ class FrictionFitter:
             g[np.flatnonzero(src == k)[(d.t >= t0) & (d.t <= t1)]] = True
             groups.append(g)
             labels.append(f"{lg} plateau at {1e3 * vm:.4g} mm/s")
+        rw = wresidual(final.params, v[keep], F[keep])
         out = [
             finite({n: float(final.params[n].value) for n in UNITS}, what="friction"),
             share_kept(int(keep.sum()), int(keep.size), what="friction samples"),
             better_than_constant(F, F - r_all, what="friction force, all samples"),
-            unbiased(r, what="friction force", inflate=inflate),
+            unbiased(rw, what="friction force, weighted", inflate=effective_samples_factor(rw)),
             groups_unbiased(r_all, [g & keep for g in groups], labels, what="friction force", sigma=sigma),
         ]
         names = [n for n in final.params if final.params[n].vary]
-        rw = wresidual(final.params, v[keep], F[keep])
         J = None
         for j, n in enumerate(names):
             p = final.params[n]
