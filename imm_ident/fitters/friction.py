@@ -250,25 +250,37 @@ def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_b
     return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment), spikes)
 
 
+def velocity_noise(v: np.ndarray, dt: float) -> float:
+    """Robust noise of a velocity signal [m/s]: the standard deviation (1.4826 times the
+    median absolute value) of its deviation from itself smoothed over 0.1 s. Transients
+    and stick-slip move a signal and its smoothed self alike, so they count little;
+    differences of neighbouring samples (`segments.noise_sigma`) would count the jumps."""
+    wide = odd_window(1.0 / dt, 0.1)
+    return 1.4826 * float(np.median(np.abs(v - smooth(v, wide, 0, dt))))
+
+
+def quieter(v_meas: np.ndarray, v_x: np.ndarray, dt: float) -> tuple[np.ndarray, bool]:
+    """The less noisy (`velocity_noise`) of a logged velocity `v_meas` and the derivative
+    of the position `v_x` [m/s], and whether it is the derivative."""
+    if velocity_noise(v_x, dt) >= velocity_noise(v_meas, dt):
+        return v_meas, False
+    return v_x, True
+
+
 def quieter_velocity(sig: Signals) -> Signals:
     """`sig` with v and a from whichever of screw_velocity and the derivative of
     screw_position is the less noisy (a velocity transducer at 250 Hz scatters by
     0.4 mm/s where a 1 um encoder's derivative over 25 ms scatters by 0.01 mm/s).
 
-    The noise of each is its deviation from itself smoothed over 0.1 s, robustly (the
-    transients move both alike). Only when the log has both; `sig` unchanged otherwise.
+    The noise of each is `velocity_noise`. Only when the log has both; `sig` unchanged
+    otherwise.
     """
     from dataclasses import replace
 
     if sig.velocity_derived or sig.x is None or "screw_velocity" not in sig.raw:
         return sig
     v_x = smooth(sig.raw["screw_position"], sig.window, 1, sig.dt)
-    wide = odd_window(1.0 / sig.dt, 0.1)
-
-    def noise(v: np.ndarray) -> float:
-        return float(np.median(np.abs(v - smooth(v, wide, 0, sig.dt))))
-
-    if noise(v_x) >= noise(sig.v):
+    if not quieter(sig.v, v_x, sig.dt)[1]:
         return sig
     a_x = np.gradient(np.gradient(smooth(sig.raw["screw_position"], sig.window_a, 0, sig.dt), sig.dt), sig.dt)
     return replace(sig, v=v_x, a=a_x, velocity_derived=True)

@@ -26,8 +26,10 @@ import numpy as np
 from imm_ident.errors import BadInput
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.base import Estimate, FitResult, Segment
+from imm_ident.fitters.core.brackets import bracketed
 from imm_ident.fitters.core.checks import finite, judge, unbiased
-from imm_ident.fitters.flow_valve import ZERO_LIMIT, check_logs, load_sweep, plateau_flows, profile_value
+from imm_ident.fitters.flow_valve import ZERO_LIMIT, SweepData, check_logs, load_sweep, plateau_flows, profile_value
+from imm_ident.fitters.friction import quieter, velocity_noise
 
 CHANNELS = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
 
@@ -68,6 +70,66 @@ def robust_level(F: np.ndarray, se: np.ndarray) -> tuple[float, float]:
     Fc = float(np.median(F))
     scatter = 1.4826 * float(np.median(np.abs(F - Fc)))
     return Fc, max(1.2533 * scatter / math.sqrt(F.size), float(1.0 / math.sqrt(np.sum(1.0 / se**2))))
+
+
+#: a log resolves the stick events when its velocity noise is below this share of the
+#: speed they stick at: the detection threshold (3 noise sigmas, `stick_entries`) then
+#: stays below 1.5 D_v
+RESOLVING_NOISE = 0.5
+
+
+def stick_velocity(sw: SweepData) -> tuple[np.ndarray, bool]:
+    """The ram velocity to find sticks in [m/s]: the quieter (`friction.quieter`) of the
+    logged screw_velocity and the derivative of screw_position over 3 ms (short enough to
+    keep a stick of a few ms), and whether it is the derivative."""
+    v_x = seg.local_slope(sw.t, sw.x, 0.003)
+    if sw.v_meas is None:
+        return v_x, True
+    return quieter(sw.v_meas, v_x, float(np.median(np.diff(sw.t))))
+
+
+def breakaway_velocity(sweeps: Sequence[SweepData], sticky: Sequence[dict], v_steady: float, warnings: list[str]) -> Estimate:
+    """D_v of 6.18 from the speeds at which the ram sticks in the stick-slip plateaus
+    `sticky`, or bracketed between 0 and `v_steady` (the slowest steady stroke [m/s], at
+    which the ram slid without sticking) when the logs do not resolve the sticks.
+
+    Each log's stick speeds count when its velocity noise (`friction.velocity_noise`) is
+    below `RESOLVING_NOISE` times their median; a log too noisy is named in `warnings`.
+    """
+    entries: list[float] = []
+    for sw in sweeps:
+        rows = [r for r in sticky if r["log"] == sw.name]
+        if not rows:
+            continue
+        v_sig, derived = stick_velocity(sw)
+        noise = velocity_noise(v_sig, float(np.median(np.diff(sw.t))))
+        own: list[float] = []
+        for r in rows:
+            w = (sw.t >= r["w"][0]) & (sw.t <= r["w"][1])
+            own += stick_entries(sw.t[w], v_sig[w], r["speed"])[0]
+        if own and noise < RESOLVING_NOISE * float(np.median(own)):
+            entries += own
+        elif own:
+            source = "derivative of screw_position" if derived else "screw_velocity"
+            warnings.append(f"{sw.name}: the velocity ({source}) is too noisy to resolve the breakaway velocity "
+                            f"({noise:.2g} m/s against sticks at {float(np.median(own)):.2g} m/s); its {len(own)} stick events are left out")
+    if len(entries) >= 5:
+        ent = np.array(entries)
+        Dv = float(np.median(ent))
+        return Estimate(Dv, "m/s", float(1.2533 * 1.4826 * np.median(np.abs(ent - Dv)) / math.sqrt(ent.size)), None)
+    # the sticks do not place D_v: only the slowest steady stroke bounds it from above
+    if entries:
+        ent = np.array(entries)
+        value = min(float(np.median(ent)), v_steady)
+        se = float(1.2533 * 1.4826 * np.median(np.abs(ent - np.median(ent))) / math.sqrt(ent.size)) if ent.size > 1 else None
+        model = f"the median speed of the {ent.size} stick events resolved (too few to place it)"
+    else:
+        value, se, model = 0.5 * v_steady, None, "the bracket's middle: no stick event resolved"
+    b = bracketed(value, se, 0.0, v_steady, what="the breakaway velocity is", unit="m/s", low_says="the ram at rest",
+                  high_says="the slowest steady stroke, sliding without sticking", model=model)
+    warnings.append(f"breakaway_velocity is not excited by these logs: only bracketed between 0 and {v_steady:.4g} m/s "
+                    f"(the slowest steady stroke); written as {b.value:.4g} +/- {b.stderr:.2g} m/s")
+    return Estimate(b.value, "m/s", b.stderr, b.note)
 
 
 def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5) -> FitResult:
@@ -154,33 +216,7 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
         if abs(slope) > 3 * s_slope and abs(slope) * speed.max() > 0.05 * abs(Fc):
             warnings.append(f"the friction force changes with speed ({slope:.3g} N s/m): viscous friction, neglected by 6.18, is visible")
     # breakaway velocity: the speed at which the sliding ram sticks (6.18)
-    entries, v_noise = [], []
-    for sw in sweeps:
-        v_sig = sw.v_meas if sw.v_meas is not None else seg.local_slope(sw.t, sw.x, 0.003)
-        for r in sticky:
-            if r["log"] != sw.name:
-                continue
-            w = (sw.t >= r["w"][0]) & (sw.t <= r["w"][1])
-            e, nv = stick_entries(sw.t[w], v_sig[w], r["speed"])
-            entries += e
-            v_noise.append(nv)
-    Dv_est = None
-    if len(entries) >= 5:
-        ent = np.array(entries)
-        Dv = float(np.median(ent))
-        Dv_se = float(1.2533 * 1.4826 * np.median(np.abs(ent - Dv)) / math.sqrt(ent.size))
-        if max(v_noise) < 0.5 * Dv:
-            Dv_est = Estimate(Dv, "m/s", Dv_se, None)
-        else:
-            warnings.append("the velocity signal is too noisy to resolve the breakaway velocity")
-    if Dv_est is None:
-        v_bound = float(speed.min())
-        Dv_est = Estimate(
-            v_bound, "m/s", None,
-            f"not excited: {len(entries)} stick events resolved (no stick-slip plateau, or velocity too noisy); "
-            "the value is an upper bound (the slowest steady stroke)",
-        )
-        warnings.append("breakaway_velocity is not excited by these logs; it is only an upper bound")
+    Dv_est = breakaway_velocity(sweeps, sticky, float(speed.min()), warnings)
     resid = F - Fc
     rmse = float(np.sqrt(np.mean(resid**2)))
     ss = float(np.sum((F - F.mean()) ** 2))
