@@ -212,6 +212,23 @@ def test_breakaway_velocity_only_bracketed_is_written_inside_its_bracket():
     assert any("only bracketed" in w for w in res.warnings)
 
 
+@pytest.mark.parametrize("rate", RATES)
+def test_strokes_slower_than_the_breakaway_velocity_jerk(rate):
+    # 6.18: below D_v the ram cannot slide; at 200 Hz its sticks are shorter than a few
+    # samples and show as scatter of the velocity, not as a stick fraction
+    from imm_ident.fitters.friction_valve import jerky
+
+    res = fitted(ValveFrictionFitter(), "flow_valve_sweep", rate, "cylinder_pressure")
+    Dv = truth()["friction"]["breakaway_velocity"]["value"]
+    rows, sweeps = res.plot_data["rows"], res.plot_data["sweeps"]
+    assert any(r["speed"] < Dv for r in rows) and any(r["speed"] > 5 * Dv for r in rows)
+    for r in rows:
+        if r["speed"] < Dv:
+            assert jerky(r, sweeps), r["speed"]
+        elif r["speed"] > 5 * Dv:
+            assert not jerky(r, sweeps), r["speed"]
+
+
 def test_stick_velocity_is_the_quieter_of_transducer_and_encoder():
     # a fine encoder (0.2 um) beside a velocity transducer scattering by 3 mm/s: the
     # sticks are looked for in the position's derivative; with the bundled sensors

@@ -88,23 +88,27 @@ def stick_velocity(sw: SweepData) -> tuple[np.ndarray, bool]:
     return quieter(sw.v_meas, v_x, float(np.median(np.diff(sw.t))))
 
 
-def breakaway_velocity(sweeps: Sequence[SweepData], sticky: Sequence[dict], v_steady: float, warnings: list[str]) -> Estimate:
-    """D_v of 6.18 from the speeds at which the ram sticks in the stick-slip plateaus
-    `sticky`, or bracketed between 0 and `v_steady` (the slowest steady stroke [m/s], at
-    which the ram slid without sticking) when the logs do not resolve the sticks.
+def breakaway_velocity(sweeps: Sequence[SweepData], rows: Sequence[dict], warnings: list[str]) -> Estimate | None:
+    """D_v of 6.18 from the speeds at which the ram sticks in the stick-slip plateaus of
+    `rows` (the strokes), or bracketed when the logs do not resolve the sticks.
 
     Each log's stick speeds count when its velocity noise (`friction.velocity_noise`) is
     below `RESOLVING_NOISE` times their median; a log too noisy is named in `warnings`.
+    The bracket is 0 (the ram at rest) to the slowest stroke that slides without sticking
+    and is faster than every stroke that jerks (`jerky`): a stroke slower than D_v cannot
+    slide steadily (6.18), but a jerking one says nothing of D_v (the oil column's spring
+    makes the ram jerk above D_v too). None, with a warning, when no stroke bounds it.
     """
+    sticky = [r for r in rows if r["stick"] >= 0.1]
     entries: list[float] = []
     for sw in sweeps:
-        rows = [r for r in sticky if r["log"] == sw.name]
-        if not rows:
+        own_rows = [r for r in sticky if r["log"] == sw.name]
+        if not own_rows:
             continue
         v_sig, derived = stick_velocity(sw)
         noise = velocity_noise(v_sig, float(np.median(np.diff(sw.t))))
         own: list[float] = []
-        for r in rows:
+        for r in own_rows:
             w = (sw.t >= r["w"][0]) & (sw.t <= r["w"][1])
             own += stick_entries(sw.t[w], v_sig[w], r["speed"])[0]
         if own and noise < RESOLVING_NOISE * float(np.median(own)):
@@ -117,7 +121,14 @@ def breakaway_velocity(sweeps: Sequence[SweepData], sticky: Sequence[dict], v_st
         ent = np.array(entries)
         Dv = float(np.median(ent))
         return Estimate(Dv, "m/s", float(1.2533 * 1.4826 * np.median(np.abs(ent - Dv)) / math.sqrt(ent.size)), None)
-    # the sticks do not place D_v: only the slowest steady stroke bounds it from above
+    # the sticks do not place D_v: only a stroke sliding steadily bounds it from above
+    jerks = [r["speed"] for r in rows if jerky(r, sweeps)]
+    sliding = [r["speed"] for r in rows if r["speed"] > max(jerks, default=0.0) and not jerky(r, sweeps)]
+    if not sliding:
+        warnings.append("breakaway_velocity is not excited by these logs and no stroke slides steadily above the jerking ones "
+                        "to bound it: left out")
+        return None
+    v_steady = min(sliding)
     if entries:
         ent = np.array(entries)
         value = min(float(np.median(ent)), v_steady)
@@ -126,10 +137,34 @@ def breakaway_velocity(sweeps: Sequence[SweepData], sticky: Sequence[dict], v_st
     else:
         value, se, model = 0.5 * v_steady, None, "the bracket's middle: no stick event resolved"
     b = bracketed(value, se, 0.0, v_steady, what="the breakaway velocity is", unit="m/s", low_says="the ram at rest",
-                  high_says="the slowest steady stroke, sliding without sticking", model=model)
+                  high_says="the slowest stroke sliding steadily above every jerking one", model=model)
     warnings.append(f"breakaway_velocity is not excited by these logs: only bracketed between 0 and {v_steady:.4g} m/s "
-                    f"(the slowest steady stroke); written as {b.value:.4g} +/- {b.stderr:.2g} m/s")
+                    f"(the slowest stroke sliding steadily); written as {b.value:.4g} +/- {b.stderr:.2g} m/s")
     return Estimate(b.value, "m/s", b.stderr, b.note)
+
+
+#: a stroke jerks when the scatter of its velocity about the window's trend, beyond the
+#: log's noise, exceeds this share of its mean speed: a ram in stick-slip swings between
+#: rest and above D_v (scatter about half its mean speed and more on the zoo's machines,
+#: at 250 Hz-2 kHz), a sliding one by its noise only (under 0.1)
+JERK_SCATTER = 0.2
+
+
+def jerky(row: dict, sweeps: Sequence[SweepData]) -> bool:
+    """Whether the stroke `row` moves in stick-slip: sticks in 10 % of its samples or
+    more, or its velocity scatters by more than `JERK_SCATTER` of its speed (sticks
+    shorter than the samples show only as scatter)."""
+    if row["stick"] >= 0.1:
+        return True
+    sw = next(s for s in sweeps if s.name == row["log"])
+    v, _ = stick_velocity(sw)
+    w = (sw.t >= row["w"][0]) & (sw.t <= row["w"][1])
+    if w.sum() < 5:
+        return False
+    tt, vv = sw.t[w], v[w]
+    res = vv - np.polyval(np.polyfit(tt - tt[0], vv, 1), tt - tt[0])
+    noise = velocity_noise(v, float(np.median(np.diff(sw.t))))
+    return math.sqrt(max(float(np.var(res)) - noise**2, 0.0)) > JERK_SCATTER * row["speed"]
 
 
 def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float = 0.3, rest_level: float = 0.5) -> FitResult:
@@ -216,7 +251,7 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
         if abs(slope) > 3 * s_slope and abs(slope) * speed.max() > 0.05 * abs(Fc):
             warnings.append(f"the friction force changes with speed ({slope:.3g} N s/m): viscous friction, neglected by 6.18, is visible")
     # breakaway velocity: the speed at which the sliding ram sticks (6.18)
-    Dv_est = breakaway_velocity(sweeps, sticky, float(speed.min()), warnings)
+    Dv_est = breakaway_velocity(sweeps, rows, warnings)
     resid = F - Fc
     rmse = float(np.sqrt(np.mean(resid**2)))
     ss = float(np.sum((F - F.mean()) ** 2))
@@ -238,7 +273,7 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     return judge(FitResult(
         subsystem="friction",
         section=("friction",),
-        params={"coulomb_force": Estimate(Fc, "N", Fc_se), "breakaway_velocity": Dv_est},
+        params={"coulomb_force": Estimate(Fc, "N", Fc_se), **({"breakaway_velocity": Dv_est} if Dv_est is not None else {})},
         method="F_c = P_a A_a + m dv/dt over the steady part of each stroke (6.17-6.19), median over strokes; "
         "D_v = median speed at which the ram sticks in stick-slip plateaus (6.18)",
         metrics=metrics,

@@ -122,8 +122,9 @@ def friction_valve_figures(result, outdir: Path) -> list[Path]:
         a0.plot(sp[stick], F[stick], "x", color="C1", label="stick-slip (not used)")
     a0.axhline(pd["Fc"], color="C3", label=f"F_c = {pd['Fc']:.4g} N")
     a0.axhspan(pd["Fc"] - pd["Fc_se"], pd["Fc"] + pd["Fc_se"], color="C3", alpha=0.2)
-    Dv = result.params["breakaway_velocity"].value
-    a0.axvline(Dv, color="C2", ls="--", lw=0.8, label=f"D_v = {Dv:.3g} m/s")
+    if "breakaway_velocity" in result.params:  # left out when no stroke bounds it
+        Dv = result.params["breakaway_velocity"].value
+        a0.axvline(Dv, color="C2", ls="--", lw=0.8, label=f"D_v = {Dv:.3g} m/s")
     a0.set_ylabel("P_a A_a + m a [N]", fontsize=8)
     a0.legend(fontsize=7)
     a0.grid(alpha=0.3)
