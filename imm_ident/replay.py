@@ -389,15 +389,14 @@ def replay_log(profile: dict, log: Any, *, initial_state: Mapping[str, float] | 
 
 
 def with_defaults(profile: Mapping) -> tuple[dict, list[str]]:
-    """`profile` with the sourced default of each servo-model value an earlier fit may
-    have left undetermined (`fitters.core.upstream`, e.g. friction.v_t0) where it lacks
-    one, as the downstream fitters take them; and a warning per default used."""
+    """`profile` with the sourced default of each value of its drive's model that an
+    earlier fit may have left undetermined (`fitters.core.upstream`: friction.v_t0 of the
+    servo machine, friction.breakaway_velocity of the valve machine) where it lacks one,
+    as the downstream fitters take them; and a warning per default used."""
     from imm_ident.fitters.core import upstream
 
-    if _drive(profile) != "servo_pump":
-        return dict(profile), []
     out, warnings = dict(profile), []
-    for key, d in upstream.defaults().items():
+    for key, d in upstream.defaults_of(_drive(profile)).items():
         if not upstream.has_parameter(out, key.split(".")):
             out = upstream.with_value(out, key, d.value, d.unit)
             warnings.append(f"{key} is not in the profile (an earlier fit left it undetermined): the replay uses its "

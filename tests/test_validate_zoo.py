@@ -130,18 +130,19 @@ def test_a_failed_simulation_is_a_failed_validation_naming_the_log(member, monke
     assert line.startswith(str(log.path)) and "Traceback" not in out.err
 
 
-def test_a_profile_without_v_t0_replays_with_the_fitters_default(member):
+def test_a_profile_without_an_undetermined_value_replays_with_the_fitters_default(member):
+    """A value a fit may leave out (servo: friction.v_t0; valve: friction.breakaway_velocity)
+    replays with its sourced default, named in a warning."""
     import copy
 
     from imm_ident.fitters.core.upstream import defaults
     from imm_ident.replay import validate_log
 
     m, held, _ = member
-    if m.drive != "servo_pump":
-        pytest.skip("the valve model has no friction.v_t0")
+    key = {"servo_pump": "v_t0", "valve": "breakaway_velocity"}[m.drive]
     prof = copy.deepcopy(m.design.profile)
-    del prof["friction"]["v_t0"]
+    del prof["friction"][key]
     v = validate_log(prof, held[0][2])
     assert v.error is None and v.channels
-    (w,) = [w for w in v.warnings if "friction.v_t0" in w]
-    assert f"{defaults()['friction.v_t0'].value:g} m/s" in w
+    (w,) = [w for w in v.warnings if f"friction.{key}" in w]
+    assert f"{defaults()[f'friction.{key}'].value:g} m/s" in w

@@ -13,6 +13,14 @@ friction.v_t0:
     Stribeck (transition) velocity of hydraulic cylinder seals, 1-10 mm/s, a lab cylinder
     7 mm/s (shared/spec/machine-ranges.md, section 5); the value is the range's middle on a
     log scale
+friction.breakaway_velocity:
+  value: 0.002
+  unit: m/s
+  range: [0.001, 0.005]
+  source: >-
+    breakaway velocity D_v of the valve machine's Coulomb term (6.18), 1-5 mm/s, the
+    thesis's machine 2 mm/s (docs/zoo.md, the friction ranges; shared/spec/machine-ranges.md,
+    section 5)
 oil.density:
   value: 870.0
   unit: kg/m^3

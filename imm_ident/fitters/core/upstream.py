@@ -50,6 +50,25 @@ def defaults() -> dict[str, Default]:
     return out
 
 
+def defaults_of(drive: str) -> dict[str, Default]:
+    """The defaults of the values a `drive` machine's profile has (its schema model's
+    sections and parameters): friction.v_t0 is the servo machine's, friction.
+    breakaway_velocity the valve machine's."""
+    from imm_ident.profile import schema
+
+    model = schema.MODELS.get(drive)
+    if model is None:
+        return {}
+    out = {}
+    for key, d in defaults().items():
+        section, name = key.split(".", 1)
+        field = model.model_fields.get(section)
+        sub = getattr(field, "annotation", None) if field is not None else None
+        if name in getattr(sub, "model_fields", {}):
+            out[key] = d
+    return out
+
+
 def check_default(d: Default) -> None:
     """A default agrees with the schema's glossary (imm_ident/profile/schema.py): the key
     is a parameter there, in its unit, and the value and both ends of the range lie in
