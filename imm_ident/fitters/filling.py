@@ -216,9 +216,10 @@ def prepare(log, c: ProcessConstants, *, window: float, needed_by: str = "fillin
     # small n that is a small sd of ln r (inside the 0.3 cut of `build_curve`) but a bias
     # that the bins' medians take in (ln r -0.4 over the last 0.1 mm of a creeping stroke)
     bad |= sd_q > MAX_REL_FLOW_SD * q
-    # the contact transient: most of the stroke still compresses the melt, and the
-    # smoothed derivatives are biased within a window of the kink at the contact
-    bad |= (q < 0.6 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
+    # the contact transient: a good part of the stroke still compresses the melt, and the
+    # smoothed derivatives are biased within a window of the kink at the contact (a
+    # compression share of 10-40 % left zoo-1-022's r_no,x 17 % low 2.5 mm below x_s,f0)
+    bad |= (q < 0.9 * c.A_ac * np.abs(v)) & (sig.x_s > x_f0 - 3e-3)
     bad[: max(i_f0, 0) + int(round(2.0 * sig.window / sig.dt))] = True
     ln_r[bad] = np.nan
     sd[bad] = np.nan
