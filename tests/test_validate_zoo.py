@@ -131,18 +131,25 @@ def test_a_failed_simulation_is_a_failed_validation_naming_the_log(member, monke
 
 
 def test_a_profile_without_an_undetermined_value_replays_with_the_fitters_default(member):
-    """A value a fit may leave out (servo: friction.v_t0; valve: friction.breakaway_velocity)
-    replays with its sourced default, named in a warning."""
+    """Values a fit may leave out (servo: friction.v_t0; valve: friction.breakaway_velocity,
+    and the relief valve's transient when no step rises freely) replay with their sourced
+    defaults, each named in a warning."""
     import copy
 
     from imm_ident.fitters.core.upstream import defaults
     from imm_ident.replay import validate_log
 
     m, held, _ = member
-    key = {"servo_pump": "v_t0", "valve": "breakaway_velocity"}[m.drive]
+    keys = {"servo_pump": ["friction.v_t0"],
+            "valve": ["friction.breakaway_velocity", "relief_valve.natural_frequency", "relief_valve.damping_ratio",
+                      "relief_valve.delay"]}[m.drive]
     prof = copy.deepcopy(m.design.profile)
-    del prof["friction"][key]
+    for key in keys:
+        section, name = key.split(".")
+        del prof[section][name]
     v = validate_log(prof, held[0][2])
     assert v.error is None and v.channels
-    (w,) = [w for w in v.warnings if f"friction.{key}" in w]
-    assert f"{defaults()[f'friction.{key}'].value:g} m/s" in w
+    for key in keys:
+        (w,) = [w for w in v.warnings if f"{key} is not in the profile" in w]
+        d = defaults()[key]
+        assert f"{d.value:g} {d.unit}" in w

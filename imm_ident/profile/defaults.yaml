@@ -21,6 +21,28 @@ friction.breakaway_velocity:
     breakaway velocity D_v of the valve machine's Coulomb term (6.18), 1-5 mm/s, the
     thesis's machine 2 mm/s (docs/zoo.md, the friction ranges; shared/spec/machine-ranges.md,
     section 5)
+relief_valve.natural_frequency:
+  value: 60.0
+  unit: rad/s
+  range: [40.0, 400.0]
+  source: >-
+    natural frequency of the relief valve's line-pressure transient, 40-400 rad/s with the
+    line (the valve alone 50-500 Hz, shared/spec/machine-ranges.md, section 8); the value
+    the thesis's machine (6.1.4.1)
+relief_valve.damping_ratio:
+  value: 0.3
+  unit: '1'
+  range: [0.05, 0.5]
+  source: >-
+    damping ratio of the relief valve's transient, 0.05-0.5 (shared/spec/machine-ranges.md,
+    section 8); the value the range's middle
+relief_valve.delay:
+  value: 0.02
+  unit: s
+  range: [0.005, 0.030]
+  source: >-
+    delay of the relief valve's transient, 5-30 ms with the valve's own 0-5 ms
+    (shared/spec/machine-ranges.md, section 8); the value the thesis's machine (20 ms)
 oil.density:
   value: 870.0
   unit: kg/m^3
