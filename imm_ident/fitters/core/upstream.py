@@ -50,6 +50,16 @@ def defaults() -> dict[str, Default]:
     return out
 
 
+def _parameter_model(model: type, key: str) -> type | None:
+    """The schema model of the parameter `key` ("section.name") in the profile model
+    `model` (schema.ServoProfile or schema.ValveProfile), or None where it has none."""
+    section, name = key.split(".", 1)
+    field = model.model_fields.get(section)
+    sub = field.annotation if field is not None else None
+    param = getattr(sub, "model_fields", {}).get(name)
+    return param.annotation if param is not None else None
+
+
 def defaults_of(drive: str) -> dict[str, Default]:
     """The defaults of the values a `drive` machine's profile has (its schema model's
     sections and parameters): friction.v_t0 is the servo machine's, friction.
@@ -59,14 +69,7 @@ def defaults_of(drive: str) -> dict[str, Default]:
     model = schema.MODELS.get(drive)
     if model is None:
         return {}
-    out = {}
-    for key, d in defaults().items():
-        section, name = key.split(".", 1)
-        field = model.model_fields.get(section)
-        sub = getattr(field, "annotation", None) if field is not None else None
-        if name in getattr(sub, "model_fields", {}):
-            out[key] = d
-    return out
+    return {key: d for key, d in defaults().items() if _parameter_model(model, key) is not None}
 
 
 def check_default(d: Default) -> None:
@@ -77,9 +80,7 @@ def check_default(d: Default) -> None:
 
     from imm_ident.profile import schema
 
-    section, name = d.key.split(".", 1)
-    models = [m.model_fields[section].annotation for m in (schema.ServoProfile, schema.ValveProfile) if section in m.model_fields]
-    params = [m.model_fields[name].annotation for m in models if isinstance(m, type) and name in getattr(m, "model_fields", {})]
+    params = [cls for cls in (_parameter_model(m, d.key) for m in schema.MODELS.values()) if isinstance(cls, type)]
     if not params:
         raise ProfileError(f"{DEFAULTS_FILE}: {d.key} is no parameter of the profile schema")
     if not d.low <= d.value <= d.high:
