@@ -35,6 +35,29 @@ def antechamber_volume(x_s, p_ac, A_ac, x_s0, r_s):
     return A_ac * (x_s0 + np.asarray(x_s, dtype=float) + r_s * np.asarray(p_ac, dtype=float))  # eq. (15)
 
 
+def melt_compliance(x_s, p_ac, beta_ac, x_s0, r_s):
+    r"""Compliance 1/K of the melt column in the antechamber, from eq. (21) in [1].
+
+    .. math:: \frac{1}{K} = \frac{x_{s0} + x_s + r_s (p_{ac} + \beta_{ac})}{\beta_{ac}}
+
+    so that eq. (21) reads dp_ac/dt = K (-v_s - q_no / A_ac).
+
+    Parameters
+    ----------
+    x_s : screw position [m]
+    p_ac : melt pressure [Pa, absolute]
+    beta_ac : melt bulk modulus at p_ac [Pa] (eq. (20) or the Tait equation)
+    x_s0 : dead length at x_s = 0 [m]
+    r_s : screw stiffness [m/Pa]
+
+    Returns
+    -------
+    1/K [m/Pa]
+    """
+    beta_ac = np.asarray(beta_ac, dtype=float)
+    return (x_s0 + np.asarray(x_s, dtype=float) + r_s * (np.asarray(p_ac, dtype=float) + beta_ac)) / beta_ac  # eq. (21)
+
+
 def polymer_bulk_modulus(p_ac, beta0, beta1, beta2):
     r"""Melt bulk modulus polynomial, eq. (20) in [1].
 

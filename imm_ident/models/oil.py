@@ -30,6 +30,10 @@ from __future__ import annotations
 import numpy as np
 
 
+# ambient (= tank) pressure [Pa, absolute] where the profile gives none: sea level (logs.md)
+AMBIENT_PRESSURE = 101325.0
+
+
 def bulk_modulus(p, beta0, beta1, beta2):
     r"""Pressure-dependent bulk modulus of the liquid oil (Sec. 3.2.1, Fig. 3 of [1]).
 

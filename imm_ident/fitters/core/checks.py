@@ -18,6 +18,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from imm_ident.fitters.core.lmfit_stats import at_bound, bound_side
+
 
 @dataclass(frozen=True)
 class Check:
@@ -102,7 +104,7 @@ def pushed_to_bound(name: str, value: float, lo: float, hi: float, resid: np.nda
     A parameter away from its bounds passes. An optimiser that drifted along a flat valley
     until a bound stopped it fails: the value there is the bound's, not the data's.
     """
-    inward = float(_at_bound(_Bounded(value, lo, hi)))
+    inward = float(bound_side(_Bounded(value, lo, hi)))
     if inward == 0:
         return Check("bounds", True, f"{name} inside its bounds")
     g = np.asarray(dresid, float)
@@ -162,22 +164,6 @@ class _Bounded:
     max: float
 
 
-def _at_bound(p: Any) -> int:
-    """+1 at the lower bound, -1 at the upper (the inward direction), 0 inside."""
-    span = (p.max - p.min) if np.isfinite(p.max - p.min) else abs(p.value) + 1.0
-    tol = 1e-6 * max(span, abs(p.value), 1e-30)
-    if np.isfinite(p.min) and abs(p.value - p.min) <= tol:
-        return 1
-    if np.isfinite(p.max) and abs(p.value - p.max) <= tol:
-        return -1
-    return 0
-
-
-def at_bound(p: Any) -> bool:
-    """Whether an lmfit parameter sits at one of its bounds (to 1e-6 of its range)."""
-    return _at_bound(p) != 0
-
-
 def lmfit_checks(final: Any, resid_fn: Any, *, what: str, starts: Sequence[Any] = (), inflate: float = 1.0, sign: float = 1.0) -> list[Check]:
     """The checks that any lmfit result allows, from its residual function alone.
 
@@ -192,7 +178,7 @@ def lmfit_checks(final: Any, resid_fn: Any, *, what: str, starts: Sequence[Any] 
     out = [finite({n: float(p.value) for n, p in params.items() if p.vary}, what=what), unbiased(r, what=what, inflate=inflate)]
     sigma = float(np.std(r)) if r.size > 1 else 0.0
     for n, p in params.items():
-        inward = _at_bound(p) if p.vary else 0
+        inward = bound_side(p) if p.vary else 0
         if inward == 0:
             continue
         span = (p.max - p.min) if np.isfinite(p.max - p.min) else max(abs(p.value), 1.0)
