@@ -1,0 +1,3 @@
+"""`imm-ident fit relief-valve` (the module moved into this package; split into its steps next)."""
+
+from imm_ident.fitters.relief_valve.fitter import *  # noqa: F401,F403
