@@ -27,8 +27,11 @@ from imm_ident.errors import BadInput
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.core.brackets import bracketed
+from imm_ident.fitters.core import access
 from imm_ident.fitters.core.checks import finite, judge, unbiased
-from imm_ident.fitters.flow_valve import ZERO_LIMIT, SweepData, check_logs, load_sweep, plateau_flows, profile_value
+from imm_ident.fitters.core.valve_logs import ZERO_LIMIT, check_logs
+from imm_ident.fitters.flow_valve.flows import plateau_flows
+from imm_ident.fitters.flow_valve.sweep import SweepData, load_sweep
 from imm_ident.fitters.friction import quieter, velocity_noise
 
 CHANNELS = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
@@ -180,13 +183,13 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     """
     who = "fit friction (valve machine)"
     check_logs(logs, "flow_valve_sweep", CHANNELS, who)
-    A_a = profile_value(profile, "constants", "actuator_area", needed_by=who)
-    m = profile_value(profile, "constants", "moving_mass", needed_by=who)
-    p_sup = profile_value(profile, "constants", "supply_pressure", needed_by=who)
-    V_l = profile_value(profile, "constants", "line_volume", needed_by=who)
-    V_a0 = profile_value(profile, "constants", "actuator_volume_at_zero", needed_by=who)
-    beta = profile_value(profile, "oil", "bulk_modulus", needed_by=who)
-    delay = profile_value(profile, "flow_valve", "delay", needed_by=who, required=False) or 0.0
+    A_a = access.constant(profile, "actuator_area", "friction")
+    m = access.constant(profile, "moving_mass", "friction")
+    p_sup = access.constant(profile, "supply_pressure", "friction")
+    V_l = access.constant(profile, "line_volume", "friction")
+    V_a0 = access.constant(profile, "actuator_volume_at_zero", "friction")
+    beta = access.value(profile, "oil.bulk_modulus", needed_by="friction")
+    delay = access.value(profile, "flow_valve.delay", needed_by="friction", default=0.0)
     warnings: list[str] = []
     rows = []
     sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
