@@ -31,7 +31,7 @@ from imm_ident.fitters.core import access
 from imm_ident.fitters.core.checks import finite, judge, unbiased
 from imm_ident.fitters.core.valve_logs import ZERO_LIMIT, check_logs
 from imm_ident.fitters.flow_valve.flows import plateau_flows
-from imm_ident.fitters.flow_valve.sweep import SweepData, load_sweep
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData, load_sweep
 from imm_ident.fitters.friction import quieter, velocity_noise
 
 CHANNELS = ("flow_valve_voltage", "screw_position", "line_pressure", "cylinder_pressure")
@@ -183,19 +183,16 @@ def fit_valve_friction(logs: Sequence[Any], profile: dict, *, min_plateau: float
     """
     who = "fit friction (valve machine)"
     check_logs(logs, "flow_valve_sweep", CHANNELS, who)
-    A_a = access.constant(profile, "actuator_area", "friction")
+    consts = LineConstants.read(profile, "friction")
+    A_a = consts.A_a
     m = access.constant(profile, "moving_mass", "friction")
-    p_sup = access.constant(profile, "supply_pressure", "friction")
-    V_l = access.constant(profile, "line_volume", "friction")
-    V_a0 = access.constant(profile, "actuator_volume_at_zero", "friction")
-    beta = access.value(profile, "oil.bulk_modulus", needed_by="friction")
     delay = access.value(profile, "flow_valve.delay", needed_by="friction", default=0.0)
     warnings: list[str] = []
     rows = []
-    sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
+    sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * consts.p_sup, rest_level=rest_level, min_plateau=min_plateau) for lg in logs]
     for sw in sweeps:
         warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
-        flows = plateau_flows(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=0.0, delay=delay, rest_level=rest_level)
+        flows = plateau_flows(sw, consts, C_1=0.0, delay=delay)
         v_fine = seg.local_slope(sw.t, sw.x, 0.005)
         for f in flows:
             if not f.moving:

@@ -34,10 +34,10 @@ from imm_ident.fitters.flow_valve.fitter import FlowValveFitter
 from imm_ident.fitters.flow_valve.flows import DeliveredVolume, Line, PlateauFlow, delivered_volume, plateau_flows, robust_line
 from imm_ident.fitters.flow_valve.leakage import Leakage, leakage_from_stalls
 from imm_ident.fitters.flow_valve.orifice import KV_UNIT, OrificeFit, fit_orifice
-from imm_ident.fitters.flow_valve.sweep import SweepData, load_sweep
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData, load_sweep
 
 __all__ = [
-    "KV_UNIT", "ZERO_LIMIT", "CurveFit", "DeliveredVolume", "FlowValveFitter", "Leakage", "Line", "LineDelay",
+    "KV_UNIT", "ZERO_LIMIT", "CurveFit", "DeliveredVolume", "FlowValveFitter", "Leakage", "Line", "LineConstants", "LineDelay",
     "OrificeFit", "PlateauFlow", "PlateauLevels", "StepDelay", "SweepData", "check_logs", "delivered_volume",
     "fit_curve", "fit_orifice", "hinge_onset", "initial_rest", "isotonic", "leakage_from_stalls", "line_delay",
     "load_sweep", "merge_voltages", "on_common_grid", "piecewise", "plateau_flows", "robust_line", "step_delays",

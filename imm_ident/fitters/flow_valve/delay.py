@@ -18,7 +18,7 @@ import numpy as np
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.base import Estimate
 from imm_ident.fitters.flow_valve.flows import PlateauFlow, delivered_volume
-from imm_ident.fitters.flow_valve.sweep import SweepData
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData
 
 
 @dataclass(frozen=True)
@@ -97,8 +97,8 @@ def step_delays(sw: SweepData, W: np.ndarray, *, rest_level: float, min_rise_vol
     return out
 
 
-def line_delay(sweeps: Sequence[SweepData], first_pass: Sequence[PlateauFlow], *, p_sup: float, A_a: float, V_l: float, V_a0: float,
-               beta: float, C_1: float, rest_level: float) -> LineDelay:
+def line_delay(sweeps: Sequence[SweepData], first_pass: Sequence[PlateauFlow], c: LineConstants, *, C_1: float,
+               rest_level: float) -> LineDelay:
     """tau (6.3) as the median of the steps' delays out of rest onto a plateau whose K_v
     (of `first_pass`, the plateau flows without a delay) is above 20 % of the largest.
 
@@ -110,7 +110,7 @@ def line_delay(sweeps: Sequence[SweepData], first_pass: Sequence[PlateauFlow], *
     v_strong = min([pf.voltage for pf in first_pass if pf.K_v > 0.2 * kmax] or [max(moving_v)])
     delays: list[StepDelay] = []
     for sw in sweeps:
-        W = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1).valve
+        W = delivered_volume(sw, c, C_1=C_1).valve
         delays += step_delays(sw, W, rest_level=rest_level, min_rise_voltage=v_strong)
     if not delays:
         return LineDelay(None, 0.0, [])

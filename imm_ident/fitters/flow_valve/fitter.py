@@ -24,7 +24,7 @@ from imm_ident.fitters.flow_valve.delay import line_delay
 from imm_ident.fitters.flow_valve.flows import plateau_flows
 from imm_ident.fitters.flow_valve.leakage import leakage_from_stalls
 from imm_ident.fitters.flow_valve.orifice import KV_UNIT, fit_orifice
-from imm_ident.fitters.flow_valve.sweep import load_sweep
+from imm_ident.fitters.flow_valve.sweep import LineConstants, load_sweep
 
 
 class FlowValveFitter:
@@ -51,40 +51,33 @@ class FlowValveFitter:
     def fit(self, logs: Sequence[Any], profile: dict) -> FitResult:
         check_logs(logs, "flow_valve_sweep", self.channels, "fit flow-valve")
         who = "flow-valve"
-        p_sup = access.constant(profile, "supply_pressure", who)
-        V_l = access.constant(profile, "line_volume", who)
-        A_a = access.constant(profile, "actuator_area", who)
-        V_a0 = access.constant(profile, "actuator_volume_at_zero", who)
-        beta = access.value(profile, "oil.bulk_modulus", needed_by=who)
-        C_1_prof = access.value(profile, "flow_valve.leakage_coefficient", needed_by=who) if access.has_value(profile, "flow_valve.leakage_coefficient") else None
-        balance = dict(p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta)
+        consts = LineConstants.read(profile, who)
+        leak_key = "flow_valve.leakage_coefficient"
+        C_1_prof = access.value(profile, leak_key, needed_by=who) if access.has_value(profile, leak_key) else None
         warnings: list[str] = []
-        uses = [
-            "constants.supply_pressure", "constants.line_volume", "constants.actuator_area",
-            "constants.actuator_volume_at_zero", "oil.bulk_modulus",
-        ] + (["flow_valve.leakage_coefficient (leak term of the flow balance)"] if C_1_prof is not None else []) + list(self.channels)
+        uses = list(LineConstants.KEYS) + (["flow_valve.leakage_coefficient (leak term of the flow balance)"] if C_1_prof is not None else []) + list(self.channels)
 
-        sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * p_sup, rest_level=self.rest_level, min_plateau=self.min_plateau) for lg in logs]
+        sweeps = [load_sweep(lg, p_limit=ZERO_LIMIT * consts.p_sup, rest_level=self.rest_level, min_plateau=self.min_plateau) for lg in logs]
         for sw in sweeps:
             warnings.extend(f"{sw.name}: {n}" for n in sw.notes)
         # leakage (6.14) first: the decay of a trapped pressure needs no K_v, and the leak
         # belongs in every plateau's flow balance (left out, it takes a constant flow off
         # each K_v: -0.06 % at the top to -1.2 % at the lowest level on a zoo machine,
         # 10-50 times the knots' errors)
-        leak = leakage_from_stalls(sweeps, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, rest_level=self.rest_level)
+        leak = leakage_from_stalls(sweeps, consts, rest_level=self.rest_level)
         C_1 = C_1_prof if C_1_prof is not None else (leak.value if leak.known else 0.0)
         # delay first: it sets where each plateau's window starts
         first_pass = []
         for sw in sweeps:
-            first_pass += plateau_flows(sw, **balance, C_1=C_1, delay=0.0, rest_level=self.rest_level)
+            first_pass += plateau_flows(sw, consts, C_1=C_1, delay=0.0)
         if not any(pf.moving for pf in first_pass):
             raise BadInput(f"{logs[0].name}: no plateau of flow_valve_voltage moves the ram; is this a flow_valve_sweep?")
-        delay = line_delay(sweeps, first_pass, **balance, C_1=C_1, rest_level=self.rest_level)
+        delay = line_delay(sweeps, first_pass, consts, C_1=C_1, rest_level=self.rest_level)
         if delay.estimate is None:
             warnings.append("no step from rest onto an opening plateau: the line delay is not excited")
         flows = []
         for sw in sweeps:
-            flows += plateau_flows(sw, **balance, C_1=C_1, delay=delay.value, rest_level=self.rest_level)
+            flows += plateau_flows(sw, consts, C_1=C_1, delay=delay.value)
         V = np.array([f.voltage for f in flows])
         K = np.array([f.K_v for f in flows])
         sK = np.array([f.K_v_stderr if np.isfinite(f.K_v_stderr) else np.nan for f in flows])

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from imm_ident.fitters import segments as seg
-from imm_ident.fitters.flow_valve.sweep import SweepData
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData
 from imm_ident.models.actuator import actuator_volume
 
 
@@ -95,12 +95,14 @@ class DeliveredVolume:
     root_drop: np.ndarray  # S: int sqrt(P_sup - P_line) dt [Pa^0.5 s] (6.2)
 
 
-def delivered_volume(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: float, beta: float, C_1: float) -> DeliveredVolume:
+def delivered_volume(sw: SweepData, c: LineConstants, *, C_1: float) -> DeliveredVolume:
     """Oil delivered by the valve and into the actuator [m^3], and int sqrt(dp) dt.
 
     W2 = -A_a x + int V_a/beta dP_a + C_1 int P_a dt (6.14), W = W2 + V_l/beta P_line (6.5),
-    S = int sqrt(P_sup - P_line) dt (6.2), all from the log's start.
+    S = int sqrt(P_sup - P_line) dt (6.2), all from the log's start; C_1 the leakage
+    coefficient [m^3 s^-1 Pa^-1].
     """
+    p_sup, A_a, V_l, V_a0, beta = c.p_sup, c.A_a, c.V_l, c.V_a0, c.beta
     t, x, p_l, p_a = sw.t, sw.x, sw.p_l, sw.p_a
     dt = np.diff(t)
     V_a = actuator_volume(x, A_a, V_a0)
@@ -116,16 +118,17 @@ def delivered_volume(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a
     return DeliveredVolume(W, W2, S)
 
 
-def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: float, beta: float, C_1: float, delay: float, rest_level: float = 0.5) -> list[PlateauFlow]:
+def plateau_flows(sw: SweepData, c: LineConstants, *, C_1: float, delay: float) -> list[PlateauFlow]:
     """Flow balance of line and actuator (6.5, 6.14) integrated over each plateau.
 
     W(t) = -A_a x + int V_l/beta dP_line + int V_a/beta dP_a + C_1 int P_a dt is the
     oil volume delivered by the valve, and dW/dt = K_v sqrt(P_sup - P_line) (6.2): K_v is
     the slope of W against S(t) = int sqrt(P_sup - P_line) dt over the plateau's window,
-    which stays exact while the pressures still move.
+    which stays exact while the pressures still move. Each window starts `delay` [s] (the
+    line delay, 6.3) after its plateau.
     """
     t, x, p_l, p_a = sw.t, sw.x, sw.p_l, sw.p_a
-    vol = delivered_volume(sw, p_sup=p_sup, A_a=A_a, V_l=V_l, V_a0=V_a0, beta=beta, C_1=C_1)
+    vol = delivered_volume(sw, c, C_1=C_1)
     W, W2, S = vol.valve, vol.actuator, vol.root_drop
     sx = seg.noise_sigma(x)
     out = []
@@ -171,7 +174,7 @@ def plateau_flows(sw: SweepData, *, p_sup: float, A_a: float, V_l: float, V_a0: 
                 q_valve=float((W[m][-1] - W[m][0]) / (tt[-1] - tt[0])),
                 q_orifice=q_line.slope,
                 q_orifice_stderr=q_line.slope_stderr,
-                dp_valve=float(np.mean(p_sup - p_l[m])),
+                dp_valve=float(np.mean(c.p_sup - p_l[m])),
                 dp_orifice=float(np.median(dpo)),
                 dp_orifice_stderr=float(spo),
                 p_a=float(np.median(p_a[m])),

@@ -15,7 +15,7 @@ import numpy as np
 
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.flow_valve.flows import robust_line
-from imm_ident.fitters.flow_valve.sweep import SweepData
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData
 from imm_ident.models.actuator import actuator_volume
 
 
@@ -33,7 +33,7 @@ class Leakage:
         return self.value is not None and self.stderr is not None and self.stderr < 0.3 * abs(self.value)
 
 
-def leakage_from_stalls(sweeps: Sequence[SweepData], *, A_a: float, V_l: float, V_a0: float, beta: float, rest_level: float, min_duration: float = 0.2) -> Leakage:
+def leakage_from_stalls(sweeps: Sequence[SweepData], c: LineConstants, *, rest_level: float, min_duration: float = 0.2) -> Leakage:
     """C_1 from the decay of a trapped pressure with the valve shut and the ram still (6.14).
 
     With no flow in and no motion, line and actuator (joined by the orifice) lose oil
@@ -44,6 +44,7 @@ def leakage_from_stalls(sweeps: Sequence[SweepData], *, A_a: float, V_l: float, 
     C_1 = -(V_l + V_a)/beta (dP_a/dt) / P_a from a robust line; they are combined by
     weighted mean.
     """
+    V_l, A_a, V_a0, beta = c.V_l, c.A_a, c.V_a0, c.beta
     est, ses = [], []
     for sw in sweeps:
         sx = max(seg.noise_sigma(sw.x), 1e-9)

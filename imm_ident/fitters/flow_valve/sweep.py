@@ -13,7 +13,34 @@ from typing import Any
 import numpy as np
 
 from imm_ident.fitters import segments as seg
+from imm_ident.fitters.core import access
 from imm_ident.fitters.core.valve_logs import initial_rest, on_common_grid, rest_zero
+
+
+@dataclass(frozen=True)
+class LineConstants:
+    """The constants of the flow balance of line and actuator (6.5, 6.14 of the thesis)."""
+
+    p_sup: float  # supply pressure, gauge [Pa]
+    V_l: float  # line volume [m^3]
+    A_a: float  # actuator area [m^2]
+    V_a0: float  # actuator volume at x = 0 [m^3]
+    beta: float  # oil bulk modulus [Pa]
+
+    @classmethod
+    def read(cls, profile: dict, needed_by: str) -> "LineConstants":
+        """From the profile's constants and oil.bulk_modulus (a ProfileError naming a missing one)."""
+        return cls(
+            p_sup=access.constant(profile, "supply_pressure", needed_by),
+            V_l=access.constant(profile, "line_volume", needed_by),
+            A_a=access.constant(profile, "actuator_area", needed_by),
+            V_a0=access.constant(profile, "actuator_volume_at_zero", needed_by),
+            beta=access.value(profile, "oil.bulk_modulus", needed_by=needed_by),
+        )
+
+    #: the profile keys `read` takes
+    KEYS = ("constants.supply_pressure", "constants.line_volume", "constants.actuator_area",
+            "constants.actuator_volume_at_zero", "oil.bulk_modulus")
 
 
 @dataclass

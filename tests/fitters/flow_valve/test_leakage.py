@@ -13,11 +13,11 @@ import pytest
 
 from imm_ident.fitters import segments as seg
 from imm_ident.fitters.flow_valve.leakage import leakage_from_stalls
-from imm_ident.fitters.flow_valve.sweep import SweepData
+from imm_ident.fitters.flow_valve.sweep import LineConstants, SweepData
 from imm_ident.models.actuator import actuator_volume
 
 A_A, V_A0, V_L, BETA = 2e-3, 1.2e-3, 0.6e-3, 1.5e9  # [m^2], [m^3], [m^3], [Pa]
-CONSTANTS = dict(A_a=A_A, V_l=V_L, V_a0=V_A0, beta=BETA, rest_level=0.5)
+CONSTANTS = LineConstants(p_sup=160e5, V_l=V_L, A_a=A_A, V_a0=V_A0, beta=BETA)
 
 
 def stalled_sweep(seed: int, C_1: float, *, p_trapped: float = 60e5, creep: float = 0.0, shut=((1.0, 2.5), (3.5, 5.0))) -> SweepData:
@@ -44,22 +44,22 @@ def stalled_sweep(seed: int, C_1: float, *, p_trapped: float = 60e5, creep: floa
 @pytest.mark.parametrize("seed", [0, 1, 2])
 @pytest.mark.parametrize("C_1", [2e-13, 5e-13])
 def test_known_leakage_is_recovered_from_the_stalls(seed, C_1):
-    leak = leakage_from_stalls([stalled_sweep(seed, C_1)], **CONSTANTS)
+    leak = leakage_from_stalls([stalled_sweep(seed, C_1)], CONSTANTS, rest_level=0.5)
     assert leak.count == 2
     assert abs(leak.value - C_1) < 3 * leak.stderr
     assert leak.stderr < 0.05 * C_1 and leak.known
 
 
 def test_stalls_of_several_sweeps_are_pooled():
-    one = leakage_from_stalls([stalled_sweep(3, 2e-13)], **CONSTANTS)
-    both = leakage_from_stalls([stalled_sweep(3, 2e-13), stalled_sweep(4, 2e-13)], **CONSTANTS)
+    one = leakage_from_stalls([stalled_sweep(3, 2e-13)], CONSTANTS, rest_level=0.5)
+    both = leakage_from_stalls([stalled_sweep(3, 2e-13), stalled_sweep(4, 2e-13)], CONSTANTS, rest_level=0.5)
     assert both.count == 4
     assert both.stderr < one.stderr
     assert abs(both.value - 2e-13) < 3 * both.stderr
 
 
 def test_no_leak_is_not_a_known_leakage():
-    leak = leakage_from_stalls([stalled_sweep(5, 0.0)], **CONSTANTS)
+    leak = leakage_from_stalls([stalled_sweep(5, 0.0)], CONSTANTS, rest_level=0.5)
     assert leak.count == 2
     assert abs(leak.value) < 3 * leak.stderr
     assert not leak.known
@@ -67,11 +67,11 @@ def test_no_leak_is_not_a_known_leakage():
 
 def test_stalls_without_a_trapped_pressure_or_with_a_moving_ram_give_none():
     for sw in (stalled_sweep(6, 2e-13, p_trapped=0.0), stalled_sweep(6, 2e-13, creep=0.02)):
-        leak = leakage_from_stalls([sw], **CONSTANTS)
+        leak = leakage_from_stalls([sw], CONSTANTS, rest_level=0.5)
         assert (leak.value, leak.stderr, leak.count) == (None, None, 0)
         assert not leak.known
 
 
 def test_stalls_shorter_than_the_minimum_are_left_out():
     sw = stalled_sweep(7, 2e-13, shut=((1.0, 2.5), (3.5, 3.65)))  # the second lasts 0.15 s
-    assert leakage_from_stalls([sw], **CONSTANTS).count == 1
+    assert leakage_from_stalls([sw], CONSTANTS, rest_level=0.5).count == 1
