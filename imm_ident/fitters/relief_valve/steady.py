@@ -19,11 +19,13 @@ from imm_ident.fitters.core.valve_logs import RestZero, initial_rest, on_common_
 
 @dataclass
 class ReliefPlateau:
+    """One relief-voltage plateau and the pressure it settled at."""
+
     log: str
     voltage: float
     t_start: float
     t_end: float
-    w_start: float
+    w_start: float  # window of the steady pressure [s]
     w_end: float
     pressure: float  # steady gauge pressure [Pa]
     stderr: float
@@ -32,6 +34,8 @@ class ReliefPlateau:
 
 @dataclass
 class ReliefLog:
+    """One relief_valve_steps log on one grid, with its plateaus and steps while the pump feeds."""
+
     name: str
     t: np.ndarray
     Vr: np.ndarray
@@ -39,8 +43,8 @@ class ReliefLog:
     channel: str
     plateaus: list[seg.Plateau]
     steps: list[seg.Step]
-    offset: float
-    note: str | None
+    offset: float  # the pressure sensor's zero removed [Pa]
+    note: str | None  # why no zero was removed, when none was
     Vf: np.ndarray | None = None  # flow-valve voltage on the same grid, when logged
     cmd_t: np.ndarray | None = None  # the relief command's own stamps and values, as logged
     cmd_v: np.ndarray | None = None
