@@ -129,3 +129,18 @@ def test_merge_voltages_takes_the_weighted_mean_of_plateaus_at_one_voltage():
 def test_isotonic_pools_adjacent_violators():
     np.testing.assert_allclose(isotonic(np.array([1.0, 3.0, 2.0, 4.0]), np.ones(4)), [1.0, 2.5, 2.5, 4.0])
     np.testing.assert_allclose(isotonic(np.array([1.0, 3.0, 2.0]), np.array([1.0, 1.0, 3.0])), [1.0, 2.25, 2.25])
+
+
+def test_saturation_is_reached_at_half_the_last_rising_slope():
+    # noise-free levels rising 0.1 K per volt to 8 V, 0.05 K from 8 to 8.5 V, saturated at
+    # 0.705 K from 9.5 V: at half the last slope (0.05 K/V) the curve reaches K_sat 0.5 V on
+    # (the least change of slope, thesis 6.1-6.2), at 9 V; its error is the bracket's
+    V = np.array([1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 8.5, 9.5, 10.0])
+    k = np.array([0.0, 0.0, 0.03, 0.13, 0.23, 0.33, 0.43, 0.53, 0.63, 0.68, 0.705, 0.705])
+    c = fit_curve(V, k * K_SAT, np.full(V.size, 1e-12))
+    assert c.saturated
+    assert c.saturation == pytest.approx(9.0, abs=1e-9)
+    assert c.saturation_stderr == pytest.approx(1.0 / math.sqrt(12), rel=1e-9)  # between 8.5 and 9.5 V
+    assert c.dead_zone == pytest.approx(1.7, abs=1e-9)
+    np.testing.assert_allclose(c.x, [1.7, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 8.5, 9.0], atol=1e-9)
+    np.testing.assert_allclose(c.y / K_SAT, [0.0, *k[2:10], 0.705], atol=1e-9)
