@@ -37,7 +37,7 @@ def main() -> None:
             t0 = time.perf_counter()
             logs = [read_log(p) for p in paths]
             t_read = time.perf_counter() - t0
-            fitter = get_fitter(fitter_of(key), **recipe.options.get(key, {}))
+            fitter = get_fitter(fitter_of(key), truth["machine"]["drive"], **recipe.options.get(key, {}))
             fitter.fit(logs, truth)  # warm caches (numba, first-call costs)
             cpu, wall = [], []
             for _ in range(args.repeat):

@@ -234,8 +234,8 @@ def calibrate_recipe(
             continue
         _progress(name, f"fit {sub} ({len(paths)} log{'s' if len(paths) != 1 else ''}) ...")
         try:
-            fitter = get_fitter(fitter_of(sub), **recipe.options.get(sub, {}))
             prof = read_profile(work)
+            fitter = get_fitter(fitter_of(sub), prof["machine"]["drive"], **recipe.options.get(sub, {}))
             result = fitter.fit(for_profile(logs_for(paths), prof), prof)
             fo = FitOutcome(sub, paths, bool(result.ok), time.perf_counter() - t0, result=result)
             if result.ok:

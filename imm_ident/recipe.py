@@ -33,21 +33,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from imm_ident import registry
 from imm_ident.errors import RecipeError
 
-FITTERS = ("flow-valve", "relief-valve", "friction", "pump", "bulk-modulus", "flow-index", "filling")
+FITTERS = registry.fitter_names()
 
-# what each fit needs in the profile before it runs (fitters.md, issue: friction and pump
-# before filling, flow index before r_no)
-DEPENDS: dict[str, tuple[str, ...]] = {
-    "flow-valve": (),
-    "relief-valve": (),
-    "friction": (),
-    "pump": ("friction",),
-    "bulk-modulus": ("friction", "pump"),  # the oil's modulus uses the pump's eta_vol
-    "flow-index": ("friction", "bulk-modulus"),
-    "filling": ("friction", "pump", "bulk-modulus", "flow-index"),
-}
+# what each fit needs in the profile before it runs (the registry's `depends`: friction
+# and pump before filling, flow index before r_no)
+DEPENDS: dict[str, tuple[str, ...]] = registry.depends()
 
 _TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options"}
 _VALIDATE_KEYS = {"logs", "min_fit_percent"}

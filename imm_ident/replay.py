@@ -51,17 +51,15 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from imm_ident import registry
 from imm_ident.errors import BadInput, SimulationError
 from imm_ident.fitters.core.offsets import runs, zero_reading
-from imm_ident.validation import OUTPUTS, ChannelComparison, compare_channel
+from imm_ident.validation import ChannelComparison, compare_channel
 
 PRESSURES = {"cylinder_pressure", "pump_pressure", "line_pressure", "melt_pressure"}
 
-#: the state names `initial_state` takes, per drive (pressures gauge)
-STATE = {
-    "servo_pump": ("screw_position", "screw_velocity", "cylinder_pressure", "pump_pressure", "melt_pressure"),
-    "valve": ("screw_position", "line_pressure", "cylinder_pressure"),
-}
+#: the state names `initial_state` takes, per drive (pressures gauge): the registry's
+STATE = {d.name: d.state for d in registry.DRIVES}
 
 #: Readings beyond these [Pa] at a rest are not taken for a zero error (the rest is then
 #: not at tank pressure): twice the largest zero error of shared/spec/machine-ranges.md
@@ -119,11 +117,107 @@ def check_log_matches(profile: dict, log: Any) -> None:
                        f"{', '.join(profile.get('molds') or {}) or 'none'})", path=log.path)
 
 
-def _drive(profile: Mapping) -> str:
-    drive = profile["machine"]["drive"]
-    if drive not in STATE:
-        raise BadInput(f"unknown drive '{drive}'")
-    return drive
+class Replay:
+    """What a replay does differently on one drive (the registry's drive entry names
+    its class): which logs it takes, the pieces it simulates, when the machine first
+    acts, where the transducers rest at tank pressure, and the simulation itself."""
+
+    def __init__(self, entry: registry.Drive) -> None:
+        self.name = entry.name
+        self.state = entry.state
+        self.outputs = entry.outputs
+
+    def check(self, log: Any) -> None:
+        """BadInput for a log this drive's replay cannot take."""
+        raise NotImplementedError
+
+    def pieces(self, log: Any) -> list[tuple[float, float]]:
+        raise NotImplementedError
+
+    def acts_at(self, profile: Mapping, log: Any, t0: float, t1: float) -> float:
+        """[s] When the drive first acts in the piece [t0, t1] (t1: not at all)."""
+        raise NotImplementedError
+
+    def at_tank(self, profile: Mapping, log: Any, x: Any, rest: np.ndarray) -> np.ndarray:
+        """The samples of the rest `rest` at which the pressures are at tank pressure."""
+        return rest
+
+    def run(self, profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
+        raise NotImplementedError
+
+
+class ServoReplay(Replay):
+    """The servo-pump machine: the measured pump speed (or the set point delayed by the
+    dead time) drives the model over the whole log."""
+
+    def check(self, log: Any) -> None:
+        exp = log.experiment
+        if exp not in ("dry_run", "melt_cushion", "injection"):
+            raise BadInput(f"experiment '{exp}' is not one of a servo-pump machine", path=log.path)
+        log.require("screw_position", needed_by="servo-pump replay")
+        if "pump_speed" not in log and "pump_speed_setpoint" not in log:
+            log.require("pump_speed", needed_by="servo-pump replay")
+
+    def pieces(self, log: Any) -> list[tuple[float, float]]:
+        ch = _speed_channel(log)
+        return [(float(ch.t[0]), float(ch.t[-1]))]
+
+    def acts_at(self, profile: Mapping, log: Any, t0: float, t1: float) -> float:
+        # until the pump turns (|n_p| of the speed input at N_STILL or more), less SETTLE
+        n = _speed_channel(log)
+        sel = (n.t >= t0) & (n.t <= t1)
+        t, acts = n.t[sel], np.abs(n.values[sel]) >= N_STILL
+        return float(t[int(np.argmax(acts))]) - SETTLE if acts.any() else float(t1)
+
+    def at_tank(self, profile: Mapping, log: Any, x: Any, rest: np.ndarray) -> np.ndarray:
+        # at tank pressure only off the end stop and the melt
+        for x_off in (_value(profile, "constants", "end_stop_position"), _melt_front(profile, log)):
+            if x_off is not None:
+                rest &= x.values > x_off + CLEARANCE
+        return rest
+
+    def run(self, profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
+        return _replay_servo(profile, log, states[0], self.outputs)
+
+
+class ValveReplay(Replay):
+    """The valve machine: the two logged valve voltages drive the model, stroke by stroke."""
+
+    def check(self, log: Any) -> None:
+        exp = log.experiment
+        if exp not in ("flow_valve_sweep", "relief_valve_steps"):
+            raise BadInput(f"experiment '{exp}' cannot be replayed on a valve machine", path=log.path)
+        log.require("flow_valve_voltage", "relief_valve_voltage", "screw_position", needed_by="valve-machine replay")
+
+    def pieces(self, log: Any) -> list[tuple[float, float]]:
+        vf = log["flow_valve_voltage"]
+        if log.experiment == "relief_valve_steps":
+            return [(float(vf.t[0]), float(vf.t[-1]))]
+        x = log["screw_position"]
+        out = [(a, b) for a, b in _forward_strokes(x.t, x.values) if np.count_nonzero((vf.t >= a) & (vf.t <= b)) >= 10]
+        if not out:
+            raise BadInput("no stroke long enough to replay", path=log.path)
+        return out
+
+    def acts_at(self, profile: Mapping, log: Any, t0: float, t1: float) -> float:
+        # until the flow-valve command first leaves its dead zone: the last sample before
+        vf = log["flow_valve_voltage"]
+        sel = (vf.t >= t0) & (vf.t <= t1)
+        t, acts = vf.t[sel], vf.values[sel] > (_value(profile, "flow_valve", "dead_zone_voltage") or 0.0)
+        return float(t[max(int(np.argmax(acts)) - 1, 0)]) if acts.any() else float(t1)
+
+    def run(self, profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
+        return _replay_valve(profile, log, spans, states, self.outputs)
+
+
+def _drive(profile: Mapping) -> Replay:
+    """The replay of the profile's drive (its registry entry's `replay`)."""
+    name = profile["machine"]["drive"]
+    try:
+        entry = registry.drive(name)
+    except KeyError:
+        raise BadInput(f"unknown drive '{name}'") from None
+    return registry.load(entry.replay)(entry)
 
 
 def _prepared(profile: Mapping, log: Any) -> Any:
@@ -132,18 +226,7 @@ def _prepared(profile: Mapping, log: Any) -> Any:
 
     check_log_matches(profile, log)
     (log,) = for_profile([log], profile)
-    drive = _drive(profile)
-    exp = log.experiment
-    if drive == "servo_pump":
-        if exp not in ("dry_run", "melt_cushion", "injection"):
-            raise BadInput(f"experiment '{exp}' is not one of a servo-pump machine", path=log.path)
-        log.require("screw_position", needed_by="servo-pump replay")
-        if "pump_speed" not in log and "pump_speed_setpoint" not in log:
-            log.require("pump_speed", needed_by="servo-pump replay")
-    else:
-        if exp not in ("flow_valve_sweep", "relief_valve_steps"):
-            raise BadInput(f"experiment '{exp}' cannot be replayed on a valve machine", path=log.path)
-        log.require("flow_valve_voltage", "relief_valve_voltage", "screw_position", needed_by="valve-machine replay")
+    _drive(profile).check(log)
     return log
 
 
@@ -164,18 +247,8 @@ def pieces(profile: Mapping, log: Any) -> list[tuple[float, float]]:
     return _pieces(_drive(profile), log)
 
 
-def _pieces(drive: str, log: Any) -> list[tuple[float, float]]:
-    if drive == "servo_pump":
-        ch = _speed_channel(log)
-        return [(float(ch.t[0]), float(ch.t[-1]))]
-    vf = log["flow_valve_voltage"]
-    if log.experiment == "relief_valve_steps":
-        return [(float(vf.t[0]), float(vf.t[-1]))]
-    x = log["screw_position"]
-    out = [(a, b) for a, b in _forward_strokes(x.t, x.values) if np.count_nonzero((vf.t >= a) & (vf.t <= b)) >= 10]
-    if not out:
-        raise BadInput("no stroke long enough to replay", path=log.path)
-    return out
+def _pieces(drive: Replay, log: Any) -> list[tuple[float, float]]:
+    return drive.pieces(log)
 
 
 def _forward_strokes(t: np.ndarray, x: np.ndarray, v_back: float = 1e-3, travel: float = 1e-3) -> list[tuple[float, float]]:
@@ -193,7 +266,7 @@ def _forward_strokes(t: np.ndarray, x: np.ndarray, v_back: float = 1e-3, travel:
     return [(float(t[i0]), float(t[i1 - 1])) for i0, i1 in runs(~back)]
 
 
-def _rest_end(profile: Mapping, drive: str, log: Any, t0: float, t1: float) -> float | None:
+def _rest_end(profile: Mapping, drive: Replay, log: Any, t0: float, t1: float) -> float | None:
     """End [s] of the rest a piece starts with, None when the machine acts at once.
 
     The machine rests until its drive first acts: servo, until the pump turns (|n_p| of
@@ -202,16 +275,7 @@ def _rest_end(profile: Mapping, drive: str, log: Any, t0: float, t1: float) -> f
     the line before it). The position is not asked: its noise on a valve machine's
     transducer moves more than a standing ram.
     """
-    if drive == "servo_pump":
-        n = _speed_channel(log)
-        sel = (n.t >= t0) & (n.t <= t1)
-        t, acts = n.t[sel], np.abs(n.values[sel]) >= N_STILL
-        t_act = float(t[int(np.argmax(acts))]) - SETTLE if acts.any() else float(t1)
-    else:
-        vf = log["flow_valve_voltage"]
-        sel = (vf.t >= t0) & (vf.t <= t1)
-        t, acts = vf.t[sel], vf.values[sel] > (_value(profile, "flow_valve", "dead_zone_voltage") or 0.0)
-        t_act = float(t[max(int(np.argmax(acts)) - 1, 0)]) if acts.any() else float(t1)  # the last sample before
+    t_act = drive.acts_at(profile, log, t0, t1)
     x = log["screw_position"]
     return t_act if np.count_nonzero((x.t >= t0) & (x.t <= t_act)) >= 3 else None
 
@@ -227,19 +291,15 @@ def zero_errors(profile: Mapping, log: Any) -> dict[str, float]:
     return _zero_errors(profile, _drive(profile), log)
 
 
-def _zero_errors(profile: Mapping, drive: str, log: Any) -> dict[str, float]:
+def _zero_errors(profile: Mapping, drive: Replay, log: Any) -> dict[str, float]:
     x = log["screw_position"]
     rest_end = _rest_end(profile, drive, log, float(x.t[0]), float(x.t[-1]))
     if rest_end is None:
         return {}
-    rest = x.t <= rest_end
-    if drive == "servo_pump":  # at tank pressure only off the end stop and the melt
-        for x_off in (_value(profile, "constants", "end_stop_position"), _melt_front(profile, log)):
-            if x_off is not None:
-                rest &= x.values > x_off + CLEARANCE
+    rest = drive.at_tank(profile, log, x, x.t <= rest_end)
     out: dict[str, float] = {}
     for name, limit in ZERO_LIMIT.items():
-        if name not in log or name not in OUTPUTS[drive]:
+        if name not in log or name not in drive.outputs:
             continue
         ch = log[name]
         mask = np.interp(ch.t, x.t, rest.astype(float), left=0.0, right=0.0) > 0.999
@@ -322,12 +382,12 @@ def initial_states(profile: Mapping, log: Any, *, offsets: Mapping[str, float] |
     return _initial_states(profile, drive, log, _pieces(drive, log), offsets)
 
 
-def _initial_states(profile: Mapping, drive: str, log: Any, spans: Sequence[tuple[float, float]], offsets: Mapping[str, float]) -> tuple[list[dict[str, float]], list[str]]:
+def _initial_states(profile: Mapping, drive: Replay, log: Any, spans: Sequence[tuple[float, float]], offsets: Mapping[str, float]) -> tuple[list[dict[str, float]], list[str]]:
     states, warnings = [], []
     for k, (t0, t1) in enumerate(spans):
         rest_end = _rest_end(profile, drive, log, t0, t1)
         st: dict[str, float] = {}
-        for name in STATE[drive]:
+        for name in drive.state:
             if name == "screw_velocity":
                 continue
             if name not in log or not len(log[name]):
@@ -340,7 +400,7 @@ def _initial_states(profile: Mapping, drive: str, log: Any, spans: Sequence[tupl
                                     "below tank pressure: a zero error no rest showed? started at 0 bar gauge")
                 value = 0.0
             st[name] = value
-        if "screw_velocity" in STATE[drive]:
+        if "screw_velocity" in drive.state:
             if rest_end is not None:
                 st["screw_velocity"] = 0.0
             elif "screw_velocity" in log and len(log["screw_velocity"]):
@@ -370,15 +430,12 @@ def replay_log(profile: dict, log: Any, *, initial_state: Mapping[str, float] | 
     states, start_warnings = _initial_states(profile, drive, log, spans, offs)
     warnings += start_warnings
     for k, given in enumerate(_given_states(initial_state, len(spans), log)):
-        unknown = set(given) - set(STATE[drive])
+        unknown = set(given) - set(drive.state)
         if unknown:
-            raise BadInput(f"unknown initial state '{sorted(unknown)[0]}' (a {drive} replay takes: {', '.join(STATE[drive])})", path=log.path)
+            raise BadInput(f"unknown initial state '{sorted(unknown)[0]}' (a {drive.name} replay takes: {', '.join(drive.state)})", path=log.path)
         states[k].update({n: float(v) for n, v in given.items()})
     try:
-        if drive == "servo_pump":
-            resp = _replay_servo(profile, log, states[0])
-        else:
-            resp = _replay_valve(profile, log, spans, states)
+        resp = drive.run(profile, log, spans, states)
     except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:  # the numerics, not the input
         raise SimulationError(f"replay failed: {type(exc).__name__}: {exc}", path=log.path) from exc
     except SimulationError as exc:
@@ -396,7 +453,7 @@ def with_defaults(profile: Mapping) -> tuple[dict, list[str]]:
     from imm_ident.fitters.core import upstream
 
     out, warnings = dict(profile), []
-    for key, d in upstream.defaults_of(_drive(profile)).items():
+    for key, d in upstream.defaults_of(_drive(profile).name).items():
         if not upstream.has_parameter(out, key.split(".")):
             out = upstream.with_value(out, key, d.value, d.unit)
             warnings.append(f"{key} is not in the profile (an earlier fit left it undetermined): the replay uses its "
@@ -425,7 +482,7 @@ def _finite(resp: Any, names: Sequence[str], where: str) -> None:
             raise SimulationError(f"{where} simulation gave a non-finite {name} at t = {t:.6g} s")
 
 
-def _replay_servo(profile: dict, log: Any, state: Mapping[str, float]):
+def _replay_servo(profile: dict, log: Any, state: Mapping[str, float], outputs: Sequence[str]):
     """The measured pump speed (else the set point delayed by t_dt) drives the model."""
     from imm_ident.sim.servo import ServoMachine, simulate
 
@@ -437,8 +494,7 @@ def _replay_servo(profile: dict, log: Any, state: Mapping[str, float]):
     if exp == "melt_cushion":
         machine = machine.with_cushion(_melt_contact(log))
     resp = simulate(machine, experiment=exp, inputs=log, x0=dict(state), metadata={"log": log.name}, h=replay_step(machine))
-    _finite(resp, ("screw_position", "screw_velocity", "cylinder_pressure", "pump_pressure", "melt_pressure", "motor_torque"),
-            "servo")
+    _finite(resp, outputs, "servo")
     return resp
 
 
@@ -453,7 +509,8 @@ def replay_step(machine: Any) -> float:
     return min(H_REPLAY, H_OMEGA / hydraulic_frequency(machine))
 
 
-def _replay_valve(profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
+def _replay_valve(profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]],
+                  outputs: Sequence[str]):
     """The two logged valve voltages drive the model, piece by piece, each from its own
     initial state; the pull-backs between a sweep's strokes are gaps (NaN)."""
     from imm_ident.sim.valve import ValveMachine
@@ -469,7 +526,7 @@ def _replay_valve(profile: dict, log: Any, spans: Sequence[tuple[float, float]],
         r = machine.simulate(
             t, vf.values[sel], log["relief_valve_voltage"].at(t), x0=float(st.get("screw_position", x.at(t[:1])[0])),
             fixed=fixed, line_pressure0=st.get("line_pressure"), cylinder_pressure0=st.get("cylinder_pressure"), t_end=float(t[-1]))
-        _finite(r, ("screw_position", "screw_velocity", "line_pressure", "cylinder_pressure"), "valve")
+        _finite(r, outputs, "valve")
         parts.append(r)
     if len(parts) == 1:
         return parts[0]
@@ -506,7 +563,7 @@ def validate_log(profile: dict, log: Any, *, min_fit: dict[str, float] | None = 
     min_fit = min_fit or {}
     log = _prepared(profile, log)
     drive = _drive(profile)
-    outputs = OUTPUTS[drive]
+    outputs = drive.outputs
     if log.experiment == "relief_valve_steps":  # the ram is held: only pressures move
         outputs = ("line_pressure", "cylinder_pressure")
     known = [c for c in outputs if c in log.channels]
@@ -567,5 +624,5 @@ def _plot(log: Any, resp: Any, comps: list[ChannelComparison], p0: float, offset
     return [save(fig, outdir, Path(log.name).stem, dpi=90)]
 
 
-__all__ = ["LogValidation", "STATE", "check_log_matches", "initial_states", "pieces", "replay_log", "simulated_gauge",
+__all__ = ["LogValidation", "Replay", "STATE", "ServoReplay", "ValveReplay", "check_log_matches", "initial_states", "pieces", "replay_log", "simulated_gauge",
            "validate_log", "with_defaults", "zero_errors"]

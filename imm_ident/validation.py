@@ -12,11 +12,11 @@ from typing import Any, Iterable
 
 import numpy as np
 
-# output channels a replay can be compared on (inputs are replayed, not compared)
-OUTPUTS = {
-    "servo_pump": ("screw_position", "screw_velocity", "cylinder_pressure", "pump_pressure", "melt_pressure", "motor_torque"),
-    "valve": ("screw_position", "screw_velocity", "line_pressure", "cylinder_pressure"),
-}
+from imm_ident import registry
+
+# output channels a replay can be compared on (inputs are replayed, not compared): the
+# registry's drive entries
+OUTPUTS = {d.name: d.outputs for d in registry.DRIVES}
 
 
 @dataclass(frozen=True)

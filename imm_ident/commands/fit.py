@@ -15,8 +15,9 @@ from typing import Annotated, Optional
 import typer
 
 from imm_ident.commands import parse_key_values as parse_options  # KEY=VALUE fitter settings
+from imm_ident.registry import fitter_names
 
-SUBSYSTEMS = ("flow-valve", "relief-valve", "friction", "pump", "bulk-modulus", "filling", "flow-index")
+SUBSYSTEMS = fitter_names()  # the registry's fitters (imm_ident/registry.py)
 
 
 def fit(
@@ -89,7 +90,7 @@ def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None
 
     prof = read_profile(profile)
     log_objs = read_logs(logs, channel_map) if log_objs is None else log_objs
-    fitter = get_fitter(subsystem, **_options(polymer, mold), **(options or {}))
+    fitter = get_fitter(subsystem, prof["machine"]["drive"], **_options(polymer, mold), **(options or {}))
     return fitter.fit(for_profile(log_objs, prof), prof), fitter
 
 

@@ -31,17 +31,17 @@ def init(
     force: Annotated[bool, typer.Option("--force", help="Replace an existing file.")] = False,
 ) -> int:
     """Write a commented starting profile whose given values are to be filled in."""
+    from imm_ident import registry
     from imm_ident.errors import BadInput
-    from imm_ident.profile import schema as S
 
-    if drive not in S.DRIVES:
-        raise BadInput(f"--drive '{drive}' is not a drive (servo_pump or valve)")
+    if drive not in registry.drive_names():
+        raise BadInput(f"--drive '{drive}' is not a drive ({' or '.join(registry.drive_names())})")
     polymers = list(dict.fromkeys(polymer or []))
     for name, what in [(machine, "--machine")] + [(p, "--polymer") for p in polymers]:
         if name is not None and not _IDENT.match(name):
             raise BadInput(f"{what} '{name}' is not an id (letters, digits, . _ -, starting with a letter or digit)")
-    if polymers and drive != "servo_pump":
-        raise BadInput("--polymer: the valve machine's model uses no polymer data")
+    if polymers and not registry.drive(drive).molds:
+        raise BadInput(f"--polymer: the {drive} machine's model uses no polymer data")
     if output is None and machine is not None:
         output = Path(f"{machine}.yaml")
     to_stdout = output is None or str(output) == "-"

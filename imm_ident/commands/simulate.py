@@ -1,7 +1,8 @@
 """`imm-ident simulate PROFILE --experiment KIND -o LOG` (cli.md): run the model, write a log.
 
-Dispatches on the profile's `machine.drive`: `valve` runs `imm_ident.sim.valve`,
-`servo_pump` runs `imm_ident.sim.servo`. The log is written by
+Runs the simulator of the profile's `machine.drive` as its registry entry names it
+(`imm_ident.registry`: `simulate_valve` runs `imm_ident.sim.valve`, `simulate_servo`
+`imm_ident.sim.servo`), on the experiments the entry lists. The log is written by
 `imm_ident.logs.write_log` (MCAP or CSV by the suffix of LOG) with the experiment's
 metadata of logs.md; `--units` converts channels from SI on writing.
 """
@@ -13,10 +14,11 @@ from typing import Annotated, Any, Optional
 
 import typer
 
+from imm_ident import registry
 from imm_ident.commands import parse_key_values as parse_options  # KEY=VALUE experiment settings
 
-VALVE_KINDS = ("flow_valve_sweep", "relief_valve_steps", "injection")
-SERVO_KINDS = ("dry_run", "melt_cushion", "injection")
+VALVE_KINDS = registry.drive("valve").experiments
+SERVO_KINDS = registry.drive("servo_pump").experiments
 
 
 def simulate(
@@ -122,16 +124,17 @@ def run_simulation(
     options: dict[str, Any] | None = None,
 ):
     """Read the profile, run the experiment on its drive's simulator; returns a `Log` (SI, gauge)."""
-    from imm_ident.errors import BadInput, NotImplementedYet, ProfileError
+    from imm_ident.errors import BadInput, ProfileError
 
     prof = _read_profile(profile)
     drive = (prof.get("machine") or {}).get("drive")
     machine_id = str((prof.get("machine") or {}).get("id", ""))
-    kinds = {"valve": VALVE_KINDS, "servo_pump": SERVO_KINDS}.get(drive)
-    if kinds is None:
-        raise ProfileError(f"machine.drive is '{drive}', expected valve or servo_pump", path=profile)
-    if experiment not in kinds:
-        raise BadInput(f"--experiment '{experiment}' is not one the {drive} machine runs ({', '.join(kinds)})")
+    try:
+        entry = registry.drive(drive)
+    except KeyError:
+        raise ProfileError(f"machine.drive is '{drive}', expected {' or '.join(registry.drive_names())}", path=profile) from None
+    if experiment not in entry.experiments:
+        raise BadInput(f"--experiment '{experiment}' is not one the {drive} machine runs ({', '.join(entry.experiments)})")
     if duration is not None and not duration > 0:
         raise BadInput(f"--duration must be positive, got {duration} s")
     try:
@@ -140,7 +143,7 @@ def run_simulation(
         missing = []
     else:
         missing = missing_for_simulation(prof)
-    if drive == "valve":
+    if not entry.molds:  # a model without the filling model needs no mold or polymer
         missing = [m for m in missing if not m.startswith(("molds", "polymers"))]
     if missing:
         raise ProfileError(f"missing what the {drive} model needs: {', '.join(missing)}", path=profile)
@@ -148,46 +151,47 @@ def run_simulation(
     if duration is not None:
         opts["duration"] = duration
     metadata = {"experiment": experiment, "machine": machine_id}
-    if drive == "valve":
-        from imm_ident.sim.valve import response_to_log, run_experiment
-
-        try:
-            resp = run_experiment(prof, experiment, options=opts)
-        except ProfileError as exc:
-            raise ProfileError(exc.message, path=profile) from None
-        if experiment == "injection":
-            # the thesis' packing phase presses against an already solid mold (6.1.4)
-            metadata["mold"] = mold or "solid"
-            metadata["polymer"] = polymer or "unspecified"
-        else:
-            metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
-        log = response_to_log(resp, metadata)
-    else:
-        try:
-            from imm_ident.sim import servo
-        except ImportError:
-            raise NotImplementedYet("simulate: the servo_pump simulator is not implemented yet") from None
-        if not hasattr(servo, "run_experiment"):
-            raise NotImplementedYet("simulate: the servo_pump simulator is not implemented yet")
-        resp = servo.run_experiment(prof, experiment, mold=mold, polymer=polymer, options=opts or None)
-        metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
-        from imm_ident.logs.model import Log
-
-        if isinstance(resp, Log):
-            log = resp
-            log.metadata.update({k: v for k, v in metadata.items() if k not in log.metadata})
-        elif hasattr(servo, "response_to_log"):
-            log = servo.response_to_log(resp, metadata)
-        else:
-            raise NotImplementedYet("simulate: the servo_pump simulator gives no log yet (response_to_log)")
+    try:
+        log = registry.load(entry.simulate)(prof, experiment, mold=mold, polymer=polymer, options=opts, metadata=metadata)
+    except ProfileError as exc:
+        if exc.path is not None:
+            raise
+        raise ProfileError(exc.message, path=profile) from None
     if seed is not None:
         log = _measure(log, drive, seed)
     return log
 
 
+def simulate_valve(prof: dict, experiment: str, *, mold: str | None, polymer: str | None, options: dict, metadata: dict):
+    """The valve machine's run of `experiment` (`imm_ident.sim.valve`) as a `Log`."""
+    from imm_ident.sim.valve import response_to_log, run_experiment
+
+    resp = run_experiment(prof, experiment, options=options)
+    if experiment == "injection":
+        # the thesis' packing phase presses against an already solid mold (6.1.4)
+        metadata["mold"] = mold or "solid"
+        metadata["polymer"] = polymer or "unspecified"
+    else:
+        metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
+    return response_to_log(resp, metadata)
+
+
+def simulate_servo(prof: dict, experiment: str, *, mold: str | None, polymer: str | None, options: dict, metadata: dict):
+    """The servo-pump machine's run of `experiment` (`imm_ident.sim.servo`) as a `Log`."""
+    from imm_ident.logs.model import Log
+    from imm_ident.sim import servo
+
+    resp = servo.run_experiment(prof, experiment, mold=mold, polymer=polymer, options=options or None)
+    metadata.update({k: v for k, v in (("mold", mold), ("polymer", polymer)) if v})
+    if isinstance(resp, Log):
+        resp.metadata.update({k: v for k, v in metadata.items() if k not in resp.metadata})
+        return resp
+    return servo.response_to_log(resp, metadata)
+
+
 def _measure(log, drive: str, seed: int):
-    """Record the clean log through the sensor layer of the bundled datasets."""
-    from imm_ident.sim.presets import sensor_layer
+    """Record the clean log through the sensor layer of the bundled datasets (the drive's
+    registry entry names it)."""
     from imm_ident.sim.sensors import measure
 
-    return measure(log, sensor_layer(drive), seed=int(seed))
+    return measure(log, registry.load(registry.drive(drive).sensors), seed=int(seed))

@@ -11,8 +11,6 @@ does the I/O (reading logs, merging the section into the profile atomically).
 
 from __future__ import annotations
 
-import importlib
-import inspect
 import json
 import math
 from dataclasses import dataclass, field
@@ -21,16 +19,6 @@ from typing import Any, Protocol, Sequence
 
 from imm_ident.errors import BadInput
 
-# subsystem name of cli.md -> "module:Class"; modules are imported only when used
-REGISTRY: dict[str, str] = {
-    "friction": "imm_ident.fitters.friction:FrictionFitter",
-    "pump": "imm_ident.fitters.pump:PumpFitter",
-    "bulk-modulus": "imm_ident.fitters.bulk_modulus:BulkModulusFitter",
-    "filling": "imm_ident.fitters.filling:FillingFitter",
-    "flow-index": "imm_ident.fitters.flow_index:FlowIndexFitter",
-    "flow-valve": "imm_ident.fitters.flow_valve:FlowValveFitter",
-    "relief-valve": "imm_ident.fitters.relief_valve:ReliefValveFitter",
-}
 
 
 def nested_parameters(extra: dict[str, Any]) -> dict[str, dict[str, Any]]:
@@ -217,27 +205,31 @@ class Fitter(Protocol):
     def plot(self, result: FitResult, outdir: Path) -> list[Path]: ...
 
 
-def get_fitter(subsystem: str, **options: Any) -> Fitter:
-    """The fitter registered for `subsystem` (cli.md names), configured with `options`."""
+def get_fitter(subsystem: str, drive: str | None = None, **options: Any) -> Fitter:
+    """The fitter the registry (`imm_ident.registry`) declares for `subsystem` (cli.md
+    names) on a `drive` machine (None: the fitter's first entry), configured with
+    `options`."""
+    from imm_ident import registry
+
     try:
-        target = REGISTRY[subsystem]
+        entry = registry.fitter(subsystem, drive)
     except KeyError:
-        raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(REGISTRY)})") from None
-    module, cls = target.split(":")
+        if subsystem in registry.fitter_names():
+            drives = ", ".join(d for f in registry.FITTERS if f.name == subsystem for d in f.drives)
+            raise BadInput(f"fitter '{subsystem}' is not one of a {drive} machine (it fits {drives} machines)") from None
+        raise BadInput(f"unknown subsystem '{subsystem}' (one of: {', '.join(registry.fitter_names())})") from None
+    module = entry.implementation.split(":")[0]
     try:
-        mod = importlib.import_module(module)
+        fitter_cls = registry.load(entry.implementation)
     except ModuleNotFoundError as exc:
         if exc.name == module:
             from imm_ident.errors import NotImplementedYet
 
             raise NotImplementedYet(f"fitter '{subsystem}' is not implemented yet") from None
         raise
-    fitter_cls = getattr(mod, cls)
-    params = inspect.signature(fitter_cls).parameters
-    unknown = [k for k in options if k not in params]
+    unknown = [k for k in options if k not in entry.options]
     if unknown:
-        takes = ", ".join(k for k, p in params.items() if p.kind is p.KEYWORD_ONLY or p.kind is p.POSITIONAL_OR_KEYWORD) or "none"
-        raise BadInput(f"fitter '{subsystem}' has no option {', '.join(unknown)} (its options: {takes})")
+        raise BadInput(f"fitter '{subsystem}' has no option {', '.join(unknown)} (its options: {', '.join(entry.options) or 'none'})")
     return fitter_cls(**options)
 
 

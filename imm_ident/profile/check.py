@@ -11,27 +11,12 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from imm_ident.profile import schema as S
+from imm_ident import registry
 
 _BULK = ("beta0", "beta1", "beta2")
 
-# section -> the names the drive's model reads
-REQUIRED: dict[str, dict[str, tuple[str, ...]]] = {
-    "servo_pump": {
-        "constants": tuple(S.SERVO_CONSTANTS),
-        "friction": tuple(S.SERVO_FRICTION),
-        "pump": tuple(S.PUMP),
-        "oil": ("density", *(f"cylinder.{b}" for b in _BULK), *(f"supply_line.{b}" for b in _BULK),
-                "vapour_pressure_upper", "vapour_pressure_lower"),
-    },
-    "valve": {
-        "constants": tuple(S.VALVE_CONSTANTS),
-        "flow_valve": tuple(S.FLOW_VALVE),
-        "relief_valve": tuple(S.RELIEF_VALVE),
-        "friction": tuple(S.VALVE_FRICTION),
-        "oil": ("bulk_modulus",),
-    },
-}
+# drive -> section -> the names the drive's model reads (the registry's drive entries)
+REQUIRED: dict[str, dict[str, tuple[str, ...]]] = {d.name: dict(d.requires) for d in registry.DRIVES}
 # what the filling model (eqs. (15)-(25)) reads from a mold and from its polymer
 MOLD_REQUIRED = ("fill_start", "r_no_x", "r_fz", "t_fz1", "t_fz2")
 POLYMER_REQUIRED = ("flow_index", *(f"bulk_modulus.{b}" for b in _BULK), "screw_stiffness", "screw_friction")

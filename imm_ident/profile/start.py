@@ -1,7 +1,7 @@
 """A starting profile to fill in (`imm-ident init`): every given value a drive needs.
 
-Which values: those the drive's simulator needs (`profile.check.REQUIRED`, the polymer
-part `POLYMER_REQUIRED`) that are given rather than fitted, i.e. that have a place on a
+Which values: those the drive's simulator needs (its registry entry's `requires`, as
+`profile.check.REQUIRED`; for a drive with the filling model the polymer part `POLYMER_REQUIRED`) that are given rather than fitted, i.e. that have a place on a
 data sheet (`schema.DATA_SHEET`); the data-sheet values the model only takes when they
 are there (a polymer's Tait block and melt temperature) follow as optional, commented
 out. Unit and meaning come from the glossary (`schema.glossary_entry`). Each value is
@@ -17,6 +17,7 @@ from typing import Sequence
 
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
+from imm_ident import registry
 from imm_ident.profile import schema as S
 from imm_ident.profile.check import POLYMER_REQUIRED, REQUIRED
 
@@ -34,7 +35,7 @@ class GivenValue:
 
 def _required(drive: str) -> set[str]:
     need = {f"{section}.{name}" for section, names in REQUIRED[drive].items() for name in names}
-    if drive == "servo_pump":  # the filling model's polymer (profile.check)
+    if registry.drive(drive).molds:  # the filling model's polymer (profile.check)
         need |= {f"polymers.*.{name}" for name in POLYMER_REQUIRED}
     return need
 
@@ -122,7 +123,7 @@ def starting_profile(drive: str, machine_id: str, polymers: Sequence[str] = ()) 
         "is complete). The fitted values come from `imm-ident fit SUBSYSTEM LOG...`, which finds",
         f"this profile by itself as {machine_id}.yaml in the current folder or beside the logs.",
     ]
-    if drive == "servo_pump" and not polymers:
+    if registry.drive(drive).molds and not polymers:
         head.append("The process fits need a polymer section: `imm-ident init ... --polymer ID` (the logs' polymer).")
     root.yaml_set_start_comment("\n".join(head))
     text = dump_text(root)

@@ -20,21 +20,7 @@ _GIVEN = {
     "constants": "it is construction data: add it to the profile's constants",
     "polymer": "add it to the polymer's section (data sheet)",
     "polymers": "add it to the polymer's section (data sheet)",
-    "oil": "from the oil data sheet or `imm-ident fit bulk-modulus`",
-}
-
-# which fitter writes which section (replaced by the registry's declarations once it lands)
-_WRITERS = {
-    "friction": "friction",
-    "pump": "pump",
-    "oil": "bulk-modulus",
-    "bulk_modulus": "bulk-modulus",
-    "screw_stiffness": "bulk-modulus",
-    "flow_index": "flow-index",
-    "molds": "filling",
-    "flow_valve": "flow-valve",
-    "relief_valve": "relief-valve",
-    "actuator": "flow-valve",
+    "oil": "add it to the oil section (oil data sheet)",
 }
 
 
@@ -43,13 +29,19 @@ def _path(key: str | Sequence[str]) -> tuple[str, ...]:
 
 
 def provider_hint(key: str | Sequence[str]) -> str:
-    """Where the value at `key` comes from, as the tail of a 'missing' message."""
+    """Where the value at `key` comes from, as the tail of a 'missing' message: the
+    fitter whose registry entry writes it (`imm_ident.registry`), else where a given
+    value is found."""
+    from imm_ident.registry import writers
+
     path = _path(key)
-    for part in reversed(path):  # the innermost named section wins (polymers.X.bulk_modulus)
-        if part in _WRITERS:
-            return f"run `imm-ident fit {_WRITERS[part]}` first"
+    who = writers(".".join(path))
+    if len(who) == 1:
+        return f"run `imm-ident fit {who[0]}` first"
     if path and path[0] in _GIVEN:
         return _GIVEN[path[0]]
+    if who:
+        return "run " + " or ".join(f"`imm-ident fit {w}`" for w in who) + " first"
     return "add it to the profile"
 
 

@@ -93,16 +93,14 @@ def check_default(d: Default) -> None:
                 raise ProfileError(f"{DEFAULTS_FILE}: {d.key}: {v:g} {d.unit} is not a valid {d.key} ({exc.errors()[0]['msg']})") from None
 
 
-def parameter(profile: dict[str, Any], path: Sequence[str], needed_by: str, provider: str | None) -> float:
-    """A fitted or given parameter's value at the key path `path`, or a ProfileError."""
-    node: Any = profile
-    try:
-        for key in path:
-            node = node[key]
-        return float(node["value"])
-    except (KeyError, TypeError, ValueError):
-        how = f"run `imm-ident fit {provider}` first" if provider else "add it to the profile"
-        raise ProfileError(f"profile has no {'.'.join(path)} (needed by `imm-ident fit {needed_by}`; {how})") from None
+def parameter(profile: dict[str, Any], path: Sequence[str], needed_by: str, provider: str | None = None) -> float:
+    """A fitted or given parameter's value at the key path `path`, or a ProfileError
+    naming the fit that provides it (`access.provider_hint`, from the registry).
+
+    `provider` is no longer read: who writes a key is the registry's declaration."""
+    from imm_ident.fitters.core.access import value as profile_value
+
+    return profile_value(profile, tuple(path), needed_by=needed_by)
 
 
 def has_parameter(profile: dict[str, Any], path: Sequence[str]) -> bool:
@@ -116,7 +114,7 @@ def has_parameter(profile: dict[str, Any], path: Sequence[str]) -> bool:
         return False
 
 
-def value(profile: dict[str, Any], path: Sequence[str], *, needed_by: str, provider: str | None, used: list[Default]) -> float:
+def value(profile: dict[str, Any], path: Sequence[str], *, needed_by: str, provider: str | None = None, used: list[Default]) -> float:
     """The profile's value at `path`, or its default (appended to `used`), or a ProfileError."""
     key = ".".join(path)
     d = defaults().get(key)
