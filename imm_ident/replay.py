@@ -53,6 +53,7 @@ import numpy as np
 
 from imm_ident import registry
 from imm_ident.errors import BadInput, SimulationError
+from imm_ident.fitters.core.access import ambient
 from imm_ident.fitters.core.offsets import runs, zero_reading
 from imm_ident.validation import ChannelComparison, compare_channel
 
@@ -142,6 +143,10 @@ class Replay:
         """The samples of the rest `rest` at which the pressures are at tank pressure."""
         return rest
 
+    def compared(self, log: Any) -> tuple[str, ...]:
+        """The output channels a validation of `log` compares (those that move in it)."""
+        return self.outputs
+
     def run(self, profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
         raise NotImplementedError
 
@@ -205,6 +210,11 @@ class ValveReplay(Replay):
         sel = (vf.t >= t0) & (vf.t <= t1)
         t, acts = vf.t[sel], vf.values[sel] > (_value(profile, "flow_valve", "dead_zone_voltage") or 0.0)
         return float(t[max(int(np.argmax(acts)) - 1, 0)]) if acts.any() else float(t1)
+
+    def compared(self, log: Any) -> tuple[str, ...]:
+        if log.experiment == "relief_valve_steps":  # the ram is held: only pressures move
+            return ("line_pressure", "cylinder_pressure")
+        return self.outputs
 
     def run(self, profile: dict, log: Any, spans: Sequence[tuple[float, float]], states: Sequence[Mapping[str, float]]):
         return _replay_valve(profile, log, spans, states, self.outputs)
@@ -562,10 +572,7 @@ def validate_log(profile: dict, log: Any, *, min_fit: dict[str, float] | None = 
     """
     min_fit = min_fit or {}
     log = _prepared(profile, log)
-    drive = _drive(profile)
-    outputs = drive.outputs
-    if log.experiment == "relief_valve_steps":  # the ram is held: only pressures move
-        outputs = ("line_pressure", "cylinder_pressure")
+    outputs = _drive(profile).compared(log)
     known = [c for c in outputs if c in log.channels]
     missing = [c for c in min_fit if c not in known]
     if missing:
@@ -575,7 +582,7 @@ def validate_log(profile: dict, log: Any, *, min_fit: dict[str, float] | None = 
     except SimulationError as exc:
         return LogValidation(str(log.path), [], error=exc.message)
     offs = resp.meta["offsets"]
-    p0 = float(profile["constants"].get("ambient_pressure", {}).get("value", 101325.0))
+    p0 = ambient(profile)
     comps = []
     for name in known:
         ys = simulated_gauge(resp, name, p0)
