@@ -36,11 +36,39 @@ import math
 import numpy as np
 
 from imm_ident.sim._compile import announced, helper, kernel
+from imm_ident.sim._curve_kernel import curve_at
+from imm_ident.sim._layout import Layout, Slot
 
-# --- indices into `par` -----------------------------------------------------------------
-P_SUP, V_L, A_A, V_A0, M, P0, BETA, C_1, C_V, C_V_PACK, F_C, D_V, TAU, TAU_R, P_RMAX, DZ, SAT, \
-    X_CONTACT, X_REAR, PHI00, PHI01, PHI10, PHI11, P_FLOOR = range(24)
-N_PAR = 24
+# --- the parameter vector `par`: the table its index constants (P_SUP, ...) are made from,
+# filled by `imm_ident.sim.valve.integration.pack_parameters`; a source is a field of
+# `ValveMachine` or a value derived from it there
+PARAMETERS = Layout(
+    Slot("P_SUP", "supply_pressure_abs", "Pa", "constants.supply_pressure + p0 (absolute)"),
+    Slot("V_L", "line_volume", "m^3", "constants.line_volume, 6.5"),
+    Slot("A_A", "actuator_area", "m^2", "constants.actuator_area, 6.15, 6.17"),
+    Slot("V_A0", "actuator_volume_at_zero", "m^3", "constants.actuator_volume_at_zero, 6.15"),
+    Slot("M", "moving_mass", "kg", "constants.moving_mass, 6.19"),
+    Slot("P0", "ambient_pressure", "Pa", "constants.ambient_pressure (absolute)"),
+    Slot("BETA", "bulk_modulus", "Pa", "oil.bulk_modulus, 6.5, 6.15"),
+    Slot("C_1", "leakage_coefficient", "m^3/(s Pa)", "flow_valve.leakage_coefficient, 6.15"),
+    Slot("C_V", "orifice_coefficient", "m^3/(s Pa^0.5)", "flow_valve.orifice_coefficient, 6.13"),
+    Slot("C_V_PACK", "orifice_coefficient_packing", "m^3/(s Pa^0.5)", "flow_valve.orifice_coefficient_packing, 6.1.4.2"),
+    Slot("F_C", "coulomb_force", "N", "friction.coulomb_force, 6.18"),
+    Slot("D_V", "breakaway_velocity", "m/s", "friction.breakaway_velocity, 6.18"),
+    Slot("TAU", "delay", "s", "flow_valve.delay, 6.3"),
+    Slot("TAU_R", "relief_delay", "s", "relief_valve.delay"),
+    Slot("P_RMAX", "relief_pressure_max_abs", "Pa", "constants.relief_pressure_max + p0 (absolute), 6.7"),
+    Slot("DZ", "dead_zone_voltage", "V", "flow_valve.dead_zone_voltage, 6.2"),
+    Slot("SAT", "saturation_voltage", "V", "flow_valve.saturation_voltage, 6.2"),
+    Slot("X_CONTACT", "x_contact", "m", "the solid mold's (or the front stop's) position, 6.1.4.2"),
+    Slot("X_REAR", "x_rear", "m", "0.99 of the stroke V_a0 / A_a: the actuator keeps 1 % of its dead volume"),
+    Slot("PHI00", "phi00", "1", "relief transient: exp(A h) of 6.1.4.1, entry (0, 0)"),
+    Slot("PHI01", "phi01", "s", "entry (0, 1)"),
+    Slot("PHI10", "phi10", "1/s", "entry (1, 0)"),
+    Slot("PHI11", "phi11", "1", "entry (1, 1)"),
+    Slot("P_FLOOR", "pressure_floor", "Pa", "floor of the actuator pressure (cavitation), absolute"),
+)
+PARAMETERS.define(globals(), "N_PAR")
 
 # --- indices into `ctl` (closed-loop controller, mode 1) -------------------------------
 C_MODE, C_DT, C_KP, C_KI, C_VR_INJ, C_VF_PACK, C_T_START, C_V_IDLE = range(8)
@@ -62,12 +90,8 @@ EV_BREAKAWAY, EV_STICK, EV_CONTACT, EV_END_STOP = 1, 2, 3, 4
 
 
 def curve_arrays(knots):
-    """(x, y, slopes) of `imm_ident.models.curves.curve_knots` plus 1/dx, contiguous float64."""
-    x, y, m = (np.ascontiguousarray(a, dtype=np.float64) for a in knots)
-    inv = np.zeros(x.size)
-    if x.size > 1:
-        inv[:-1] = 1.0 / np.diff(x)
-    return x, y, m, inv
+    """(x, y, slopes) of `imm_ident.models.curves.curve_knots`, contiguous float64."""
+    return tuple(np.ascontiguousarray(a, dtype=np.float64) for a in knots)
 
 
 def series_slopes(t, v):
@@ -76,40 +100,6 @@ def series_slopes(t, v):
     if t.size > 1:
         s[:-1] = np.diff(v) / np.diff(t)
     return s
-
-
-@helper
-def _curve(xk, yk, mk, ik, x, hint, j):
-    """Linear (mk nan) or Hermite curve, held at the end values (models/curves.py).
-
-    ik[i] = 1 / (xk[i+1] - xk[i]), computed once by the caller (`curve_arrays`); hint[j]
-    is the interval of the last call (0 <= hint[j] <= n - 2).
-    """
-    n = xk.size
-    if n == 1 or x <= xk[0]:
-        return yk[0]
-    if x >= xk[n - 1]:
-        return yk[n - 1]
-    lo = hint[j]
-    if not (xk[lo] <= x < xk[lo + 1]):
-        # not in the interval of the last call (inputs move slowly): bisect
-        lo = 0
-        hi = n - 1
-        while hi - lo > 1:
-            mid = (lo + hi) >> 1
-            if xk[mid] <= x:
-                lo = mid
-            else:
-                hi = mid
-        hint[j] = lo
-    s = (x - xk[lo]) * ik[lo]
-    if math.isnan(mk[0]):
-        return yk[lo] + s * (yk[lo + 1] - yk[lo])
-    h = xk[lo + 1] - xk[lo]
-    s2 = s * s
-    s3 = s2 * s
-    return ((2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo]
-            + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1])
 
 
 @helper
@@ -167,12 +157,12 @@ def _orifice_step(r, hk):
 
 
 @kernel
-def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc_m, rc_i,
-              in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, prof_i, ff_k, ff_v, ff_i,
+def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
+              in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, ff_k, ff_v,
               pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code, ptr, lin_prof, lin_ff, state):
     """Advance the machine n_steps of h from t0; fill `out` every `decim` steps.
 
-    Curves come as (x, y, slopes, 1/dx) arrays (`curve_arrays`), sampled series as
+    Curves come as (x, y, slopes) arrays (`curve_arrays`), sampled series as
     (t, values, segment slopes); in closed loop the controller writes its commands into
     in_vf / in_vr (held between its samples).
 
@@ -234,12 +224,12 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                     u_f = ctl[C_V_IDLE]
                     u_r = ctl[C_VR_INJ]
                 elif fixed == 0:
-                    vset = _curve(prof_x, prof_v, lin_prof, prof_i, x, ptr, H_PROF)
+                    vset, ptr[H_PROF] = curve_at(prof_x, prof_v, lin_prof, x, ptr[H_PROF])
                     dp = p_sup - pl
                     if dp < 1.0:
                         dp = 1.0
                     kneed = (A * abs(vset) + par[C_1] * (pa - p0)) / math.sqrt(dp)
-                    u_ff = _curve(ff_k, ff_v, lin_ff, ff_i, kneed, ptr, H_FF)
+                    u_ff, ptr[H_FF] = curve_at(ff_k, ff_v, lin_ff, kneed, ptr[H_FF])
                     e = v - vset  # > 0: slower than wanted (v less negative)
                     u_f = u_ff + ctl[C_KP] * e + ctl[C_KI] * integ
                     if u_f > 10.0:
@@ -268,12 +258,13 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
                 kv = 0.0  # dead zone, 6.2
             else:
                 vc = vf_d if vf_d < par[SAT] else par[SAT]
-                kv = _curve(kv_x, kv_y, kv_m, kv_i, vc, ptr, H_KV)
+                kv, ptr[H_KV] = curve_at(kv_x, kv_y, kv_m, vc, ptr[H_KV])
                 if kv < 0.0:
                     kv = 0.0
         if vr_d != vr_last:
             vr_last = vr_d
-            p_set = _curve(rc_x, rc_y, rc_m, rc_i, vr_d, ptr, H_RC) + p0  # calibration is gauge
+            p_set, ptr[H_RC] = curve_at(rc_x, rc_y, rc_m, vr_d, ptr[H_RC])
+            p_set += p0  # calibration is gauge
         dps = p_sup - pl
         qp = kv * math.sqrt(dps) if dps > 0.0 else 0.0  # 6.2
         p_max = pr if pr < par[P_RMAX] else par[P_RMAX]
@@ -401,7 +392,7 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, kv_i, rc_x, rc_y, rc
 COMPILE_SECONDS = 9.0
 
 
-def run(t0, h, n_steps, decim, par, kv, rc, in_t, in_vf, in_vr, sf, sr, ctl, prof, prof_i, ff, ff_i, pack, pack_s, y0, stuck0, fixed0):
+def run(t0, h, n_steps, decim, par, kv, rc, in_t, in_vf, in_vr, sf, sr, ctl, prof, ff, pack, pack_s, y0, stuck0, fixed0):
     """`integrate` with its outputs and work arrays: (status, i_step, n_events, state, out, ev_t, ev_code).
 
     kv, rc: `curve_arrays` of the flow and relief curves; prof, ff, pack: (x, y) pairs.
@@ -421,7 +412,7 @@ def run(t0, h, n_steps, decim, par, kv, rc, in_t, in_vf, in_vr, sf, sr, ctl, pro
     with announced(integrate, "valve simulator's kernel", COMPILE_SECONDS):
         status, i_step, n_ev, state = integrate(
             float(t0), float(h), int(n_steps), int(decim), f64(par), *(f64(a) for a in kv), *(f64(a) for a in rc),
-            f64(in_t), f64(in_vf), f64(in_vr), f64(sf), f64(sr), f64(ctl), px, pv, f64(prof_i), fk, fv, f64(ff_i),
+            f64(in_t), f64(in_vf), f64(in_vr), f64(sf), f64(sr), f64(ctl), px, pv, fk, fv,
             *(f64(a) for a in pack), f64(pack_s), f64(y0), bool(stuck0), int(fixed0), out, ev_t, ev_code,
             np.zeros(N_PTR, dtype=np.int64), np.full(px.size, np.nan), np.full(fk.size, np.nan), np.zeros(6),
         )
@@ -435,6 +426,6 @@ def warm() -> None:
     has the argument types of every simulation (`run`).
     """
     one = np.zeros(1)
-    curve = (one, one, one, one)
+    curve = (one, one, one)
     run(0.0, 1e-4, 0, 1, np.zeros(N_PAR), curve, curve, one, one, one, one, one, np.zeros(N_CTL),
-        (one, one), one, (one, one), one, (one, one), one, np.zeros(6), True, 0)
+        (one, one), (one, one), (one, one), one, np.zeros(6), True, 0)

@@ -24,7 +24,7 @@ Speeds u are positive when injecting (u = -v_s); pressures in this module are GA
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -97,22 +97,11 @@ class ServoController:
 
     def pack(self):
         """Arrays for the compiled kernel: (C, vp_x, vp_v, pk_t, pk_p)."""
-        from imm_ident.sim import servo_kernel as k
+        from imm_ident.sim._servo_layout import CONTROLLER
 
-        C = np.zeros(k.N_CTRL)
-        C[k.C_ON] = 1.0
-        C[k.C_KPV] = self.kp_speed
-        C[k.C_KIV] = self.ki_speed
-        C[k.C_KPP] = self.kp_pressure
-        C[k.C_KIP] = self.ki_pressure
-        C[k.C_NMAX] = self.speed_max
-        C[k.C_NMIN] = self.speed_min
-        C[k.C_TAUMAX] = self.torque_max
-        C[k.C_SWKIND] = SWITCH_KINDS.index(self.switch_over)
-        C[k.C_SWVAL] = self.switch_value
-        C[k.C_PLIMF] = self.pressure_limit
-        C[k.C_AMAX] = self.accel_max
-        C[k.C_KPLIM] = self.kp_limit
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        values.update(on=1.0, switch_kind=SWITCH_KINDS.index(self.switch_over))
+        C = CONTROLLER.pack(values)
         return (
             C,
             np.asarray(self.speed_positions, dtype=float),

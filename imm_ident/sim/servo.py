@@ -17,7 +17,7 @@ with `imm_ident.models`, replay only: the baseline and the reference of the benc
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 from typing import Any, Mapping
 
@@ -284,40 +284,39 @@ def hydraulic_frequency(m: ServoMachine) -> float:
     return math.sqrt(k / m.m_s)
 
 
+def kernel_values(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V_REG) -> dict[str, Any]:
+    """The values the kernel's parameter table (`_servo_layout.PARAMETERS`) names: the
+    machine's fields and what the kernel needs derived from them, SI."""
+    from imm_ident.sim._servo_rhs import liquid_inverse_constants
+
+    tait = m.melt_model == "tait"
+    values: dict[str, Any] = {f.name: getattr(m, f.name) for f in fields(m)}
+    values.update(
+        rho_tank=float(m.oil_p(m.p0)[0]),  # tank at p_t = p0, eq. (7)
+        melt_code={"none": 0.0, "polynomial": 1.0, "tait": 2.0}[m.melt_model],
+        tait_b=m.tait[:9] if tait else np.zeros(9),
+        tait_c1=m.tait[9] if tait else 0.0,
+        mold_code=1.0 if m.mold is not None else 0.0,
+        x_sf0_kernel=m.x_sf0 if math.isfinite(m.x_sf0) else 1.0e9,
+        x_sfe_kernel=m.x_sfe if math.isfinite(m.x_sfe) else -1.0e9,
+        dp_reg=dp_reg,
+        v_reg=v_reg,
+        p_floor=P_FLOOR,
+        rho_upper_ci=float(oil.density(m.p_vap_u, m.rho0, *m.beta_ci, m.p0)),
+        rho_upper_p=float(oil.density(m.p_vap_u, m.rho0, *m.beta_p, m.p0)),
+        liquid_ci=liquid_inverse_constants(*m.beta_ci, m.p0),
+        liquid_p=liquid_inverse_constants(*m.beta_p, m.p0),
+        inv_n=1.0 / m.n,
+        friction_exponent=0.5 * (m.n - 1.0),
+    )
+    return values
+
+
 def pack_parameters(m: ServoMachine, *, dp_reg: float = DP_REG, v_reg: float = V_REG) -> tuple[np.ndarray, ...]:
     """(P, rx, ry, rm, ex, ey, em): the kernel's parameter vector and curve knots."""
-    from imm_ident.sim import servo_kernel as k
+    from imm_ident.sim._servo_layout import PARAMETERS
 
-    P = np.zeros(k.N_PAR)
-    P[k.I_AAC], P[k.I_ACI], P[k.I_VCI0], P[k.I_VP], P[k.I_VTH] = m.A_ac, m.A_ci, m.V_ci0, m.V_p, m.V_th
-    P[k.I_MS], P[k.I_XSTOP], P[k.I_XS0], P[k.I_L0], P[k.I_ANO] = m.m_s, m.x_stop, m.x_s0, m.l_0, m.A_no
-    P[k.I_ALPHA], P[k.I_ASV], P[k.I_P0] = m.alpha_sv, m.A_sv, m.p0
-    P[k.I_DV], P[k.I_DQ], P[k.I_DC], P[k.I_VT0] = m.d_v, m.d_q, m.d_c, m.v_t0
-    P[k.I_ETA0], P[k.I_ETAN], P[k.I_PVOLN], P[k.I_JP] = m.eta_vol0, m.eta_voln, m.p_voln, m.J_p
-    P[k.I_DCMOT], P[k.I_DVMOT], P[k.I_TDT] = m.d_c_mot, m.d_v_mot, m.t_dt
-    P[k.I_RHO0] = m.rho0
-    P[k.I_BC0], P[k.I_BC1], P[k.I_BC2] = m.beta_ci
-    P[k.I_BP0], P[k.I_BP1], P[k.I_BP2] = m.beta_p
-    P[k.I_PVU], P[k.I_PVL], P[k.I_RHOGL], P[k.I_KAPPA] = m.p_vap_u, m.p_vap_l, m.rho_gas_l, m.kappa
-    P[k.I_RHOT] = float(m.oil_p(m.p0)[0])  # tank at p_t = p0, eq. (7)
-    P[k.I_MELT] = {"none": 0.0, "polynomial": 1.0, "tait": 2.0}[m.melt_model]
-    P[k.I_N] = m.n
-    P[k.I_BA0], P[k.I_BA1], P[k.I_BA2] = m.beta_ac
-    P[k.I_RS], P[k.I_DST], P[k.I_TAC] = m.r_s, m.d_s_tilde, m.T_ac
-    if m.melt_model == "tait":
-        P[k.I_TB1 : k.I_TC1 + 1] = m.tait
-    P[k.I_MOLD] = 1.0 if m.mold is not None else 0.0
-    P[k.I_XSF0] = m.x_sf0 if math.isfinite(m.x_sf0) else 1.0e9
-    P[k.I_XSFE] = m.x_sfe if math.isfinite(m.x_sfe) else -1.0e9
-    P[k.I_PLIM] = m.pressure_limit
-    P[k.I_RFZ], P[k.I_TFZ1], P[k.I_TFZ2] = m.r_fz, m.t_fz1, m.t_fz2
-    P[k.I_DPREG], P[k.I_VREG], P[k.I_PFLOOR] = dp_reg, v_reg, P_FLOOR
-    P[k.I_RHOU_C] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_ci, m.p0))
-    P[k.I_RHOU_P] = float(oil.density(m.p_vap_u, m.rho0, *m.beta_p, m.p0))
-    P[k.I_OC : k.I_OC + 4] = k.liquid_inverse_constants(*m.beta_ci, m.p0)
-    P[k.I_OP : k.I_OP + 4] = k.liquid_inverse_constants(*m.beta_p, m.p0)
-    P[k.I_INVN] = 1.0 / m.n
-    P[k.I_NEXP] = 0.5 * (m.n - 1.0)
+    P = PARAMETERS.pack(kernel_values(m, dp_reg=dp_reg, v_reg=v_reg))
     if m.r_no_x is not None:
         rx, ry, rm = m.r_no_x_knots
     else:

@@ -1,16 +1,13 @@
-"""Compiled core of the servo-pump simulator: right-hand side, ROS2 steps, events, controller.
+"""Compiled core of the servo-pump simulator: the integration loop, events, controller.
 
-The right-hand side is the paper's model (seeds/001, eqs. (1)-(25)) in scalar form for
-numba; `imm_ident.sim.servo.python_rhs` is the same model built from the vectorised
-functions of `imm_ident.models`, and tests check that both agree at random states.
-
-Integration: fixed-step, linearly implicit two-stage Rosenbrock-W method ROS2 of
-Verwer, Spee, Blom and Hundsdorfer (SIAM J. Sci. Comput. 20, 1999), L-stable and of
-order two for any approximation of the Jacobian (here finite differences, refreshed
-every step). Events (end stop, release from the stop, melt contact, fill end,
-switch-over) are located inside a step by the Illinois variant of regula falsi, each
-trial re-taking the step from its start with a shorter length, so that the model
-switches exactly where the event function crosses zero.
+The model is `imm_ident.sim._servo_rhs.rhs` (the paper's eqs. (1)-(25) in scalar form),
+each step `imm_ident.sim._ros2.ros2_step` (fixed-step ROS2, a Rosenbrock-W method with a
+finite-difference Jacobian refreshed every few steps and after every event), the vectors'
+layouts `imm_ident.sim._servo_layout` (re-exported here). Events (end stop, release from
+the stop, melt contact, fill end, switch-over, separation) are located inside a step by
+the Illinois variant of regula falsi, each trial re-taking the step from its start with
+a shorter length, so that the model switches exactly where the event function crosses
+zero.
 
 Nothing here is imported by `imm-ident --help`: numba compiles `simulate_kernel` (or loads
 it from its cache, see `imm_ident.sim._compile`) only when a simulation runs, through
@@ -28,36 +25,19 @@ import math
 import numpy as np
 
 from imm_ident.sim._compile import announced, helper, kernel
+from imm_ident.sim._curve_kernel import curve_at
+from imm_ident.sim._ros2 import GAMMA, ros2_step  # noqa: F401 (GAMMA re-exported)
+from imm_ident.sim._servo_layout import *  # noqa: F401,F403 (the vectors' index constants, re-exported)
+from imm_ident.sim._servo_layout import (
+    C_AMAX, C_KIP, C_KIV, C_KPLIM, C_KPP, C_KPV, C_NMAX, C_NMIN, C_ON, C_PLIMF, C_SWKIND, C_SWVAL, C_TAUMAX,
+    EV_END_STOP, EV_FILL_END, EV_MELT_CONTACT, EV_RELEASE, EV_SEPARATION, EV_SWITCH,
+    I_ACI, I_DCMOT, I_DVMOT, I_ETA0, I_ETAN, I_JP, I_MELT, I_MOLD, I_P0, I_PLIM, I_PVOLN, I_TDT, I_VREG, I_VTH,
+    I_XSF0, I_XSFE, I_XSTOP, N_CTRL, N_EV, N_OUT, N_PAR,
+    O_CTRLMODE, O_DNP, O_FILLED, O_MCI, O_MP, O_NP, O_ND, O_PAC, O_PCI, O_PP, O_STOP, O_V, O_X, O_XSV,
+    SW_END_STOP, SW_MELT_PRESSURE, SW_NONE, SW_POSITION, SW_PRESSURE,
+)
+from imm_ident.sim._servo_rhs import liquid_inverse_constants, oil_pressure, oil_pressures, rhs  # noqa: F401
 
-# ---- parameter vector layout (filled by imm_ident.sim.servo.pack_parameters) --------
-I_AAC, I_ACI, I_VCI0, I_VP, I_VTH, I_MS, I_XSTOP, I_XS0, I_L0, I_ANO, I_ALPHA, I_ASV, I_P0 = range(13)
-I_DV, I_DQ, I_DC, I_VT0 = range(13, 17)
-I_ETA0, I_ETAN, I_PVOLN, I_JP, I_DCMOT, I_DVMOT, I_TDT = range(17, 24)
-I_RHO0, I_BC0, I_BC1, I_BC2, I_BP0, I_BP1, I_BP2, I_PVU, I_PVL, I_RHOGL, I_KAPPA, I_RHOT = range(24, 36)
-I_MELT, I_N, I_BA0, I_BA1, I_BA2, I_RS, I_DST, I_TAC = range(36, 44)
-I_TB1 = 44  # b1..b9 at 44..52, c1 at 53
-I_TC1 = 53
-I_MOLD, I_XSF0, I_XSFE, I_PLIM, I_RFZ, I_TFZ1, I_TFZ2 = range(54, 61)
-I_DPREG, I_VREG, I_PFLOOR, I_RHOU_C, I_RHOU_P = range(61, 66)
-# constants of the closed-form liquid inverse (beta1^2 > 4 beta0 beta2): s, r1, A1, D0 per oil
-I_OC, I_OP = 66, 70
-I_INVN, I_NEXP = 74, 75
-N_PAR = 76
-
-# ---- controller vector layout (imm_ident.sim.controller.ServoController.pack) ---------
-C_ON, C_KPV, C_KIV, C_KPP, C_KIP, C_NMAX, C_NMIN, C_TAUMAX, C_SWKIND, C_SWVAL, C_PLIMF, C_AMAX, C_KPLIM = range(13)
-N_CTRL = 13
-SW_POSITION, SW_PRESSURE, SW_END_STOP, SW_MELT_PRESSURE, SW_NONE = 0, 1, 2, 3, 4
-
-# ---- event codes ---------------------------------------------------------------------
-EV_END_STOP, EV_RELEASE, EV_MELT_CONTACT, EV_FILL_END, EV_SWITCH, EV_SEPARATION = range(6)
-N_EV = 6
-
-# ---- output columns ------------------------------------------------------------------
-O_X, O_V, O_PCI, O_PP, O_PAC, O_NP, O_DNP, O_ND, O_XSV, O_STOP, O_FILLED, O_CTRLMODE, O_MCI, O_MP = range(14)
-N_OUT = 14
-
-GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
 # The Jacobian is also refreshed when the screw speed has moved by more than JAC_DV of its
 # magnitude (and of v_reg) since the last one: near v = 0 the friction's slope (d_c / v_t0
 # of eq. (2), the |v|^(n-1) of the screw friction (3)-(4)) changes by orders of magnitude
@@ -65,144 +45,6 @@ GAMMA = 1.0 + 1.0 / math.sqrt(2.0)  # ROS2
 # unstable there (a replay's packing phase chattered at +-0.1 m/s at h = 1 ms). Replays
 # only: controller runs (the datasets) keep the steps they were made with.
 JAC_DV = 0.5
-
-
-def liquid_inverse_constants(b0, b1, b2, p0):
-    """(s, r1, A1, D0) of the closed-form liquid inverse (oil.liquid_pressure_from_density)
-    when beta1^2 > 4 beta0 beta2 and beta2 != 0; zeros otherwise (the general branches)."""
-    disc = b1 * b1 - 4.0 * b0 * b2
-    if b2 == 0.0 or disc <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0
-    s = math.sqrt(disc) if b1 >= 0.0 else -math.sqrt(disc)
-    r1 = 2.0 * b0 / (b1 + s)
-    return s, r1, p0 + r1, b1 + s - 2.0 * b2 * r1
-
-
-@helper
-def oil_pressure(rho, P, ib, iu, ic):
-    """Pressure of the three-region oil at density rho; twin of oil.pressure_from_density.
-
-    The oil's parameters are read from P: beta0..beta2 at ib..ib+2, the density at the
-    upper vapour pressure at iu, and at ic..ic+3 cs, cr1, cA1, cD0, the constants of the
-    liquid inverse when beta1^2 > 4 beta0 beta2 (cs = 0 otherwise), computed once in
-    `liquid_inverse_constants`.
-    """
-    rho0 = P[I_RHO0]
-    b0 = P[ib]
-    b1 = P[ib + 1]
-    b2 = P[ib + 2]
-    p0 = P[I_P0]
-    pvu = P[I_PVU]
-    pvl = P[I_PVL]
-    rhogl = P[I_RHOGL]
-    kappa = P[I_KAPPA]
-    rho_u = P[iu]
-    cs = P[ic]
-    cr1 = P[ic + 1]
-    cA1 = P[ic + 2]
-    cD0 = P[ic + 3]
-    if rho >= rho_u:
-        F = math.log(rho / rho0)
-        if cs != 0.0:
-            Em1 = math.expm1(cs * F)
-            return (Em1 * cA1 * (b1 + cs) + p0 * cD0) / (cD0 - 2.0 * b2 * Em1 * cA1)
-        if b2 == 0.0:
-            if b1 == 0.0:
-                return p0 + b0 * F
-            return p0 + (b0 + b1 * p0) * math.expm1(b1 * F) / b1
-        disc = b1 * b1 - 4.0 * b0 * b2  # > 0 (with b2 != 0) is the cs branch above
-        if disc < 0.0:
-            q = math.sqrt(-disc)
-            return (q * math.tan(0.5 * q * F + math.atan((2.0 * b2 * p0 + b1) / q)) - b1) / (2.0 * b2)
-        return (2.0 / (2.0 / (2.0 * b2 * p0 + b1) - F) - b1) / (2.0 * b2)
-    if rho <= rhogl:
-        return pvl * (rho / rhogl) ** kappa
-    lo = pvl
-    hi = pvu
-    x = pvl + (rho - rhogl) / (rho_u - rhogl) * (pvu - pvl)
-    for _ in range(60):
-        # (r, beta) of the oil at x, as imm_ident.models.oil.oil_properties: the
-        # liquid's ln(rho/rho0) = int_p0^x dp/beta(p), eq. (6), as
-        # oil.compressibility_integral, blended with the gas in the mixture region
-        if b2 == 0.0:
-            if b1 == 0.0:
-                F = (x - p0) / b0
-            else:
-                F = math.log1p(b1 * (x - p0) / (b0 + b1 * p0)) / b1
-        elif cs != 0.0:
-            F = (math.log1p((x - p0) / (p0 + cr1)) - math.log1p(2.0 * b2 * (x - p0) / (2.0 * b2 * p0 + b1 + cs))) / cs
-        else:
-            disc = b1 * b1 - 4.0 * b0 * b2
-            if disc < 0.0:
-                q = math.sqrt(-disc)
-                F = 2.0 / q * (math.atan((2.0 * b2 * x + b1) / q) - math.atan((2.0 * b2 * p0 + b1) / q))
-            else:
-                F = 2.0 / (2.0 * b2 * p0 + b1) - 2.0 / (2.0 * b2 * x + b1)
-        rho_L = rho0 * math.exp(F)
-        beta_L = b0 + b1 * x + b2 * x * x
-        if x >= pvu:
-            r = rho_L
-            beta = beta_L
-        else:
-            rho_G = rhogl * (x / pvl) ** (1.0 / kappa)
-            if x <= pvl:
-                r = rho_G
-                beta = kappa * x
-            else:
-                w = pvu - pvl
-                sw = (pvu - x) / w
-                a = sw * sw * (3.0 - 2.0 * sw)
-                da = -6.0 * sw * (1.0 - sw) / w
-                r = (1.0 - a) * rho_L + a * rho_G
-                drho = (1.0 - a) * rho_L / beta_L + a * rho_G / (kappa * x) + da * (rho_G - rho_L)
-                beta = r / drho
-        if r < rho:
-            lo = x
-        else:
-            hi = x
-        if abs(r - rho) <= 1e-14 * rho or hi - lo < 1e-9 * hi:
-            break
-        xn = x - (r - rho) * beta / r
-        if xn > lo and xn < hi:
-            x = xn
-        else:
-            x = 0.5 * (lo + hi)
-    return x
-
-
-@kernel
-def oil_pressures(y, P):
-    """(p_ci, p_p) [Pa] from the oil masses y[2], y[3] and the chamber volume at y[0]."""
-    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * y[0])
-    pf = P[I_PFLOOR]
-    pci = oil_pressure(max(y[2], 0.0) / Vc, P, I_BC0, I_RHOU_C, I_OC)
-    pp = oil_pressure(max(y[3], 0.0) / P[I_VP], P, I_BP0, I_RHOU_P, I_OP)
-    return max(pci, pf), max(pp, pf)
-
-
-@helper
-def hermite(xk, yk, mk, x):
-    """Profile curve at x (held at the ends); twin of imm_ident.models.curves.hermite_eval."""
-    n = xk.size
-    if n == 1 or x <= xk[0]:
-        return yk[0]
-    if x >= xk[n - 1]:
-        return yk[n - 1]
-    lo = 0
-    hi = n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        if xk[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    h = xk[lo + 1] - xk[lo]
-    s = (x - xk[lo]) / h
-    if math.isnan(mk[0]):
-        return yk[lo] + s * (yk[lo + 1] - yk[lo])
-    s2 = s * s
-    s3 = s2 * s
-    return (2 * s3 - 3 * s2 + 1) * yk[lo] + (s3 - 2 * s2 + s) * h * mk[lo] + (-2 * s3 + 3 * s2) * yk[lo + 1] + (s3 - s2) * h * mk[lo + 1]
 
 
 @helper
@@ -221,200 +63,6 @@ def series_hint(tq, T, V, cnt, hint):
         lo += 1
     sl = (V[lo + 1] - V[lo]) / (T[lo + 1] - T[lo])
     return V[lo] + sl * (tq - T[lo]), sl, lo
-
-
-@kernel
-def rhs(t, y, P, rx, ry, rm, n_p, x_sv, at_stop, contact, filled, t_fe, r_fe, dy):
-    """dy/dt of the state (x_s, v_s, m_ci, m_p, p_ac); returns F_tot [N] of eq. (1).
-
-    m_ci, m_p are the oil masses in the chamber and the supply line [kg]: eqs. (12) and
-    (14) are their mass balances divided by d(rho V)/dp, so integrating the masses is the
-    same model, conserves oil exactly and cannot give a negative pressure.
-
-    `contact`: the screw touches the melt (eq. (22): p_ac is held while it does not).
-    """
-    pf = P[I_PFLOOR]
-    x = y[0]
-    v = y[1]
-    pac = max(y[4], pf)
-    p0 = P[I_P0]
-    Vc = 2.0 * (P[I_VCI0] - P[I_ACI] * x)
-    rho_ci = max(y[2], 0.0) / Vc
-    rho_p = max(y[3], 0.0) / P[I_VP]
-    pci, pp = oil_pressures(y, P)
-    # pump, eqs. (7)-(8), upstream density: tank when delivering
-    r = (pp - p0) / (P[I_PVOLN] - p0)
-    eta_vol = P[I_ETA0] - (P[I_ETA0] - P[I_ETAN]) * r * r
-    rho_up = P[I_RHOT] if n_p >= 0.0 else rho_p
-    m_p = rho_up * P[I_VTH] * n_p * eta_vol
-    # servo valve, eq. (13a), regularised root, upstream density
-    dp = pp - pci
-    rho_v = rho_p if dp >= 0.0 else rho_ci
-    dpr = P[I_DPREG]
-    sq = dp / math.sqrt(math.sqrt(dp * dp + dpr * dpr)) if dpr > 0.0 else math.copysign(math.sqrt(abs(dp)), dp)
-    m_sv = P[I_ALPHA] * math.sqrt(2.0 * rho_v) * x_sv * P[I_ASV] * sq
-    dy[3] = m_p - m_sv  # eq. (14) as the supply line's mass balance
-    dy[2] = m_sv  # eq. (12) as the chamber's mass balance
-    # melt and mold
-    F_s = 0.0
-    dy[4] = 0.0
-    if P[I_MELT] > 0.0:
-        q = 0.0
-        if P[I_MOLD] > 0.0:
-            if filled:
-                dt = t - t_fe
-                e = dt / P[I_TFZ2]
-                if e > 600.0:
-                    e = 600.0
-                rno = (r_fe + P[I_RFZ] * (1.0 - math.exp(-dt / P[I_TFZ1]))) * math.exp(e)  # eq. (24)
-            else:
-                rno = hermite(rx, ry, rm, x)  # r_no,x, eq. (25)
-            z = (pac - p0) / rno
-            q = P[I_ANO] * math.copysign(abs(z) ** P[I_INVN], z)  # eq. (23)
-        if contact:
-            if P[I_MELT] == 2.0:
-                # Tait (17)-(19) through (6): beta = -v / (dv/dp); twin of antechamber.tait_bulk_modulus
-                T = P[I_TAC]
-                b1 = P[I_TB1]
-                b2 = P[I_TB1 + 1]
-                b3 = P[I_TB1 + 2]
-                b4 = P[I_TB1 + 3]
-                b5 = P[I_TB1 + 4]
-                b6 = P[I_TB1 + 5]
-                b7 = P[I_TB1 + 6]
-                b8 = P[I_TB1 + 7]
-                b9 = P[I_TB1 + 8]
-                c1 = P[I_TC1]
-                v0 = b1 + b2 * (T - b5)
-                B = b3 * math.exp(-b4 * (T - b5))
-                vT = 0.0
-                if T <= b5 + b6 * pac:
-                    vT = b7 * math.exp(b8 * (T - b5) - b9 * pac)
-                vs = v0 * (1.0 - c1 * math.log1p(pac / B)) + vT
-                dv = -v0 * c1 / (B + pac) - b9 * vT
-                b = -vs / dv
-            else:
-                b = P[I_BA0] + P[I_BA1] * pac + P[I_BA2] * pac * pac  # eq. (20)
-            dy[4] = b / (P[I_XS0] + x + P[I_RS] * (pac + b)) * (-v - q / P[I_AAC])  # eqs. (21)-(22)
-        vr = P[I_VREG]
-        F_s = P[I_DST] * (P[I_L0] - x) * P[I_AAC] * v * (v * v + vr * vr) ** P[I_NEXP]  # eqs. (3)-(4), regularised
-    F_c = P[I_DV] * v + P[I_DQ] * v * abs(v) + P[I_DC] * math.tanh(v / P[I_VT0])  # eq. (2)
-    F = P[I_AAC] * (pac - p0) - 2.0 * P[I_ACI] * (pci - p0) - (F_c + F_s)  # eq. (1)
-    if at_stop:
-        dy[0] = 0.0
-        dy[1] = 0.0
-    else:
-        dy[0] = v
-        dy[1] = F / P[I_MS]  # eq. (5)
-    return F
-
-
-@helper
-def _lusolve(LU, perm, b, out):
-    n = LU.shape[0]
-    for i in range(n):
-        out[i] = b[perm[i]]
-    for i in range(n):
-        s = out[i]
-        for j in range(i):
-            s -= LU[i, j] * out[j]
-        out[i] = s
-    for i in range(n - 1, -1, -1):
-        s = out[i]
-        for j in range(i + 1, n):
-            s -= LU[i, j] * out[j]
-        out[i] = s / LU[i, i]
-
-
-@helper
-def ros2_step(t, y, h, P, rx, ry, rm, n0, n1, xsv0, xsv1, at_stop, contact, filled, t_fe, r_fe, ynew, work, J, W, perm, scale, jstate):
-    """One ROS2 step of length h from (t, y) into ynew; n0/n1 and xsv0/xsv1 are the inputs at t and t+h.
-
-    The finite-difference Jacobian J is recomputed when jstate[0] > 0 (the caller asks
-    for it every few steps and after every event) and kept otherwise: ROS2 is a W-method,
-    of order two with any approximation of the Jacobian. W = I - gamma h J is factorised
-    again only when J or h changed (jstate[1] holds the h of the factors). All
-    right-hand side evaluations go through one call site, which keeps the code small.
-    """
-    f0 = work[0]
-    f1 = work[1]
-    yp = work[2]
-    k1 = work[3]
-    k2 = work[4]
-    new_jac = jstate[0] > 0.0
-    n_eval = 7 if new_jac else 2
-    for e in range(n_eval):
-        for i in range(5):
-            yp[i] = y[i]
-        te = t
-        ne = n0
-        xe = xsv0
-        d = 0.0
-        stage2 = e == n_eval - 1
-        if not stage2 and e >= 1:
-            d = 1.5e-8 * max(abs(y[e - 1]), scale[e - 1])
-            yp[e - 1] = y[e - 1] + d
-        elif stage2:
-            # W k1 = f(t, y); stage 2: W k2 = f(t + h, y + h k1) - 2 k1
-            if new_jac or jstate[1] != h:
-                for i in range(5):
-                    for j in range(5):
-                        W[i, j] = -GAMMA * h * J[i, j]
-                    W[i, i] += 1.0
-                # LU with partial pivoting, in place (n from the shape: no unrolled copy of
-                # the loops, which only slowed the compilation)
-                n = W.shape[0]
-                for kk in range(n):
-                    perm[kk] = kk
-                for kk in range(n):
-                    piv = kk
-                    amax = abs(W[kk, kk])
-                    for i in range(kk + 1, n):
-                        if abs(W[i, kk]) > amax:
-                            amax = abs(W[i, kk])
-                            piv = i
-                    if piv != kk:
-                        for j in range(n):
-                            tmp = W[kk, j]
-                            W[kk, j] = W[piv, j]
-                            W[piv, j] = tmp
-                        tp = perm[kk]
-                        perm[kk] = perm[piv]
-                        perm[piv] = tp
-                    akk = W[kk, kk]
-                    for i in range(kk + 1, n):
-                        W[i, kk] /= akk
-                        f = W[i, kk]
-                        if f != 0.0:
-                            for j in range(kk + 1, n):
-                                W[i, j] -= f * W[kk, j]
-                jstate[1] = h
-            _lusolve(W, perm, f0, k1)
-            for i in range(5):
-                yp[i] = y[i] + h * k1[i]
-            te = t + h
-            ne = n1
-            xe = xsv1
-        rhs(te, yp, P, rx, ry, rm, ne, xe, at_stop, contact, filled, t_fe, r_fe, f1)
-        if e == 0:
-            for i in range(5):
-                f0[i] = f1[i]
-        elif not stage2:
-            j = e - 1
-            for i in range(5):
-                J[i, j] = (f1[i] - f0[i]) / d
-    jstate[0] = 0.0
-    for i in range(5):
-        f1[i] -= 2.0 * k1[i]
-    _lusolve(W, perm, f1, k2)
-    for i in range(5):
-        ynew[i] = y[i] + h * (1.5 * k1[i] + 0.5 * k2[i])
-    if at_stop:
-        ynew[0] = y[0]
-        ynew[1] = 0.0
-    for i in range(2, 5):
-        if ynew[i] < 0.0:
-            ynew[i] = 0.0  # an empty volume (m = 0) or p_ac = 0; never reached in practice
 
 
 @helper
@@ -505,7 +153,7 @@ def _controller(t, y, P, ex, ey, em, C, vp_x, vp_v, pk_t, pk_p, ctrl_mode, t_sw,
         new_integ = integ
     # torque limit through eq. (10): |2 pi J dn/dt + tau_hm + tau_fr| <= tau_max
     dpp = pp - p0
-    eta_hm = hermite(ex, ey, em, dpp)
+    eta_hm, _ = curve_at(ex, ey, em, dpp, 0)
     tau_load = P[I_VTH] / (2.0 * math.pi) * dpp / eta_hm + math.copysign(P[I_DCMOT], n_act) * (n_act != 0.0) + P[I_DVMOT] * n_act
     a_up = (C[C_TAUMAX] - tau_load) / (2.0 * math.pi * P[I_JP])
     a_dn = (C[C_TAUMAX] + tau_load) / (2.0 * math.pi * P[I_JP])
@@ -722,7 +370,7 @@ def simulate_kernel(
                 elif kev == EV_FILL_END:
                     filled = True
                     t_fe = t
-                    r_fe = hermite(rx, ry, rm, y[0])
+                    r_fe, _ = curve_at(rx, ry, rm, y[0], 0)
                 if switch:
                     # to packing; the pressure PI starts from the current set point:
                     # integrator = n_d - Kp e

@@ -16,7 +16,7 @@ converted once, here.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -244,30 +244,15 @@ class ValveMachine:
 
         p0 = self.ambient_pressure
         phi = _second_order_phi(self.relief_natural_frequency, self.relief_damping_ratio, h)
-        par = np.zeros(k.N_PAR)
-        par[k.P_SUP] = self.supply_pressure + p0
-        par[k.V_L] = self.line_volume
-        par[k.A_A] = self.actuator_area
-        par[k.V_A0] = self.actuator_volume_at_zero
-        par[k.M] = self.moving_mass
-        par[k.P0] = p0
-        par[k.BETA] = self.bulk_modulus
-        par[k.C_1] = self.leakage_coefficient
-        par[k.C_V] = self.orifice_coefficient
-        par[k.C_V_PACK] = self.orifice_coefficient_packing
-        par[k.F_C] = self.coulomb_force
-        par[k.D_V] = self.breakaway_velocity
-        par[k.TAU] = self.delay
-        par[k.TAU_R] = self.relief_delay
-        par[k.P_RMAX] = self.relief_pressure_max + p0
-        par[k.DZ] = self.dead_zone_voltage
-        par[k.SAT] = self.saturation_voltage
-        par[k.X_CONTACT] = x_contact
-        # the actuator keeps 1 % of its dead volume: beyond that the ram has left the cylinder
-        par[k.X_REAR] = self.stroke * 0.99
-        par[k.PHI00], par[k.PHI01], par[k.PHI10], par[k.PHI11] = phi[0, 0], phi[0, 1], phi[1, 0], phi[1, 1]
-        par[k.P_FLOOR] = self.pressure_floor
-        return par
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        values.update(
+            supply_pressure_abs=self.supply_pressure + p0,
+            relief_pressure_max_abs=self.relief_pressure_max + p0,
+            x_contact=x_contact,
+            x_rear=self.stroke * 0.99,  # beyond it the ram has left the cylinder
+            phi00=phi[0, 0], phi01=phi[0, 1], phi10=phi[1, 0], phi11=phi[1, 1],
+        )
+        return k.PARAMETERS.pack(values)
 
     def _knots(self):
         from imm_ident.models.curves import curve_knots
@@ -315,13 +300,11 @@ class ValveMachine:
         px, pv = prof if prof is not None else (z1, z1)
         fk, fv = ff if ff is not None else (z1, z1)
         pt, pr_ = pack if pack is not None else (z1, z1)
-        _, _, _, p_i = k.curve_arrays((px, pv, px))
-        _, _, _, f_i = k.curve_arrays((fk, fv, fk))
         sf = np.zeros(np.size(in_t)) if closed else k.series_slopes(in_t, in_vf)
         sr = np.zeros(np.size(in_t)) if closed else k.series_slopes(in_t, in_vr)
         status, i_stop, n_ev, state, out, ev_t, ev_c = k.run(
             t_start, dt, n_steps, decim, self._par(dt, x_contact), kv, rcal, in_t, in_vf, in_vr, sf, sr, ctl,
-            (px, pv), p_i, (fk, fv), f_i, (pt, pr_), k.series_slopes(pt, pr_), y0, stuck, fixed,
+            (px, pv), (fk, fv), (pt, pr_), k.series_slopes(pt, pr_), y0, stuck, fixed,
         )
         if status != 0:
             p0 = self.ambient_pressure
