@@ -9,6 +9,14 @@ numba's version, the Python version and this machine's CPU, so whatever of these
 changes, the next run compiles once again. Nothing here changes numba's settings, its
 CPU target or the process environment.
 
+numba checks only the file of a cached function for changes, not the files of the
+helpers compiled into it (numba/numba#6845). A kernel whose helpers live in other
+modules therefore takes `source_stamp` of those modules as an argument and compares it
+with the stamp it was compiled with (a module constant, frozen into the machine code):
+when they differ, the cached code is older than a helper's source, the kernel returns
+`STALE` at once, and `fresh_call` recompiles it (`Dispatcher.recompile`, which also
+replaces the cache entry) and calls it again.
+
 Where numba finds no writable place at all (a read-only install run by a user without
 a writable home, no `NUMBA_CACHE_DIR`), the kernels are compiled in every run instead,
 and the announcement says so.
@@ -16,7 +24,10 @@ and the announcement says so.
 
 from __future__ import annotations
 
+import hashlib
 import sys
+from pathlib import Path
+from types import ModuleType
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import Any
@@ -32,6 +43,9 @@ from numba.extending import register_jitable
 # allocates (the callers pass every array), and counting the arrays passed between the
 # functions made a run 35-40 % slower.
 OPTIONS: dict[str, Any] = {"error_model": "numpy", "_nrt": False}
+
+# the status a kernel returns when its machine code is older than its helpers' sources
+STALE = -1
 
 # modules whose kernels numba could not cache (no writable cache directory)
 _UNCACHED: set[str] = set()
@@ -86,3 +100,26 @@ def announced(dispatcher: Any, what: str, seconds: float) -> Iterator[None]:
         return
     with event.install_listener("numba:compile", _Announcer(dispatcher.py_func.__module__, what, seconds)):
         yield
+
+
+def source_stamp(*modules: ModuleType) -> int:
+    """A number that changes whenever the source of one of `modules` does (the first 7
+    bytes of a SHA-256 of their files: below 2**56, an int64 constant for numba)."""
+    digest = hashlib.sha256()
+    for module in modules:
+        digest.update(Path(module.__file__).read_bytes())
+    return int.from_bytes(digest.digest()[:7], "little")
+
+
+def fresh_call(dispatcher: Any, what: str, seconds: float, call: Callable[[], tuple]) -> tuple:
+    """`call()` (a call of the compiled `dispatcher` whose result starts with a status),
+    announced as `announced` does; when the kernel answers `STALE` (its machine code,
+    from numba's cache, is older than its helpers' sources), it is compiled afresh,
+    announced, and called again."""
+    with announced(dispatcher, what, seconds):
+        result = call()
+    if result[0] == STALE:
+        print(f"compiling the {what} (its sources changed since numba cached it, about {seconds:.0f} s)", file=sys.stderr, flush=True)
+        dispatcher.recompile()
+        result = call()
+    return result

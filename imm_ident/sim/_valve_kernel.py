@@ -35,7 +35,8 @@ import math
 
 import numpy as np
 
-from imm_ident.sim._compile import announced, helper, kernel
+from imm_ident.sim import _curve_kernel, _layout
+from imm_ident.sim._compile import STALE, fresh_call, helper, kernel, source_stamp
 from imm_ident.sim._curve_kernel import curve_at
 from imm_ident.sim._layout import Layout, Slot
 
@@ -69,6 +70,9 @@ PARAMETERS = Layout(
     Slot("P_FLOOR", "pressure_floor", "Pa", "floor of the actuator pressure (cavitation), absolute"),
 )
 PARAMETERS.define(globals(), "N_PAR")
+
+# the helpers' sources `integrate` was compiled from (numba checks only this file)
+SOURCE_STAMP = source_stamp(_curve_kernel, _layout)
 
 # --- indices into `ctl` (closed-loop controller, mode 1) -------------------------------
 C_MODE, C_DT, C_KP, C_KI, C_VR_INJ, C_VF_PACK, C_T_START, C_V_IDLE = range(8)
@@ -159,7 +163,7 @@ def _orifice_step(r, hk):
 @kernel
 def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
               in_t, in_vf, in_vr, in_sf, in_sr, ctl, prof_x, prof_v, ff_k, ff_v,
-              pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code, ptr, lin_prof, lin_ff, state):
+              pack_t, pack_vr, pack_s, y0, stuck0, fixed0, out, ev_t, ev_code, ptr, lin_prof, lin_ff, state, stamp):
     """Advance the machine n_steps of h from t0; fill `out` every `decim` steps.
 
     Curves come as (x, y, slopes) arrays (`curve_arrays`), sampled series as
@@ -172,8 +176,12 @@ def integrate(t0, h, n_steps, decim, par, kv_x, kv_y, kv_m, rc_x, rc_y, rc_m,
     Work arrays come from the caller (an allocation here would compile numpy's
     allocators with the kernel): ptr (N_PTR,) int64 zeros, the search positions of the
     series and curves; lin_prof, lin_ff: nan of prof_x's and ff_k's size (the slopes of
-    a linear curve); state (6,), the state where it stopped.
+    a linear curve); state (6,), the state where it stopped. `stamp`: the caller's
+    SOURCE_STAMP; a different one than this code was compiled with returns STALE at once
+    (see `_compile.fresh_call`).
     """
+    if stamp != SOURCE_STAMP:
+        return STALE, 0, 0, state
     p_sup = par[P_SUP]
     inv_Cl = par[BETA] / par[V_L]
     A = par[A_A]
@@ -409,13 +417,13 @@ def run(t0, h, n_steps, decim, par, kv, rc, in_t, in_vf, in_vr, sf, sr, ctl, pro
     ev_code = np.zeros(4096, dtype=np.int64)
     px, pv = (f64(a) for a in prof)
     fk, fv = (f64(a) for a in ff)
-    with announced(integrate, "valve simulator's kernel", COMPILE_SECONDS):
-        status, i_step, n_ev, state = integrate(
-            float(t0), float(h), int(n_steps), int(decim), f64(par), *(f64(a) for a in kv), *(f64(a) for a in rc),
-            f64(in_t), f64(in_vf), f64(in_vr), f64(sf), f64(sr), f64(ctl), px, pv, fk, fv,
-            *(f64(a) for a in pack), f64(pack_s), f64(y0), bool(stuck0), int(fixed0), out, ev_t, ev_code,
-            np.zeros(N_PTR, dtype=np.int64), np.full(px.size, np.nan), np.full(fk.size, np.nan), np.zeros(6),
-        )
+    args = (
+        float(t0), float(h), int(n_steps), int(decim), f64(par), *(f64(a) for a in kv), *(f64(a) for a in rc),
+        f64(in_t), f64(in_vf), f64(in_vr), f64(sf), f64(sr), f64(ctl), px, pv, fk, fv,
+        *(f64(a) for a in pack), f64(pack_s), f64(y0), bool(stuck0), int(fixed0), out, ev_t, ev_code,
+        np.zeros(N_PTR, dtype=np.int64), np.full(px.size, np.nan), np.full(fk.size, np.nan), np.zeros(6), SOURCE_STAMP,
+    )
+    status, i_step, n_ev, state = fresh_call(integrate, "valve simulator's kernel", COMPILE_SECONDS, lambda: integrate(*args))
     return status, i_step, n_ev, state, out, ev_t, ev_code
 
 

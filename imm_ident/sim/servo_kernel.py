@@ -24,7 +24,8 @@ import math
 
 import numpy as np
 
-from imm_ident.sim._compile import announced, helper, kernel
+from imm_ident.sim import _curve_kernel, _layout, _ros2, _servo_layout, _servo_rhs
+from imm_ident.sim._compile import STALE, fresh_call, helper, kernel, source_stamp
 from imm_ident.sim._curve_kernel import curve_at
 from imm_ident.sim._ros2 import GAMMA, ros2_step  # noqa: F401 (GAMMA re-exported)
 from imm_ident.sim._servo_layout import *  # noqa: F401,F403 (the vectors' index constants, re-exported)
@@ -45,6 +46,9 @@ from imm_ident.sim._servo_rhs import liquid_inverse_constants, oil_pressure, oil
 # unstable there (a replay's packing phase chattered at +-0.1 m/s at h = 1 ms). Replays
 # only: controller runs (the datasets) keep the steps they were made with.
 JAC_DV = 0.5
+
+# the helpers' sources `simulate_kernel` was compiled from (numba checks only this file)
+SOURCE_STAMP = source_stamp(_curve_kernel, _layout, _ros2, _servo_layout, _servo_rhs)
 
 
 @helper
@@ -176,7 +180,7 @@ def simulate_kernel(
     np_T, np_V, np_cnt, sv_T, sv_V,
     C, vp_x, vp_v, pk_t, pk_p,
     y0, t0, n_out, sub, h, at_stop0, out, out_t, ev_t, ev_tol, scale, jac_every,
-    vec, gev, mat, jstate, perm,
+    vec, gev, mat, jstate, perm, stamp,
 ):
     """Integrate from t0 over n_out - 1 output intervals of `sub` steps of h each.
 
@@ -185,8 +189,11 @@ def simulate_kernel(
     (C[C_ON] = 1) the controller appends its set points there as it runs.
     Work arrays come from the caller (an allocation here would compile numpy's
     allocators with the kernel): vec (3, 5), gev (2, N_EV), mat (3, 5, 5), jstate (2,)
-    zeros, perm (5,) int64.
+    zeros, perm (5,) int64. `stamp`: the caller's SOURCE_STAMP; a different one than this
+    code was compiled with returns (STALE, t0) at once (see `_compile.fresh_call`).
     """
+    if stamp != SOURCE_STAMP:
+        return STALE, t0
     y = vec[0]
     for i in range(5):
         y[i] = y0[i]
@@ -399,14 +406,14 @@ def run(P, rx, ry, rm, ex, ey, em, np_T, np_V, np_cnt, sv_T, sv_V, C, vp_x, vp_v
     out = np.zeros((int(n_out), N_OUT))
     out_t = np.zeros(int(n_out))
     ev_t = np.zeros(N_EV)
-    with announced(simulate_kernel, "servo simulator's kernels", COMPILE_SECONDS):
-        status, t_fail = simulate_kernel(
-            f64(P), f64(rx), f64(ry), f64(rm), f64(ex), f64(ey), f64(em),
-            f64(np_T), f64(np_V), int(np_cnt), f64(sv_T), f64(sv_V),
-            f64(C), f64(vp_x), f64(vp_v), f64(pk_t), f64(pk_p),
-            f64(y0), float(t0), int(n_out), int(sub), float(h), bool(at_stop0), out, out_t, ev_t, f64(ev_tol), f64(scale), int(jac_every),
-            np.zeros((3, 5)), np.zeros((2, N_EV)), np.zeros((3, 5, 5)), np.zeros(2), np.zeros(5, dtype=np.int64),
-        )
+    args = (
+        f64(P), f64(rx), f64(ry), f64(rm), f64(ex), f64(ey), f64(em),
+        f64(np_T), f64(np_V), int(np_cnt), f64(sv_T), f64(sv_V),
+        f64(C), f64(vp_x), f64(vp_v), f64(pk_t), f64(pk_p),
+        f64(y0), float(t0), int(n_out), int(sub), float(h), bool(at_stop0), out, out_t, ev_t, f64(ev_tol), f64(scale), int(jac_every),
+        np.zeros((3, 5)), np.zeros((2, N_EV)), np.zeros((3, 5, 5)), np.zeros(2), np.zeros(5, dtype=np.int64), SOURCE_STAMP,
+    )
+    status, t_fail = fresh_call(simulate_kernel, "servo simulator's kernels", COMPILE_SECONDS, lambda: simulate_kernel(*args))
     return status, t_fail, out, out_t, ev_t
 
 

@@ -146,6 +146,7 @@ def simulate(
 
     Parameters
     ----------
+    m : the machine
     t : sample times of the voltages [s], increasing; the run covers t[0]..t_end
     flow_valve_voltage : flow-valve command [V], 0-10 (measured values up to 0.1 V
         outside are clipped), linearly interpolated
