@@ -284,13 +284,28 @@ def test_required_keys_outputs_and_kinds_come_from_the_drives():
     assert simulate.VALVE_KINDS == registry.drive("valve").experiments
 
 
-def test_the_valve_simulator_needs_no_key_the_drive_does_not_declare():
-    """The valve simulator checks its own list of keys; it must be the drive's (or within it)."""
-    from imm_ident.sim import valve
+def test_the_valve_simulator_needs_no_key_the_drive_does_not_declare(valve_truth):
+    """The valve machine builds from the drive's declared keys alone (every other
+    parameter of the true profile dropped), and fails naming a declared key when one
+    of them is missing."""
+    import pytest
+
+    from imm_ident.errors import ProfileError
+    from imm_ident.sim.valve import ValveMachine
 
     declared = registry.drive("valve").requires
-    for section, keys in valve._REQUIRED.items():
-        assert set(keys) <= set(declared.get(section, ())), section
+    kept = {k: v for k, v in valve_truth.items() if k not in declared}
+    for section, keys in declared.items():
+        kept[section] = {key: val for key, val in valve_truth.get(section, {}).items() if key in keys}
+    ValveMachine.from_profile(kept)
+    for section, keys in declared.items():
+        for key in keys:
+            if key == "ambient_pressure" or key not in kept[section]:
+                continue  # ambient pressure has its sea-level default
+            broken = {k: dict(v) if isinstance(v, dict) else v for k, v in kept.items()}
+            del broken[section][key]
+            with pytest.raises(ProfileError, match=f"{section}.{key}"):
+                ValveMachine.from_profile(broken)
 
 
 def test_the_registry_imports_nothing_heavy():
