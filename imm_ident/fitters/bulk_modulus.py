@@ -45,19 +45,12 @@ from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks
 from imm_ident.fitters.core.upstream import Default
-from imm_ident.fitters.friction import (
-    ambient,
-    constant,
-    correlation_warnings,
-    effective_samples_factor,
-    estimate,
-    fit_metrics,
-    has_parameter,
-    lmfit_report,
-    parameter,
-    prepare,
-    runs,
-)
+from imm_ident.fitters.core.access import ambient, constant, has_value, value
+from imm_ident.fitters.core.estimates import estimate, fit_metrics, param_report
+from imm_ident.fitters.core.lmfit_stats import correlation_warnings
+from imm_ident.fitters.core.offsets import runs
+from imm_ident.fitters.core.servo_logs import prepare
+from imm_ident.fitters.core.stats import effective_samples_factor
 
 UNITS = {"beta0": "Pa", "beta1": "1", "beta2": "1/Pa"}
 
@@ -99,9 +92,10 @@ def melt_pressure_from_force(sig, profile: dict[str, Any], polymer: str, warning
     v = sig.smooth("screw_position", deriv=1)
     a = np.gradient(v, sig.dt)
     F = cylinder_friction(v, *fr)  # eq. (2)
-    poly = (profile.get("polymers") or {}).get(polymer) or {}
-    if has_parameter(profile, ("polymers", polymer, "screw_friction")) and has_parameter(profile, ("polymers", polymer, "flow_index")) and has_parameter(profile, ("constants", "wetted_length")):
-        F = F + screw_friction(v, sig.smooth("screw_position"), float(poly["screw_friction"]["value"]), constant(profile, "wetted_length", "bulk-modulus"), A_ac, float(poly["flow_index"]["value"]))  # eqs. (3)-(4)
+    keys = [("polymers", polymer, "screw_friction"), ("polymers", polymer, "flow_index"), ("constants", "wetted_length")]
+    if all(has_value(profile, k) for k in keys):
+        d_s, n, L_w = (value(profile, k, needed_by="bulk-modulus") for k in keys)
+        F = F + screw_friction(v, sig.smooth("screw_position"), d_s, L_w, A_ac, n)  # eqs. (3)-(4)
     else:
         warnings.append(f"polymers.{polymer}.screw_friction, flow_index or constants.wetted_length missing: the screw-barrel friction (3)-(4) is left out of the force balance")
     # eq. (1) with (5): m_s a = A_ac p_ac - 2 A_ci p_ci - F_fr  (gauge pressures)
@@ -237,9 +231,9 @@ class BulkModulusFitter:
         if any(d.source != "melt_pressure" for d in data):
             uses += ["friction", f"polymers.{polymer}.screw_friction", "constants.cylinder_area", "constants.moving_mass"]
         uses.append("constants.screw_dead_length")
-        x_s0_given = has_parameter(profile, ("constants", "screw_dead_length"))
+        x_s0_given = has_value(profile, "constants.screw_dead_length")
         # not given: a start only, a quarter of the screw diameter (the bundled 40 mm screw's 10 mm)
-        x_s0 = float(profile["constants"]["screw_dead_length"]["value"]) if x_s0_given else 0.25 * constant(profile, "screw_diameter", "bulk-modulus")
+        x_s0 = constant(profile, "screw_dead_length", "bulk-modulus") if x_s0_given else 0.25 * constant(profile, "screw_diameter", "bulk-modulus")
         contacts = sorted(d.contact for d in data)
         volumes = [contacts[0]]
         for c in contacts[1:]:
@@ -305,7 +299,8 @@ class BulkModulusFitter:
         resid = residual(final.params, keep)
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)
-        errs, corr, atb = lmfit_report(final, names, infl)
+        rep = param_report(final, names, infl)
+        errs, corr, atb = rep.stderr, rep.correlations, rep.at_bound
         vals = final.params.valuesdict()
         bm = {}
         for k in ("beta0", "beta1", "beta2"):
@@ -392,9 +387,9 @@ class BulkModulusFitter:
         from imm_ident.fitters.pump import ETA_PRIORS, fit_volume_balance, oil_poly, pooled_flow_samples, priors, supply_metrics
 
         warnings: list[str] = []
-        eta0 = parameter(profile, ("pump", "eta_vol0"), "bulk-modulus", "pump")
-        etan = parameter(profile, ("pump", "eta_voln"), "bulk-modulus", "pump")
-        p_voln = parameter(profile, ("pump", "p_voln"), "bulk-modulus", "pump")
+        eta0 = value(profile, "pump.eta_vol0", needed_by="bulk-modulus")
+        etan = value(profile, "pump.eta_voln", needed_by="bulk-modulus")
+        p_voln = value(profile, "pump.p_voln", needed_by="bulk-modulus")
         # one zero error per transducer, pooled over the dry runs (as the pump fit does)
         samples, pooled, w_off = pooled_flow_samples(logs, profile, "bulk-modulus")
         warnings.extend(w_off)
@@ -403,7 +398,7 @@ class BulkModulusFitter:
         comp = [s for s in samples if s.t.size]
         A = constant(profile, "cylinder_area", "bulk-modulus")
         V0 = constant(profile, "cylinder_volume_at_zero", "bulk-modulus")
-        x_stop = constant(profile, "end_stop_position", "bulk-modulus") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+        x_stop = value(profile, "constants.end_stop_position", needed_by="bulk-modulus", default=0.0)
 
         def at_stop(s):
             return ((V0 - s.V_ci / 2.0) / A < x_stop + 1e-3) & (s.dp_ci > 1e6)
@@ -427,7 +422,8 @@ class BulkModulusFitter:
         )
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)
-        errs, corr, atb = lmfit_report(final, names, infl)
+        rep = param_report(final, names, infl)
+        errs, corr, atb = rep.stderr, rep.correlations, rep.at_bound
         vals = final.params.valuesdict()
         sl = {}
         for k in ("beta0", "beta1", "beta2"):

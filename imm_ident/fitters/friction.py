@@ -17,9 +17,8 @@ friction (2) vanishes and any pressure would accelerate the screw.
 
 Machines with `machine.drive: valve` are handed to `imm_ident.fitters.friction_valve`.
 
-This module also holds the helpers the other servo-pump fitters (`pump`,
-`bulk_modulus`) share: profile look-ups, putting a log on one time base, smoothing
-derivatives, run finding and the offset estimate.
+The log preparation it shares with the other servo-pump fitters is in
+`imm_ident.fitters.core` (`servo_logs`, `signals`).
 """
 
 from __future__ import annotations
@@ -31,327 +30,23 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from imm_ident.errors import BadInput, FitFailed, LogError, ProfileError
+from imm_ident.errors import FitFailed
 from imm_ident.fitters.base import Estimate, FitResult, Segment
-from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_warnings, pool_offsets, runs, standstill, zero_reading
+from imm_ident.fitters.core.access import constant, has_value
 from imm_ident.fitters.core.checks import Check, at_bound, better_than_constant, better_than_start, finite, groups_unbiased, judge, pushed_to_bound, share_kept, unbiased
+from imm_ident.fitters.core.estimates import estimate, fit_metrics, param_report
+from imm_ident.fitters.core.lmfit_stats import correlation_warnings
+from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_warnings, pool_offsets, runs
+from imm_ident.fitters.core.servo_logs import Signals, check_logs, prepare, quieter_velocity, slow_channels_cubic, zero_flow_reading
+from imm_ident.fitters.core.signals import despike, grow, odd_window, quieter, smooth, velocity_noise
 from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
 from imm_ident.fitters.core.upstream import has_parameter, parameter
 
-__all__ = ["PooledOffset", "ZeroReading", "effective_samples_factor", "has_parameter", "offset_warnings", "parameter", "pool_offsets", "runs"]
-
-# --------------------------------------------------------------------------------------
-# shared helpers of the servo-pump fitters
-# --------------------------------------------------------------------------------------
-
-
-def constant(profile: dict[str, Any], name: str, needed_by: str) -> float:
-    """A construction constant [SI] of profile.md, or a one-line ProfileError naming it."""
-    try:
-        return float(profile["constants"][name]["value"])
-    except (KeyError, TypeError, ValueError):
-        raise ProfileError(
-            f"profile has no constants.{name} (needed by `imm-ident fit {needed_by}`; it is construction data: add it to the profile's constants)"
-        ) from None
-
-
-def ambient(profile: dict[str, Any]) -> float:
-    """Ambient (= tank) pressure p0 [Pa]; 101325 Pa when the profile does not say (logs.md)."""
-    try:
-        return float(profile["constants"]["ambient_pressure"]["value"])
-    except (KeyError, TypeError, ValueError):
-        return 101325.0
-
-
-def check_logs(logs: Sequence[Any], kinds: tuple[str, ...], needed_by: str) -> None:
-    if not logs:
-        raise BadInput(f"`imm-ident fit {needed_by}` needs at least one log of kind {' or '.join(kinds)}")
-    for log in logs:
-        log.require_experiment(*kinds)
-
-
-def odd_window(rate: float, seconds: float, minimum: int = 5) -> int:
-    n = max(minimum, int(round(rate * seconds)))
-    return n if n % 2 else n + 1
-
-
-def smooth(y: np.ndarray, window: int, deriv: int = 0, dt: float = 1.0) -> np.ndarray:
-    """Savitzky-Golay smoothing / derivative (zero phase); quadratic polynomials."""
-    from scipy.signal import savgol_filter
-
-    if y.size < window:
-        window = y.size if y.size % 2 else y.size - 1
-    if window < 3:
-        return np.gradient(y, dt) if deriv == 1 else (np.zeros_like(y) if deriv else y.copy())
-    order = 3 if deriv >= 2 and window > 5 else 2
-    # mirror at the ends (fast); the fitters leave the first and last windows out
-    return savgol_filter(y, window, order, deriv=deriv, delta=dt, mode="mirror")
-
-
-def despike(y: np.ndarray, size: int = 7, k: float = 8.0) -> tuple[np.ndarray, int]:
-    """Single-sample outliers replaced from their neighbours (a Hampel filter that keeps
-    the signal's own corners and peaks).
-
-    A sample is a spike when it lies further than k robust sigmas (of the whole signal's
-    deviation from its running median over `size` samples) from that median *and*
-    outside, by as much, the range of what its neighbours say: the medians of the
-    `size` // 2 samples before and after it, and the straight lines through the two
-    samples on either side, extrapolated to it. The second test keeps what a slow
-    logging rate makes sharp: at 250 Hz a pressure step of 40 bar over 50 ms moves 3 bar
-    a sample and its overshoot peaks within two samples; both are that far from the
-    running median, but they lie between their neighbours or on the lines through them.
-    Replacing them (the running median alone) cut the corners and peaks of the
-    compression steps against the end stop, at random with the noise, and biased
-    eta_voln by -1 point. A spike is replaced by the mean of the two neighbour medians.
-    Two adjacent spikes vouch for each other and are left to the robust fits. Returns
-    the cleaned copy and the count.
-    """
-    from scipy.ndimage import median_filter
-
-    y = np.asarray(y, dtype=float)
-    if y.size < 3 * size:
-        return y.copy(), 0
-    med = median_filter(y, size=size, mode="nearest")
-    d = y - med
-    s = 1.4826 * float(np.median(np.abs(d)))
-    if s <= 0:  # a quantized, mostly constant signal: nothing to tell spikes by
-        return y.copy(), 0
-    bad = np.abs(d) > k * s
-    bad[:2] = bad[-2:] = False
-    if not bad.any():
-        return y.copy(), 0
-    h = max(1, size // 2)
-    i = np.flatnonzero(bad)
-    pad = np.pad(y, h, mode="edge")
-    win = np.lib.stride_tricks.sliding_window_view(pad, h)
-    # medians of the h samples before and after each candidate (itself excluded)
-    left = np.median(win[i], axis=1)
-    right = np.median(win[i + h + 1], axis=1)
-    near = np.stack([left, right, y[i - 1], y[i + 1], 2 * y[i - 1] - y[i - 2], 2 * y[i + 1] - y[i + 2]])
-    outside = np.maximum(near.min(axis=0) - y[i], y[i] - near.max(axis=0))
-    spike = outside > k * s
-    out = y.copy()
-    out[i[spike]] = 0.5 * (left[spike] + right[spike])
-    return out, int(spike.sum())
-
-
-def grow(mask: np.ndarray, n: int) -> np.ndarray:
-    """True wherever a True of `mask` lies within n samples."""
-    if n <= 0 or not mask.any():
-        return mask.copy()
-    k = np.ones(2 * n + 1)
-    return np.convolve(mask.astype(float), k, mode="same") > 0.5
-
-
-DESPIKE = ("cylinder_pressure", "pump_pressure", "melt_pressure", "motor_torque")
-
-
-@dataclass
-class Signals:
-    """One log on one uniform time base, smoothed, with derivatives (SI, gauge)."""
-
-    name: str
-    t: np.ndarray
-    dt: float
-    raw: dict[str, np.ndarray]  # resampled, not smoothed
-    x: np.ndarray  # smoothed screw position [m]
-    v: np.ndarray  # smoothed screw velocity [m/s]
-    a: np.ndarray  # screw acceleration [m/s^2]
-    window: int  # samples of the smoothing window of v
-    window_a: int  # samples of the smoothing window of a and of the pressures
-    velocity_derived: bool
-    experiment: str = ""
-    spikes: dict[str, int] | None = None  # single-sample outliers removed per channel
-
-    def smooth(self, name: str, wide: bool = True, deriv: int = 0) -> np.ndarray:
-        """Channel `name` smoothed; deriv=1 differentiates the smoothed signal, so that
-        every term of a balance passes the same linear filter and the balance holds."""
-        y = smooth(self.raw[name], self.window_a if wide else self.window, 0, self.dt)
-        for _ in range(deriv):
-            y = np.gradient(y, self.dt)
-        return y
-
-
-def slow_channels_cubic(df: Any, chans: dict[str, Any], rate: float) -> None:
-    """Channels logged slower than `rate` put on the grid by a cubic spline, in place.
-
-    The log's resampling is linear. Between the samples of a slower channel (a drive's
-    speed over the fieldbus at half the base rate) a straight line cuts every curve:
-    on a sinusoid of angular frequency w sampled every dt it lowers the amplitude by
-    about (w dt)^2 / 12 on average, 1.7 % for the 9 Hz oscillation of a pressure loop at
-    125 Hz. The balances that compare such a channel with a faster one (the pump's flow
-    against the pressure's rise) then see a gain that is not there, and the oil's
-    compliance takes it (the supply line's beta1 2.7 against 4 on noise-free logs). A
-    cubic spline's error goes as dt^4: the same channel then agrees with the base-rate
-    ones as a base-rate channel would.
-    """
-    from scipy.interpolate import CubicSpline
-
-    t = df.index.to_numpy(dtype=float)
-    for name in df.columns:
-        ch = chans[name]
-        # the mean rate (cheaper than the median spacing, and the same for a slower clock)
-        if ch.t.size >= 4 and (ch.t.size - 1) / max(ch.t[-1] - ch.t[0], 1e-300) < 0.95 * rate and np.all(np.diff(ch.t) > 0):
-            inside = (t >= ch.t[0]) & (t <= ch.t[-1])
-            y = np.full(t.size, np.nan)
-            y[inside] = CubicSpline(ch.t, ch.values)(t[inside])
-            df[name] = y
-
-
-def prepare(log: Any, required: Sequence[str], optional: Sequence[str], needed_by: str, *, t_v: float = 0.025, t_a: float = 0.05) -> Signals:
-    """Resample `log` on the fastest rate of its required channels; smooth x, v, a.
-
-    Velocity comes from `screw_velocity` when the log has it, else from the derivative
-    of `screw_position` (Savitzky-Golay over `t_v` seconds); acceleration and the
-    pressures are smoothed over `t_a` seconds.
-    """
-    from dataclasses import replace
-
-    log.require(*required, needed_by=f"`imm-ident fit {needed_by}`")
-    names = list(dict.fromkeys([*required, *[c for c in optional if c in log]]))
-    rate = max(log[c].rate for c in required)
-    if not math.isfinite(rate) or rate <= 0:
-        raise LogError(f"channel '{required[0]}' has too few samples", path=log.path)
-    # analog transducers spike (EMI, ADC glitches); encoders and set points do not. On
-    # the channel's own samples: resampling a jittered clock splits a spike over two
-    # neighbours, which then vouch for each other
-    spikes = {}
-    chans = dict(log.channels)
-    for c in names:
-        if c in DESPIKE:
-            vals, spikes[c] = despike(log[c].values)
-            chans[c] = replace(log[c], values=vals)
-        else:
-            spikes[c] = 0
-    df = replace(log, channels=chans).resample(rate=rate, channels=names)
-    slow_channels_cubic(df, chans, rate)
-    df = df.dropna()
-    if len(df) < 50:
-        raise LogError("fewer than 50 samples where all needed channels overlap", path=log.path)
-    t = df.index.to_numpy(dtype=float)
-    dt = float(np.median(np.diff(t)))
-    raw = {c: df[c].to_numpy(dtype=float) for c in df.columns}
-    w = odd_window(1.0 / dt, t_v)
-    wa = odd_window(1.0 / dt, t_a)
-    x = smooth(raw["screw_position"], w, 0, dt) if "screw_position" in raw else None
-    # the acceleration is the derivative of the velocity smoothed like the pressures
-    # (window t_a), so that the force balance holds for the smoothed signals
-    if "screw_velocity" in raw:
-        v = smooth(raw["screw_velocity"], w, 0, dt)
-        a = np.gradient(smooth(raw["screw_velocity"], wa, 0, dt), dt)
-        derived = False
-    elif "screw_position" in raw:
-        v = smooth(raw["screw_position"], w, 1, dt)
-        a = np.gradient(np.gradient(smooth(raw["screw_position"], wa, 0, dt), dt), dt)
-        derived = True
-    else:
-        v = a = None
-        derived = False
-    return Signals(log.name, t, dt, raw, x, v, a, w, wa, derived, str(log.experiment), spikes)
-
-
-def velocity_noise(v: np.ndarray, dt: float) -> float:
-    """Robust noise of a velocity signal [m/s]: the standard deviation (1.4826 times the
-    median absolute value) of its deviation from itself smoothed over 0.1 s. Transients
-    and stick-slip move a signal and its smoothed self alike, so they count little;
-    differences of neighbouring samples (`segments.noise_sigma`) would count the jumps."""
-    wide = odd_window(1.0 / dt, 0.1)
-    return 1.4826 * float(np.median(np.abs(v - smooth(v, wide, 0, dt))))
-
-
-def quieter(v_meas: np.ndarray, v_x: np.ndarray, dt: float) -> tuple[np.ndarray, bool]:
-    """The less noisy (`velocity_noise`) of a logged velocity `v_meas` and the derivative
-    of the position `v_x` [m/s], and whether it is the derivative."""
-    if velocity_noise(v_x, dt) >= velocity_noise(v_meas, dt):
-        return v_meas, False
-    return v_x, True
-
-
-def quieter_velocity(sig: Signals) -> Signals:
-    """`sig` with v and a from whichever of screw_velocity and the derivative of
-    screw_position is the less noisy (a velocity transducer at 250 Hz scatters by
-    0.4 mm/s where a 1 um encoder's derivative over 25 ms scatters by 0.01 mm/s).
-
-    The noise of each is `velocity_noise`. Only when the log has both; `sig` unchanged
-    otherwise.
-    """
-    from dataclasses import replace
-
-    if sig.velocity_derived or sig.x is None or "screw_velocity" not in sig.raw:
-        return sig
-    v_x = smooth(sig.raw["screw_position"], sig.window, 1, sig.dt)
-    if not quieter(sig.v, v_x, sig.dt)[1]:
-        return sig
-    a_x = np.gradient(np.gradient(smooth(sig.raw["screw_position"], sig.window_a, 0, sig.dt), sig.dt), sig.dt)
-    return replace(sig, v=v_x, a=a_x, velocity_derived=True)
-
-
-def zero_flow_reading(sig: Signals, channel: str, x_stop: float, *, v_still: float = 5e-4, n_still: float = 0.2) -> ZeroReading | None:
-    """The zero error of a pressure sensor from the standstills of a dry run.
-
-    A standstill of a dry run (`core.offsets.standstill`, however short): the screw at
-    rest away from the end stop and, when the log has it, the pump standing. With the
-    barrel empty nothing else holds the screw, so the injection chamber is at tank
-    pressure and the mean reading is the sensor's zero error. None when the log has no
-    such stretch (melt cushion and injection logs never have: the melt may hold the screw).
-    """
-    if sig.experiment != "dry_run":
-        return None
-    still = standstill(sig.t, sig.raw["screw_position"], speed=sig.raw.get("pump_speed"), v_still=v_still, n_still=n_still)
-    still &= sig.x > x_stop + 2e-3
-    return zero_reading(sig.name, sig.t, sig.raw[channel], still)
-
-
-def lmfit_report(result: Any, names: Sequence[str], inflate: float = 1.0) -> tuple[dict[str, float | None], dict[tuple[str, str], float], list[str]]:
-    """Stderr (scaled by sqrt(inflate)), correlations and at-bound notes of an lmfit result."""
-    errs: dict[str, float | None] = {}
-    corr: dict[tuple[str, str], float] = {}
-    atb: list[str] = []
-    for n in names:
-        p = result.params[n]
-        e = p.stderr
-        errs[n] = None if e is None or not np.isfinite(e) else float(e) * math.sqrt(inflate)
-        span = (p.max - p.min) if np.isfinite(p.max - p.min) else abs(p.value) + 1.0
-        tol = 1e-6 * max(span, abs(p.value), 1e-30)
-        if (np.isfinite(p.min) and abs(p.value - p.min) <= tol) or (np.isfinite(p.max) and abs(p.value - p.max) <= tol):
-            atb.append(n)
-    for i, a in enumerate(names):
-        pa = result.params[a]
-        if pa.correl is None:
-            continue
-        for b in names[i + 1 :]:
-            c = pa.correl.get(b)
-            if c is not None and np.isfinite(c):
-                corr[(a, b)] = float(c)
-    return errs, corr, atb
-
-
-def estimate(value: float, unit: str, stderr: float | None, at_bound: bool, why: str = "singular covariance") -> Estimate:
-    if at_bound:
-        return Estimate(value, unit, None, "at a bound of the fit")
-    if stderr is None:
-        return Estimate(value, unit, None, why)
-    return Estimate(value, unit, stderr)
-
-
-def fit_metrics(y: np.ndarray, yfit: np.ndarray, nvarys: int) -> dict[str, float]:
-    r = y - yfit
-    rmse = float(np.sqrt(np.mean(r**2)))
-    span = float(np.ptp(y)) or 1.0
-    ss = float(np.sum((y - y.mean()) ** 2)) or 1.0
-    n = int(y.size)
-    return {
-        "rmse": rmse,
-        "nrmse": rmse / span,
-        "r2": 1.0 - float(np.sum(r**2)) / ss,
-        "n_samples": n,
-        "n_params": nvarys,
-    }
-
-
-def correlation_warnings(corr: dict[tuple[str, str], float], limit: float = 0.95) -> list[str]:
-    return [f"parameters {a} and {b} are correlated ({c:+.3f}); the logs do not separate them well" for (a, b), c in corr.items() if abs(c) > limit]
-
+# the servo fitters' toolkit lived here: its names stay importable from this module
+__all__ = [
+    "FrictionFitter", "PooledOffset", "Signals", "ZeroReading", "balanced_subsample", "despike", "effective_samples_factor", "has_parameter",
+    "odd_window", "offset_warnings", "parameter", "pool_offsets", "quieter", "quieter_velocity", "runs", "slow_channels_cubic", "smooth", "velocity_noise",
+]
 
 # --------------------------------------------------------------------------------------
 # friction
@@ -387,7 +82,7 @@ def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, m
     """
     A_ci = constant(profile, "cylinder_area", "friction")
     m_s = constant(profile, "moving_mass", "friction")
-    x_stop = constant(profile, "end_stop_position", "friction") if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+    x_stop = constant(profile, "end_stop_position", "friction") if has_value(profile, "constants.end_stop_position") else 0.0
     sig = quieter_velocity(prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction"))
     info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt, "spikes": sum((sig.spikes or {}).values())}
     reading = zero_flow_reading(sig, "cylinder_pressure", x_stop)
@@ -709,7 +404,8 @@ class FrictionFitter:
         resid = residual(final.params, v[keep], F[keep])
         inflate = effective_samples_factor(resid)
         names = ["d_v", "d_q", "d_c", "v_t0"]
-        errs, corr, atb = lmfit_report(final, names)  # the weights carry the correlated scatter
+        rep = param_report(final, names)  # the weights carry the correlated scatter
+        errs, corr, atb = dict(rep.stderr), rep.correlations, rep.at_bound
         vals = {n: float(final.params[n].value) for n in names}
         if pooled is not None:
             # the pressure offset's own error moves the force of a log as a whole: its

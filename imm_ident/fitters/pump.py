@@ -48,29 +48,13 @@ from imm_ident.errors import FitFailed
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core.checks import Check, better_than_constant, judge, lmfit_checks
 from imm_ident.fitters.core.upstream import defaults
-from imm_ident.fitters.friction import (
-    ambient,
-    check_logs,
-    constant,
-    correlation_warnings,
-    despike,
-    effective_samples_factor,
-    estimate,
-    fit_metrics,
-    grow,
-    has_parameter,
-    lmfit_report,
-    odd_window,
-    prepare,
-    runs,
-    PooledOffset,
-    Signals,
-    ZeroReading,
-    offset_warnings,
-    pool_offsets,
-    smooth,
-    zero_flow_reading,
-)
+from imm_ident.fitters.core.access import ambient, constant, has_value, value
+from imm_ident.fitters.core.estimates import estimate, fit_metrics, param_report
+from imm_ident.fitters.core.lmfit_stats import correlation_warnings
+from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_warnings, pool_offsets, runs
+from imm_ident.fitters.core.servo_logs import Signals, check_logs, prepare, zero_flow_reading
+from imm_ident.fitters.core.signals import despike, grow, odd_window, smooth
+from imm_ident.fitters.core.stats import effective_samples_factor
 
 KINDS = ("dry_run", "melt_cushion")
 
@@ -82,11 +66,10 @@ KINDS = ("dry_run", "melt_cushion")
 
 def oil_poly(profile: dict[str, Any], cavity: str) -> tuple[float, float, float] | None:
     """beta0, beta1, beta2 of `oil.<cavity>` in the profile, or None when absent."""
-    try:
-        node = profile["oil"][cavity]
-        return tuple(float(node[k]["value"]) for k in ("beta0", "beta1", "beta2"))  # type: ignore[return-value]
-    except (KeyError, TypeError, ValueError):
+    keys = [("oil", cavity, k) for k in ("beta0", "beta1", "beta2")]
+    if not all(has_value(profile, k) for k in keys):
         return None
+    return tuple(value(profile, k, needed_by="pump") for k in keys)  # type: ignore[return-value]
 
 
 def priors(profile: dict[str, Any], paths: dict[str, tuple[str, ...]]) -> dict[str, tuple[float, float]]:
@@ -189,13 +172,12 @@ class FlowSamples:
 
 def valve_drop_coefficient(profile: dict[str, Any]) -> float | None:
     """k of the valve drop p_p - p_ci = k Q |Q| [Pa s^2/m^6], eq. (13a) fully open, or None."""
-    c = profile.get("constants") or {}
-    try:
-        aA = float(c["valve_contraction"]["value"]) * float(c["valve_area"]["value"])
-        # the density enters the valve drop only; without one, the sourced default
-        rho = float(profile["oil"]["density"]["value"]) if has_parameter(profile, ("oil", "density")) else defaults()["oil.density"].value
-    except (KeyError, TypeError, ValueError):
+    keys = ("constants.valve_contraction", "constants.valve_area")
+    if not all(has_value(profile, k) for k in keys):
         return None
+    aA = value(profile, keys[0], needed_by="pump") * value(profile, keys[1], needed_by="pump")
+    # the density enters the valve drop only; without one, the sourced default
+    rho = value(profile, "oil.density", needed_by="pump", default=defaults()["oil.density"].value)
     return rho / (2.0 * aA * aA) if aA > 0 else None
 
 
@@ -210,7 +192,7 @@ def flow_signals(log: Any, needed_by: str) -> Signals:
 
 def zero_readings(sig: Signals, profile: dict[str, Any]) -> dict[str, ZeroReading | None]:
     """The zero readings of both pressure transducers in one prepared log (dry runs)."""
-    x_stop = float(profile["constants"]["end_stop_position"]["value"]) if has_parameter(profile, ("constants", "end_stop_position")) else 0.0
+    x_stop = value(profile, "constants.end_stop_position", needed_by="pump", default=0.0)
     return {ch: zero_flow_reading(sig, ch, x_stop) for ch in PRESSURES}
 
 
@@ -725,8 +707,8 @@ class PumpFitter:
         elif oil["cylinder"] is not None:
             uses.append("oil.cylinder")
         p_max = max(float(np.max(s.p_p)) for s in samples)
-        if has_parameter(profile, ("pump", "p_voln")):
-            p_voln = float(profile["pump"]["p_voln"]["value"])
+        if has_value(profile, "pump.p_voln"):
+            p_voln = value(profile, "pump.p_voln", needed_by="pump")
             p_voln_given = True
             uses.append("pump.p_voln")
         else:
@@ -747,7 +729,8 @@ class PumpFitter:
         )
         names = [n for n, p in final.params.items() if p.vary]
         infl = effective_samples_factor(resid)
-        errs, c2, atb = lmfit_report(final, names, infl)
+        rep = param_report(final, names, infl)
+        errs, c2, atb = rep.stderr, rep.correlations, rep.at_bound
         corr.update({k: v for k, v in c2.items() if k[0].startswith("eta") and k[1].startswith("eta")} if not vary_oil else c2)
         supply = sorted({s.supply for s in samples})
         metrics.update(supply_metrics(samples))
@@ -971,7 +954,8 @@ class PumpFitter:
         names = ["inertia", "d_c_mot", "d_v_mot"] + [f"eta_hm_{k}" for k in range(knots.size)]
         resid = residual(final.params)
         infl = effective_samples_factor(resid)
-        errs, c2, atb = lmfit_report(final, names, infl)
+        rep = param_report(final, names, infl)
+        errs, c2, atb = rep.stderr, rep.correlations, rep.at_bound
         for nme, unit in (("inertia", "kg m^2"), ("d_c_mot", "N m"), ("d_v_mot", "N m s")):
             params[nme] = estimate(final.params[nme].value, unit, errs[nme], nme in atb)
             if nme in atb:
