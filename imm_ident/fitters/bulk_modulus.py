@@ -391,8 +391,9 @@ class BulkModulusFitter:
         etan = value(profile, "pump.eta_voln", needed_by="bulk-modulus")
         p_voln = value(profile, "pump.p_voln", needed_by="bulk-modulus")
         # one zero error per transducer, pooled over the dry runs (as the pump fit does)
-        samples, pooled, w_off = pooled_flow_samples(logs, profile, "bulk-modulus")
-        warnings.extend(w_off)
+        flows = pooled_flow_samples(logs, profile, "bulk-modulus")
+        samples, pooled = flows.samples, flows.offsets
+        warnings.extend(flows.warnings)
         p0 = ambient(profile)
         # the compression phases: the screw at rest against the stop, the pressure rising
         comp = [s for s in samples if s.t.size]
@@ -416,13 +417,13 @@ class BulkModulusFitter:
         prior = priors(profile, ETA_PRIORS)
         if prior:
             warnings.append("the profile's fitted " + " and ".join(f"pump.{k}" for k in prior) + " fitted again alongside the oil, each held to its value within its stderr")
-        final, keep, resid, model, vb_checks = fit_volume_balance(
+        vb = fit_volume_balance(
             comp, profile, vary_eta=False, vary_oil=True, p_voln=p_voln, eta=(eta0, etan),
             oil={"cylinder": cyl, **({"supply_line": sup} if sup else {})}, needed_by="bulk-modulus", vary=("supply_line",), prior=prior,
         )
+        final, resid = vb.result, vb.resid
         names = [n for n, p in final.params.items() if p.vary]
-        infl = effective_samples_factor(resid)
-        rep = param_report(final, names, infl)
+        rep = param_report(final, names, effective_samples_factor(resid))
         errs, corr, atb = rep.stderr, rep.correlations, rep.at_bound
         vals = final.params.valuesdict()
         sl = {}
@@ -447,7 +448,7 @@ class BulkModulusFitter:
         from imm_ident.fitters.pump import flow_metrics
 
         metrics = {
-            **{k: v for k, v in flow_metrics(comp, vals, model, keep, len(names)).items() if k in ("rmse", "nrmse", "r2")},  # volume per block [m^3]
+            **{k: v for k, v in flow_metrics(comp, vals, vb.model, vb.keep, len(names)).items() if k in ("rmse", "nrmse", "r2")},  # volume per block [m^3]
             "n_samples": int(sum(s.t.size for s in comp)),
             "n_blocks": int(resid.size),
             "p_max": p_hi,
@@ -469,8 +470,8 @@ class BulkModulusFitter:
             segments=tuple(segments),
             uses=("pump.eta_vol0", "pump.eta_voln", "pump.p_voln", "oil.cylinder", "constants.cylinder_area", "constants.cylinder_volume_at_zero", "constants.supply_line_volume", "constants.pump_displacement"),
             ok=True,
-            plot_data={"kind": "oil", "samples": comp, "values": vals, "model": model},
-        ), vb_checks)
+            plot_data={"kind": "oil", "samples": comp, "values": vals, "model": vb.model},
+        ), vb.checks)
 
     # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
