@@ -17,14 +17,12 @@ friction (2) vanishes and any pressure would accelerate the screw.
 
 Machines with `machine.drive: valve` are handed to `imm_ident.fitters.friction_valve`.
 
-The log preparation it shares with the other servo-pump fitters is in
-`imm_ident.fitters.core` (`servo_logs`, `signals`).
+This module is the fit; `strokes` makes its samples, `plots` its figures.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -32,182 +30,17 @@ import numpy as np
 
 from imm_ident.errors import FitFailed
 from imm_ident.fitters.base import Estimate, FitResult, Segment
-from imm_ident.fitters.core.access import constant, has_value
+from imm_ident.fitters.core.access import constant
 from imm_ident.fitters.core.checks import Check, at_bound, better_than_constant, better_than_start, finite, groups_unbiased, judge, pushed_to_bound, share_kept, unbiased
 from imm_ident.fitters.core.estimates import estimate, fit_metrics, param_report
 from imm_ident.fitters.core.lmfit_stats import correlation_warnings
-from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_warnings, pool_offsets, runs
-from imm_ident.fitters.core.servo_logs import Signals, check_logs, prepare, quieter_velocity, slow_channels_cubic, zero_flow_reading
-from imm_ident.fitters.core.signals import despike, grow, odd_window, quieter, smooth, velocity_noise
+from imm_ident.fitters.core.offsets import offset_warnings, pool_offsets
+from imm_ident.fitters.core.servo_logs import check_logs
 from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
-from imm_ident.fitters.core.upstream import has_parameter, parameter
+from imm_ident.fitters.friction.plots import FrictionFigure, plot_friction
+from imm_ident.fitters.friction.strokes import UNITS, Plateau, StrokeData, balanced_subsample, linear_fit, on_plateau, overlap_offset, plateau_index, plateau_line, stroke_samples
 
-# the servo fitters' toolkit lived here: its names stay importable from this module
-__all__ = [
-    "FrictionFitter", "PooledOffset", "Signals", "ZeroReading", "balanced_subsample", "despike", "effective_samples_factor", "has_parameter",
-    "odd_window", "offset_warnings", "parameter", "pool_offsets", "quieter", "quieter_velocity", "runs", "slow_channels_cubic", "smooth", "velocity_noise",
-]
-
-# --------------------------------------------------------------------------------------
-# friction
-# --------------------------------------------------------------------------------------
-
-UNITS = {"d_v": "N s/m", "d_q": "N s^2/m^2", "d_c": "N", "v_t0": "m/s"}
-
-
-@dataclass
-class StrokeData:
-    """Samples of the injection strokes of one log that enter the friction fit."""
-
-    log: str
-    t: np.ndarray
-    v: np.ndarray
-    force: np.ndarray  # F_fr from (1) and (5) [N]
-    plateaus: list[tuple[float, float, float, float]]  # t0, t1, mean v, mean F
-
-    def shifted(self, dF: float) -> "StrokeData":
-        """The same samples with the force shifted by dF [N] (another pressure offset:
-        dF = 2 A_ci d(offset))."""
-        return StrokeData(self.log, self.t, self.v, self.force + dF, [(a, b, vm, F + dF) for a, b, vm, F in self.plateaus])
-
-
-def stroke_samples(log: Any, profile: dict[str, Any], *, v_move: float = 1e-3, min_stroke: float = 0.1, offset: float = 0.0) -> tuple[StrokeData, dict[str, Any]]:
-    """The friction force of the injection strokes of one dry run, and what was found.
-
-    F_fr = -2 A_ci (p_ci - offset) - m_s a over the samples with v_s < -v_move, the screw
-    off the end stop, in strokes of at least `min_stroke` seconds; samples near a
-    pull-back (v_s > v_move) or near the end stop are left out. The log's own zero
-    reading of the cylinder pressure is `info["reading"]` (a `ZeroReading` or None):
-    the fitter pools those of all logs and shifts the force with `StrokeData.shifted`.
-    """
-    A_ci = constant(profile, "cylinder_area", "friction")
-    m_s = constant(profile, "moving_mass", "friction")
-    x_stop = constant(profile, "end_stop_position", "friction") if has_value(profile, "constants.end_stop_position") else 0.0
-    sig = quieter_velocity(prepare(log, ["screw_position", "cylinder_pressure"], ["screw_velocity", "pump_speed"], "friction"))
-    info: dict[str, Any] = {"velocity_derived": sig.velocity_derived, "rate": 1.0 / sig.dt, "spikes": sum((sig.spikes or {}).values())}
-    reading = zero_flow_reading(sig, "cylinder_pressure", x_stop)
-    info["reading"] = reading
-    info["still"] = list(reading.stretches) if reading is not None else []
-    p = sig.smooth("cylinder_pressure") - offset
-    force = -2.0 * A_ci * p - m_s * sig.a  # eqs. (1) and (5) of [1] with p_ac = p0
-    near_stop = grow(sig.x < x_stop + 1e-3, sig.window_a)
-    near_pull = grow(sig.v > v_move, sig.window_a)
-    inj = (sig.v < -v_move) & ~near_stop & ~near_pull
-    strokes = [(i0, i1) for i0, i1 in runs(inj) if (i1 - i0) * sig.dt >= min_stroke]
-    info["strokes"] = [(float(sig.t[i0]), float(sig.t[i1 - 1])) for i0, i1 in strokes]
-    sel = np.zeros(sig.t.size, bool)
-    for i0, i1 in strokes:
-        # smoothing windows reach over the edges of a stroke: leave half a window out
-        h = sig.window_a // 2
-        sel[i0 + h : max(i0 + h, i1 - h)] = True
-    # constant-velocity plateaus: |a| small for at least 0.1 s, and the velocity smoothed
-    # over 0.1 s within 10 % (+ 0.5 mm/s) of its mean (the 25 ms velocity's own noise,
-    # a velocity transducer's or an encoder's at a slow rate, would hide a plateau)
-    plateaus = []
-    if sel.any():
-        vs = np.abs(sig.v[sel])
-        w_wide = odd_window(1.0 / sig.dt, 0.1)
-        v_wide = smooth(sig.v, w_wide, 0, sig.dt)
-        a_wide = smooth(sig.v, w_wide, 1, sig.dt)
-        a_thr = max(0.02, 0.05 * float(np.percentile(np.abs(a_wide[sel]), 99)))
-        flat = sel & (np.abs(a_wide) < a_thr)
-        for i0, i1 in runs(flat):
-            if (i1 - i0) * sig.dt >= 0.1:
-                vv = v_wide[i0:i1]
-                if np.ptp(vv) < 0.1 * np.abs(vv).mean() + 5e-4:
-                    vm = plateau_velocity(sig, i0, i1)
-                    plateaus.append((float(sig.t[i0]), float(sig.t[i1 - 1]), vm, float(np.median(force[i0:i1]))))
-        info["v_range"] = (float(vs.min()), float(vs.max()))
-    return StrokeData(log.name, sig.t[sel], sig.v[sel], force[sel], plateaus), info
-
-
-def plateau_velocity(sig: Signals, i0: int, i1: int) -> float:
-    """Mean screw velocity [m/s] over samples i0..i1-1: the distance travelled over the
-    time (the position's noise over the plateau's length, not the velocity's per sample);
-    the mean of the velocity channel when the log has no position."""
-    if sig.x is None or i1 - i0 < 2:
-        return float(np.mean(sig.v[i0:i1]))
-    t, x = sig.t[i0:i1], sig.raw["screw_position"][i0:i1]
-    return float(np.polyfit(t - t[0], x, 1)[0])
-
-
-def plateau_line(plateaus: Sequence[tuple]) -> tuple[float, float] | None:
-    """d_v, d_c of a straight line F = d_v v - d_c through the plateaus' mean forces.
-
-    `plateaus` are (log, t0, t1, mean v, mean F) of the injection strokes (v < 0). The
-    starting guess that knows nothing of the machine: with one speed the line is flat
-    (d_v = 0), without a plateau there is none.
-    """
-    if not plateaus:
-        return None
-    vm = np.array([p[3] for p in plateaus], float)
-    Fm = np.array([p[4] for p in plateaus], float)
-    if vm.size >= 2 and np.ptp(vm) > 0:
-        slope, icpt = np.polyfit(vm, Fm, 1)
-    else:
-        slope, icpt = 0.0, float(np.mean(Fm))
-    return max(float(slope), 0.0), max(-float(icpt), 0.0)
-
-
-def overlap_offset(log: StrokeData, values: dict[str, float], v_range: tuple[float, float]) -> tuple[float, float] | None:
-    """A log's force offset [N] against eq. (2) fitted to other logs, and its error.
-
-    `values` are d_v, d_q, d_c, v_t0 fitted to the logs whose zero is known, `v_range`
-    the |v_s| they covered [m/s]. Over the samples of `log` inside that range, the mean
-    difference of its force from (2) is its offset; the error is their scatter over the
-    square root of the effective number of independent samples. None with fewer than 20
-    shared samples.
-    """
-    from imm_ident.models.friction import cylinder_friction
-
-    m = (np.abs(log.v) >= v_range[0]) & (np.abs(log.v) <= v_range[1])
-    if int(m.sum()) < 20:
-        return None
-    r = log.force[m] - cylinder_friction(log.v[m], values["d_v"], values["d_q"], values["d_c"], values["v_t0"])  # eq. (2)
-    infl = effective_samples_factor(r)
-    return float(np.mean(r)), float(np.std(r, ddof=1) * math.sqrt(infl / r.size))
-
-
-def on_plateau(d: StrokeData) -> np.ndarray:
-    """True for the samples of `d` on one of its constant-velocity plateaus."""
-    return plateau_index(d) > 0
-
-
-def plateau_index(d: StrokeData) -> np.ndarray:
-    """1 + the index of the plateau each sample of `d` lies on, 0 for the transients."""
-    k = np.zeros(d.t.size, int)
-    for j, (t0, t1, _, _) in enumerate(d.plateaus):
-        k[(d.t >= t0) & (d.t <= t1)] = j + 1
-    return k
-
-
-def balanced_subsample(v: np.ndarray, n: int, bins: int = 24) -> np.ndarray:
-    """Indices of about `n` samples spread evenly over log |v| (at most n / occupied bins
-    from each of `bins` bins, evenly strided within it): a long slow plateau of one log
-    (80 % of all samples, say) would otherwise decide a robust fit alone and call the
-    other speeds outliers."""
-    lv = np.log(np.maximum(np.abs(v), 1e-12))
-    edges = np.linspace(lv.min(), lv.max() + 1e-12, bins + 1)
-    b = np.clip(np.digitize(lv, edges) - 1, 0, bins - 1)
-    occupied = np.unique(b)
-    cap = max(1, n // occupied.size)
-    out = []
-    for k in occupied:
-        idx = np.flatnonzero(b == k)
-        out.append(idx[:: max(1, idx.size // cap)])
-    return np.sort(np.concatenate(out))
-
-
-def _linear_fit(v: np.ndarray, F: np.ndarray, v_t0: float, w: np.ndarray | None = None, const: bool = False) -> tuple[np.ndarray, float]:
-    """d_v, d_q, d_c of eq. (2) (and a constant) for a fixed v_t0 by linear least squares."""
-    cols = [v, v * np.abs(v), np.tanh(v / v_t0)] + ([np.ones_like(v)] if const else [])
-    X = np.column_stack(cols)
-    if w is not None:
-        X = X * w[:, None]
-        F = F * w
-    coef = np.linalg.solve(X.T @ X + 1e-12 * np.eye(X.shape[1]) * np.trace(X.T @ X), X.T @ F)
-    r = F - X @ coef
-    return coef, float(np.dot(r, r))
+__all__ = ["FrictionFitter"]
 
 
 class FrictionFitter:
@@ -234,22 +67,20 @@ class FrictionFitter:
         check_logs(logs, ("dry_run",), "friction")
         warnings: list[str] = []
         data: list[StrokeData] = []
-        infos = []
         for log in logs:
-            d, info = stroke_samples(log, profile, v_move=self.v_move)
-            data.append(d)
-            infos.append(info)
-            if not info["strokes"]:
+            data.append(stroke_samples(log, profile, v_move=self.v_move))
+            if not data[-1].info.strokes:
                 warnings.append(f"{log.name}: no injection stroke found (v_s < 0 for 0.1 s off the end stop)")
         # one sensor, one zero error: the zero readings of all logs pooled (each log's
         # own scatters with the noise over its short rest, and differing offsets of logs
         # at different speeds go into d_v and d_q); logs without one take the pool's
-        pooled = pool_offsets([i["reading"] for i in infos])
+        infos = [d.info for d in data]
+        pooled = pool_offsets([i.reading for i in infos])
         overlap: dict[int, float] = {}  # log -> stderr [Pa] of a zero taken from shared speeds
         if pooled is not None:
             A_ci = constant(profile, "cylinder_area", "friction")
             data = [d.shifted(2.0 * A_ci * off) for d, off in zip(data, pooled.per_log)]
-            anchored = [k for k, i in enumerate(infos) if i["reading"] is not None]
+            anchored = [k for k, i in enumerate(infos) if i.reading is not None]
             ref = None
             if len(anchored) < len(logs):
                 # logs without a standstill: eq. (2) from the logs with one, and the speeds
@@ -257,9 +88,9 @@ class FrictionFitter:
                 ref = self.fit([logs[j] for j in anchored], profile)
                 v_ref = np.concatenate([np.abs(data[j].v) for j in anchored])
             for k, (log, info) in enumerate(zip(logs, infos)):
-                if info["reading"] is not None:
+                if info.reading is not None:
                     continue
-                est = overlap_offset(data[k], ref.plot_data["values"], (float(v_ref.min()), float(v_ref.max()))) if ref is not None and ref.ok else None
+                est = overlap_offset(data[k], ref.plot_data.values, (float(v_ref.min()), float(v_ref.max()))) if ref is not None and ref.ok else None
                 if est is not None:  # and the reference curve's own error (its d_c's, the pool's share in it)
                     est = (est[0], math.hypot(est[1], ref.params["d_c"].stderr or 0.0))
                 if est is not None and abs(est[0]) > 3.0 * est[1]:
@@ -273,10 +104,10 @@ class FrictionFitter:
                 else:
                     how = "" if est is None else f" (the speeds it shares with the others agree with it within {est[1] / (2e5 * A_ci):.3f} bar)"
                     warnings.append(f"{log.name}: no standstill (screw at rest off the end stop) to take the cylinder-pressure offset from; used that of the other logs{how}")
-            warnings.extend(offset_warnings("cylinder_pressure", pooled, [i["reading"] for i in infos]))
+            warnings.extend(offset_warnings("cylinder_pressure", pooled, [i.reading for i in infos]))
         v = np.concatenate([d.v for d in data]) if data else np.empty(0)
         F = np.concatenate([d.force for d in data]) if data else np.empty(0)
-        plateaus = [(d.log, *pl) for d in data for pl in d.plateaus]
+        plateaus = [pl for d in data for pl in d.plateaus]
         if v.size < 20:
             raise FitFailed("friction: no usable injection-stroke samples in the logs (need v_s < 0 off the end stop)")
 
@@ -293,7 +124,7 @@ class FrictionFitter:
         # offset c = -2 A_ci offset, kept only if the strokes determine it
         free_offset = pooled is None
         for vt in grid:
-            coef, c = _linear_fit(vs_, Fs_, vt, const=free_offset)
+            coef, c = linear_fit(vs_, Fs_, vt, const=free_offset)
             costs.append((c, vt, coef))
         costs.sort(key=lambda r: r[0])
         # three starts: the best of the grid, a start from the plateaus alone (a straight
@@ -412,7 +243,7 @@ class FrictionFitter:
             # share of each parameter's variance, by the linearised fit (J^+ of the shift)
             src = np.concatenate([np.full(d.v.size, k) for k, d in enumerate(data)])[keep]
             J = -wjacobian(final.params, v[keep], F[keep])[:, :4]
-            readings = [i["reading"] for i in infos]
+            readings = [i.reading for i in infos]
             own = {k: readings[k].stderr for k in range(len(infos)) if pooled.own_reading(k, readings)} | overlap
             # the logs sharing the pool's offset move together; each log with its own alone
             groups = [~np.isin(src, list(own))] + [src == k for k in own]
@@ -440,7 +271,7 @@ class FrictionFitter:
         for n in atb:
             warnings.append(f"{n} is at a bound of the fit ({vals[n]:.4g} {UNITS[n]})")
         warnings.extend(correlation_warnings(corr))
-        speeds = sorted({round(abs(pl[3]), 4) for pl in plateaus})
+        speeds = sorted({round(abs(pl.velocity), 4) for pl in plateaus})
         if len(plateaus) < 3:
             warnings.append(f"too few constant-velocity segments ({len(plateaus)}); at least 3 speeds are needed for d_v, d_q and d_c")
         if speeds and max(speeds) < 3.0 * min(speeds):
@@ -449,12 +280,12 @@ class FrictionFitter:
             )
         if n_out:
             warnings.append(f"{n_out} outlier samples (beyond {self.outlier_sigma:g} sigma) left out")
-        if any(i["velocity_derived"] for i in infos):
+        if any(i.velocity_derived for i in infos):
             warnings.append("screw_velocity derived from screw_position (smoothing derivative)")
 
         metrics = fit_metrics(F[keep], F[keep] - resid, 4 + int(fitted_offset is not None))
         metrics["n_outliers"] = n_out
-        metrics["n_spikes_removed"] = int(sum(i["spikes"] for i in infos))
+        metrics["n_spikes_removed"] = int(sum(i.spikes for i in infos))
         metrics["residual_correlation_samples"] = float(inflate)
         if pooled is not None:
             metrics["cylinder_pressure_offset"] = pooled.value
@@ -466,11 +297,11 @@ class FrictionFitter:
             metrics["cylinder_pressure_offset_stderr"] = float(fitted_offset[1])
         segments = []
         for d, info in zip(data, infos):
-            for t0, t1 in info["strokes"]:
+            for t0, t1 in info.strokes:
                 segments.append(Segment(d.log, t0, t1, "injection stroke"))
-            for t0, t1, vm, _ in d.plateaus:
-                segments.append(Segment(d.log, t0, t1, f"constant velocity {1e3 * vm:.4g} mm/s"))
-            for t0, t1 in info["still"]:
+            for pl in d.plateaus:
+                segments.append(Segment(d.log, pl.t0, pl.t1, f"constant velocity {1e3 * pl.velocity:.4g} mm/s"))
+            for t0, t1 in info.still:
                 segments.append(Segment(d.log, t0, t1, "zero flow (pressure offset)"))
         checks = self._checks(final, start_params, residual, (wresidual, wjacobian), v, F, keep, data, plateaus, inflate)
         return judge(FitResult(
@@ -484,11 +315,11 @@ class FrictionFitter:
             segments=tuple(segments),
             uses=("constants.cylinder_area", "constants.moving_mass", "constants.end_stop_position", "screw_position", "cylinder_pressure", "screw_velocity (optional)", "pump_speed (optional)"),
             ok=bool(final.success or final.nfev > 0) and all(np.isfinite(list(vals.values()))),
-            plot_data={"v": v, "F": F - final.params["force_offset"].value, "keep": keep, "values": vals, "plateaus": plateaus, "data": data},
+            plot_data=FrictionFigure(v, F - final.params["force_offset"].value, keep, vals, plateaus, data),
         ), checks)
 
     @staticmethod
-    def _checks(final: Any, starts: Sequence[Any], residual: Any, weighted: tuple[Any, Any], v: np.ndarray, F: np.ndarray, keep: np.ndarray, data: Sequence[StrokeData], plateaus: Sequence[tuple], inflate: float) -> list[Check]:
+    def _checks(final: Any, starts: Sequence[Any], residual: Any, weighted: tuple[Any, Any], v: np.ndarray, F: np.ndarray, keep: np.ndarray, data: Sequence[StrokeData], plateaus: Sequence[Plateau], inflate: float) -> list[Check]:
         """The friction fit's judgement of itself (`core.checks`), on every sample.
 
         Better than a constant over all samples (the outliers included: a fit that calls
@@ -508,7 +339,8 @@ class FrictionFitter:
         src = np.concatenate([np.full(d.v.size, k) for k, d in enumerate(data)])
         groups = [src == k for k in range(len(data))]
         labels = [d.log for d in data]
-        for lg, t0, t1, vm, _ in plateaus:
+        for pl in plateaus:
+            lg, t0, t1, vm = pl.log, pl.t0, pl.t1, pl.velocity
             d = next(x for x in data if x.log == lg)
             k = labels.index(lg)
             g = np.zeros(src.size, bool)
@@ -543,57 +375,11 @@ class FrictionFitter:
         return out
 
     # ----------------------------------------------------------------------------------
+
+    # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
         if "coulomb_force" in result.params or "breakaway_velocity" in result.params:
             from imm_ident.fitters.friction_valve import plot_valve_friction
 
             return plot_valve_friction(result, outdir)
-        if not isinstance(result.plot_data, dict) or "v" not in result.plot_data:
-            return []
-        from imm_ident.plotting import pyplot, save
-
-        plt = pyplot()
-
-        from imm_ident.models.friction import cylinder_friction
-
-        pd_ = result.plot_data
-        v, F, keep, vals = pd_["v"], pd_["F"], pd_["keep"], pd_["values"]
-        fig, (ax, axr) = plt.subplots(2, 1, figsize=(8, 7), height_ratios=[3, 1.3])
-        step = max(1, v.size // 20000)
-        ax.plot(1e3 * v[::step], F[::step], ".", ms=1.5, color="0.6", label="samples: -2 A_ci p_ci - m_s dv/dt")
-        if (~keep).any():
-            ax.plot(1e3 * v[~keep], F[~keep], "x", ms=3, color="C3", label="outliers (left out)")
-        pls = pd_["plateaus"]
-        if pls:
-            ax.plot([1e3 * p[3] for p in pls], [p[4] for p in pls], "o", color="C1", label="constant-velocity segments")
-        vg = np.linspace(min(v.min(), -1e-4), 0, 400)
-        ax.plot(1e3 * vg, cylinder_friction(vg, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"]), "C0", lw=2, label="eq. (2) fitted")
-        ax.set_xlabel("screw velocity v_s [mm/s]")
-        ax.set_ylabel("friction force F_fr [N]")
-        ax.set_title("friction: " + ", ".join(f"{k}={vals[k]:.4g}" for k in ("d_v", "d_q", "d_c", "v_t0")), fontsize=9)
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
-        res = F - cylinder_friction(v, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"])
-        axr.plot(1e3 * v[::step], res[::step], ".", ms=1.5, color="C0")
-        axr.axhline(0, color="k", lw=0.8)
-        axr.set_xlabel("screw velocity v_s [mm/s]")
-        axr.set_ylabel("residual [N]")
-        axr.grid(alpha=0.3)
-        out = [save(fig, outdir, "friction")]
-        # one time plot per log with the segments marked
-        for d in pd_["data"]:
-            fig, ax = plt.subplots(figsize=(9, 3.5))
-            ax.plot(d.t, d.force, ".", ms=1, color="0.5", label="F_fr from (1), (5)")
-            ax.plot(d.t, cylinder_friction(d.v, vals["d_v"], vals["d_q"], vals["d_c"], vals["v_t0"]), ".", ms=1, color="C0", label="eq. (2)")
-            for seg in result.segments:
-                if seg.log == d.log and seg.label.startswith("constant"):
-                    ax.axvspan(seg.t_start, seg.t_end, color="C1", alpha=0.15)
-                elif seg.log == d.log and seg.label.startswith("zero"):
-                    ax.axvspan(seg.t_start, seg.t_end, color="C2", alpha=0.15)
-            ax.set_xlabel("time [s]")
-            ax.set_ylabel("force [N]")
-            ax.set_title(f"{d.log}: injection strokes (orange: constant velocity, green: zero flow)", fontsize=9)
-            ax.legend(fontsize=8)
-            stem = Path(d.log).stem.replace("<", "").replace(">", "") or "log"
-            out.append(save(fig, outdir, f"friction_{stem}"))
-        return out
+        return plot_friction(result, outdir)
