@@ -4,7 +4,8 @@
 `core.lmfit_stats` says of each (standard error scaled by the residuals' correlation
 factor, at a bound or not, correlations: one tolerance for all fitters); `estimate` turns
 a value with that into an `Estimate` (no error bar at a bound, with the reason); and
-`fit_metrics` gives the rmse, nrmse and r2 of data against the fitted model.
+`fit_metrics` gives the rmse, nrmse and r2 of data against the fitted model;
+`show_nested` puts parameters written through `FitResult.extra` among the metrics.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import numpy as np
 from imm_ident.fitters.base import Estimate
 from imm_ident.fitters.core import lmfit_stats
 
-__all__ = ["ParamReport", "estimate", "fit_metrics", "param_report"]
+__all__ = ["ParamReport", "estimate", "fit_metrics", "param_report", "show_nested"]
 
 
 @dataclass(frozen=True)
@@ -71,3 +72,12 @@ def fit_metrics(y: np.ndarray, yfit: np.ndarray, nvarys: int) -> dict[str, float
         "n_samples": n,
         "n_params": nvarys,
     }
+
+
+def show_nested(metrics: dict[str, Any], name: str, entries: dict[str, dict[str, Any]]) -> None:
+    """Nested parameters (written through FitResult.extra) shown in the report's metrics:
+    `name.key` and `name.key.stderr` for each profile entry of `entries`, in place."""
+    for k, e in entries.items():
+        metrics[f"{name}.{k}"] = float(e["value"])
+        if e.get("stderr") is not None:
+            metrics[f"{name}.{k}.stderr"] = float(e["stderr"])
