@@ -177,7 +177,7 @@ FITTERS: tuple[Fitter, ...] = (
         reads=("constants.cylinder_area", "constants.moving_mass"),
         optional=("constants.end_stop_position",),
         writes=_SERVO_FRICTION,
-        options=("v_move", "outlier_sigma", "min_plateau", "rest_level"),
+        options=("v_move", "outlier_sigma"),
         summary="cylinder friction of the paper, eq. (2), from dry runs",
     ),
     Fitter(

@@ -60,8 +60,3 @@ VALVE_SENSORS = SensorLayer(
     jitter=20e-6,
     tick=1e-6,
 )
-
-
-def sensor_layer(drive: str) -> SensorLayer:
-    """The bundled machines' sensor layer of a drive (`servo_pump` or `valve`)."""
-    return VALVE_SENSORS if drive == "valve" else SERVO_SENSORS

@@ -15,7 +15,7 @@ cylinder pressure sensor is taken from the zero-flow stretches (screw at rest aw
 the end stop, pump standing), where the true gauge pressure is zero: with v_s = 0 the
 friction (2) vanishes and any pressure would accelerate the screw.
 
-Machines with `machine.drive: valve` are handed to `imm_ident.fitters.friction_valve`.
+The valve machine's friction is `imm_ident.fitters.friction_valve` (the registry picks it by drive).
 
 This module is the fit; `strokes` makes its samples, `plots` its figures.
 """
@@ -44,24 +44,17 @@ __all__ = ["FrictionFitter"]
 
 
 class FrictionFitter:
-    """Cylinder friction (2) from dry runs (servo drive) or flow-valve sweeps (valve drive)."""
+    """Cylinder friction (2) of the servo-pump machine from dry runs."""
 
     subsystem = "friction"
     experiments = ("dry_run",)
 
-    def __init__(self, *, v_move: float = 1e-3, outlier_sigma: float = 5.0, min_plateau: float = 0.3, rest_level: float = 0.5) -> None:
+    def __init__(self, *, v_move: float = 1e-3, outlier_sigma: float = 5.0) -> None:
         self.v_move = v_move
         self.outlier_sigma = outlier_sigma
-        self.min_plateau = min_plateau  # the valve machine's sweeps (friction_valve)
-        self.rest_level = rest_level
 
     # ----------------------------------------------------------------------------------
     def fit(self, logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
-        drive = (profile.get("machine") or {}).get("drive")
-        if drive == "valve":
-            from imm_ident.fitters.friction_valve import fit_valve_friction
-
-            return fit_valve_friction(logs, profile, min_plateau=self.min_plateau, rest_level=self.rest_level)
         import lmfit
 
         check_logs(logs, ("dry_run",), "friction")
@@ -375,11 +368,5 @@ class FrictionFitter:
         return out
 
     # ----------------------------------------------------------------------------------
-
-    # ----------------------------------------------------------------------------------
     def plot(self, result: FitResult, outdir: Path) -> list[Path]:
-        if "coulomb_force" in result.params or "breakaway_velocity" in result.params:
-            from imm_ident.fitters.friction_valve import plot_valve_friction
-
-            return plot_valve_friction(result, outdir)
         return plot_friction(result, outdir)
