@@ -107,7 +107,7 @@ def make_recipes(machine: str, seeds: range) -> list[Path]:
 
 SERIAL = """
 import json, resource, sys, time
-from imm_ident.calibration import calibrate_many
+from imm_ident.batch import calibrate_many
 t = time.perf_counter()
 res = calibrate_many(sys.argv[2:], out_dir=sys.argv[1], plots={plots})
 u = resource.getrusage(resource.RUSAGE_SELF)
@@ -128,7 +128,7 @@ def serial(recipes: list[Path], out: Path, plots: bool) -> dict:
 def on_cluster(recipes: list[Path], out: Path, plots: bool, workers: int) -> dict:
     from distributed import Client, LocalCluster
 
-    from imm_ident.calibration import calibrate_many
+    from imm_ident.batch import calibrate_many
 
     t0 = time.perf_counter()
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:

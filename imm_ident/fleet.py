@@ -1,6 +1,6 @@
 """Calibration batches on Dask distributed (`imm-ident calibrate --scheduler`, `--jobs N`).
 
-One task per recipe (`calibration.MachineTask`: paths and recipe data), submitted to a
+One task per recipe (`batch.MachineTask`: paths and recipe data), submitted to a
 scheduler given by its address, or to an in-process `LocalCluster` of single-threaded
 worker processes. Every worker warms the simulators' kernels once, when it joins
 (`KernelWarmup`, a worker plugin: workers that join later get it too). A task that
@@ -8,7 +8,7 @@ raises is retried by the scheduler (`retries`); one that raised every time, or w
 worker died, comes back as that machine's failure. Results are yielded as they
 complete. docs/fleet.md says how to start a cluster.
 
-Importing this module imports distributed; `imm_ident.calibration` imports it only for
+Importing this module imports distributed; `imm_ident.batch` imports it only for
 a batch that runs on a cluster.
 """
 
@@ -21,7 +21,7 @@ from typing import Iterator
 from distributed import Client, LocalCluster, as_completed
 from distributed.diagnostics.plugin import WorkerPlugin
 
-from imm_ident.calibration import MachineResult, MachineTask, _failure, crash_text, run_task
+from imm_ident.batch import MachineResult, MachineTask, _failure, crash_text, run_task
 from imm_ident.errors import BadInput
 
 #: how long the client waits for a scheduler to answer [s]

@@ -18,7 +18,7 @@ import pytest
 distributed = pytest.importorskip("distributed")
 
 from imm_ident import calibration  # noqa: E402
-from imm_ident.calibration import calibrate_many, run_record_path  # noqa: E402
+from imm_ident.batch import calibrate_many, run_record_path  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 VALVE = ROOT / "datasets" / "demo-valve-01"

@@ -21,7 +21,8 @@ def calibrate(
     as_json: Annotated[bool, typer.Option("--json", help="Print the outcome as JSON.")] = False,
 ) -> int:
     """Run every fit of each recipe in dependency order, validate, and write profile and report."""
-    from imm_ident.calibration import calibrate_many, fmt_outcome
+    from imm_ident.batch import calibrate_many
+    from imm_ident.calibration import fmt_outcome
     from imm_ident.errors import BadInput
     from imm_ident.junit import Case, annotate, write_junit
 
