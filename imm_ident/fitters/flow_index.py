@@ -33,7 +33,9 @@ from imm_ident.fitters.base import Estimate, FitResult, Segment
 from imm_ident.fitters.filling import prepare
 from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.checks import better_than_constant, judge, lmfit_checks
+from imm_ident.fitters.core.lmfit_stats import at_bound, stderr
 from imm_ident.fitters.melt import bulk_modulus, process_constants
+from imm_ident.models.antechamber import melt_compliance
 
 
 def zero_error(zd: np.ndarray, w: np.ndarray, gid: np.ndarray, n_bins: int, y: np.ndarray, log_of: Sequence[int], offset_sd: Sequence[float]) -> float:
@@ -145,8 +147,8 @@ class FlowIndexFitter:
             # samples by their noise and bias n
             w = max(7, int(round(0.025 / s.dt)) | 1)
             dp_slow = savgol_filter(s.p_raw, w, 2, deriv=1, delta=s.dt) if s.p_raw.size > w else s.dp_dt
-            beta = bulk_modulus(s.p_ac, c)
-            share = np.abs(dp_slow) * (c.x_s0 + s.x_s + c.r_s * (s.p_ac + c.p0 + beta)) / beta / np.maximum(v, 1e-9)
+            compliance = melt_compliance(s.x_s, s.p_ac + c.p0, bulk_modulus(s.p_ac, c), c.x_s0, c.r_s)  # 1/K of (21)
+            share = np.abs(dp_slow) * compliance / np.maximum(v, 1e-9)
             keep = moving & (np.abs(v - v_plateau) < self.velocity_band * v_plateau) & (share < self.compression_max)
             idx = np.flatnonzero(keep)
             if idx.size < 3:
@@ -207,16 +209,16 @@ class FlowIndexFitter:
         n = float(res.params["flow_index"].value)
         npts = z.size
         dof = npts - n_bins - 1
-        se = res.params["flow_index"].stderr
+        par = res.params["flow_index"]
+        se = stderr(par)
         note = None
-        if dof < 1 or se is None or not math.isfinite(se):
+        if dof < 1 or se is None:
             se, note = None, "too few matched segments for an error bar"
         else:
-            se = float(se) * math.sqrt(max(npts - 1, 1) / dof)  # the bin means used dof too
+            se = se * math.sqrt(max(npts - 1, 1) / dof)  # the bin means used dof too
         if se is not None:
             se = math.hypot(se, zero_error(zd, w, gid, n_bins, y, [rows[i][2] for g in use for i in g], [pr.offset_sd for pr in preps]))
-        par = res.params["flow_index"]
-        if min(par.value - par.min, par.max - par.value) < 1e-6:
+        if at_bound(par):
             se, note = None, "at a bound"
             warnings.append("flow_index at a bound of its range (0.05, 1.5)")
         if n_bins < 3:

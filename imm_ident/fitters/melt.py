@@ -26,37 +26,10 @@ from typing import Any
 
 import numpy as np
 
-from imm_ident.errors import BadInput, ProfileError
+from imm_ident.errors import BadInput
 from imm_ident.fitters.core import upstream
+from imm_ident.fitters.core.access import ambient, constant, has_value, value
 from imm_ident.logs.model import Log
-
-# which command provides a profile value (for the "missing value" messages, fitters.md 1)
-PROVIDERS = {
-    "constants": "it is construction data: add it to the profile's constants",
-    "friction": "run `imm-ident fit friction` on dry_run logs first",
-    "bulk_modulus": "run `imm-ident fit bulk-modulus` on melt_cushion logs first",
-    "screw_stiffness": "run `imm-ident fit bulk-modulus` on melt_cushion logs first",
-    "flow_index": "run `imm-ident fit flow-index` on injections at two or more speeds first",
-    "screw_friction": "add it to the polymer's section",
-}
-
-
-def _missing(path: str, provider: str, needed_by: str) -> ProfileError:
-    return ProfileError(f"profile has no {path} (needed by `imm-ident fit {needed_by}`; {provider})")
-
-
-def profile_value(profile: dict[str, Any], path: tuple[str, ...], provider: str, needed_by: str) -> float:
-    """The `value` of a profile parameter at key `path`, or BadInput naming it."""
-    node: Any = profile
-    for key in path:
-        if not isinstance(node, dict) or key not in node:
-            raise _missing(".".join(path), provider, needed_by)
-        node = node[key]
-    if isinstance(node, dict):
-        node = node.get("value")
-    if node is None:
-        raise _missing(".".join(path), provider, needed_by)
-    return float(node)
 
 
 @dataclass(frozen=True)
@@ -90,7 +63,8 @@ def process_constants(
     need_flow_index: bool,
     needed_by: str,
 ) -> ProcessConstants:
-    """Collect what the process model needs from the profile; BadInput names what is missing.
+    """Collect what the process model needs from the profile (`core.access`: a missing value
+    is a ProfileError naming the key and the command that provides it).
 
     Parameters
     ----------
@@ -101,49 +75,50 @@ def process_constants(
     needed_by : the subsystem name for the messages
     """
 
-    def val(*path: str, provider: str) -> float:
-        return profile_value(profile, tuple(path), provider, needed_by)
+    def con(name: str) -> float:
+        return constant(profile, name, needed_by)
 
-    c = PROVIDERS["constants"]
+    def pol(name: str) -> float:
+        return value(profile, ("polymers", polymer, name), needed_by=needed_by)
+
     uses = ["constants.screw_diameter", "constants.nozzle_area", "constants.screw_dead_length"]
-    D_s = val("constants", "screw_diameter", provider=c)
-    A_no = val("constants", "nozzle_area", provider=c)
-    x_s0 = val("constants", "screw_dead_length", provider=c)
-    p0 = 101325.0  # logs.md: p0 = 101325 Pa unless the profile says otherwise
-    if "ambient_pressure" in profile.get("constants", {}):
-        p0 = val("constants", "ambient_pressure", provider=c)
+    D_s = con("screw_diameter")
+    A_no = con("nozzle_area")
+    x_s0 = con("screw_dead_length")
+    p0 = ambient(profile)  # logs.md: AMBIENT_PRESSURE unless the profile says otherwise
+    if has_value(profile, "constants.ambient_pressure"):
         uses.append("constants.ambient_pressure")
-    pp = ("polymers", polymer)
-    beta = tuple(val(*pp, "bulk_modulus", k, provider=PROVIDERS["bulk_modulus"]) for k in ("beta0", "beta1", "beta2"))
-    r_s = val(*pp, "screw_stiffness", provider=PROVIDERS["screw_stiffness"])
+    beta = tuple(value(profile, ("polymers", polymer, "bulk_modulus", k), needed_by=needed_by) for k in ("beta0", "beta1", "beta2"))
+    r_s = pol("screw_stiffness")
     uses += [f"polymers.{polymer}.bulk_modulus", f"polymers.{polymer}.screw_stiffness"]
     n = None
     poly = profile.get("polymers", {}).get(polymer, {})
     if need_flow_index or (force_balance and "flow_index" in poly):
-        n = val(*pp, "flow_index", provider=PROVIDERS["flow_index"])
+        n = pol("flow_index")
         uses.append(f"polymers.{polymer}.flow_index")
     warnings: list[str] = []
     kw: dict[str, Any] = {}
     if force_balance:
-        kw["A_ci"] = val("constants", "cylinder_area", provider=c)
-        kw["m_s"] = val("constants", "moving_mass", provider=c)
+        kw["A_ci"] = con("cylinder_area")
+        kw["m_s"] = con("moving_mass")
         uses += ["constants.cylinder_area", "constants.moving_mass"]
         if "end_stop_position" in profile.get("constants", {}):
-            kw["x_stop"] = val("constants", "end_stop_position", provider=c)
+            kw["x_stop"] = con("end_stop_position")
         # a friction value the friction fit left undetermined (v_t0): its sourced default
         used: list[upstream.Default] = []
+
         def friction(k: str) -> float:
             if f"friction.{k}" in upstream.defaults():
                 return upstream.value(profile, ("friction", k), needed_by=needed_by, provider="friction", used=used)
-            return val("friction", k, provider=PROVIDERS["friction"])
+            return value(profile, ("friction", k), needed_by=needed_by)
 
         kw["friction"] = tuple(friction(k) for k in ("d_v", "d_q", "d_c", "v_t0"))
         kw["defaults"] = tuple(used)
         warnings.extend(upstream.warning(d, needed_by) for d in used)
         uses.append("friction")
         if "screw_friction" in poly:
-            kw["d_s_tilde"] = val(*pp, "screw_friction", provider=PROVIDERS["screw_friction"])
-            kw["l_0"] = val("constants", "wetted_length", provider=c)
+            kw["d_s_tilde"] = pol("screw_friction")
+            kw["l_0"] = con("wetted_length")
             uses += [f"polymers.{polymer}.screw_friction", "constants.wetted_length"]
         else:
             warnings.append(
@@ -350,6 +325,7 @@ def mold_inflow(sig: MeltSignals, c: ProcessConstants) -> np.ndarray:
 
 def mold_inflow_sigma(sig: MeltSignals, c: ProcessConstants, sigma_v: float, sigma_dp: float) -> np.ndarray:
     """1-sigma noise of `mold_inflow` [m^3/s] from the velocity and dp/dt noise levels."""
-    beta = bulk_modulus(sig.p_ac, c)
-    compliance = (c.x_s0 + sig.x_s + c.r_s * (sig.p_ac + c.p0 + beta)) / beta  # 1/K of (21) [m/Pa]
+    from imm_ident.models.antechamber import melt_compliance
+
+    compliance = melt_compliance(sig.x_s, sig.p_ac + c.p0, bulk_modulus(sig.p_ac, c), c.x_s0, c.r_s)  # 1/K of (21) [m/Pa]
     return c.A_ac * np.hypot(sigma_v, compliance * sigma_dp)
