@@ -48,7 +48,7 @@ def main() -> int:
     args = ap.parse_args()
 
     import datagen.bundled as ds
-    import imm_ident.fitters.filling as filling
+    import imm_ident.fitters.filling.fitter as filling  # where the fitter looks packing_pressure up
     from imm_ident.fitters.filling import FillingFitter
 
     prof = ds.load_profile(ds.SERVO)
