@@ -1,5 +1,5 @@
 """The fill end of (25) (change point and the packing fit's chi-square profile) on
-synthetic traces from the model equations (conftest)."""
+synthetic traces from the model equations (filling_traces)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from conftest import CONSTANTS, X_FE, make_trace
+from filling_traces import CONSTANTS, X_FE, make_trace
 from imm_ident.errors import FitFailed
 from imm_ident.fitters.filling import FillStart, crossing_time, find_fill_end, locate_fill_end, set_fill_end
 

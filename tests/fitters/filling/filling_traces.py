@@ -1,6 +1,6 @@
 """Small synthetic injections for the unit tests of `imm_ident.fitters.filling`.
 
-`mold_trace` builds a `Prepared` log straight from the paper's equations (no log file, no
+`make_trace` builds a `Prepared` log straight from the paper's equations (no log file, no
 smoothing): the melt pressure is prescribed (a pressure-controlled filling, then a
 packing program), the screw position follows from (21) solved for v_s,
 
@@ -17,7 +17,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pytest
 from scipy.integrate import solve_ivp
 
 from imm_ident.fitters.filling import Prepared
@@ -115,9 +114,3 @@ def make_trace(*, x_start: float = 0.0272, p_fill: float = 6e7, packing: list[tu
                     sd_q=np.zeros(t.size), x_raw=x_meas, p_pack=p_meas, sigma_pack=sigma_p, pack_source="melt_pressure",
                     x_quantum=quantum)
     return Trace(prep, t_fe)
-
-
-@pytest.fixture
-def mold_trace():
-    """`make_trace` (see its parameters): one synthetic injection as a `Trace`."""
-    return make_trace

@@ -1,4 +1,4 @@
-"""The packing fit of (24)-(25) on synthetic traces from the model equations (conftest)."""
+"""The packing fit of (24)-(25) on synthetic traces from the model equations (filling_traces)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from conftest import CONSTANTS, CURVE, PACKING, X_FE, make_trace
+from filling_traces import CONSTANTS, CURVE, PACKING, X_FE, make_trace
 from imm_ident.fitters.filling import at_edge, fit_packing, set_fill_end
 
 # two packing tests at high pressure (they separate r_fz from the time constants) and an
