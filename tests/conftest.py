@@ -24,10 +24,13 @@ from pathlib import Path
 
 import pytest
 
+# the shared helpers' asserts report their values as the tests' own do
+pytest.register_assert_rewrite("tests.helpers")
+
 ROOT = Path(__file__).resolve().parents[1]
 
 #: modules of long round trips: every test in them is `slow`
-SLOW_MODULES = ("test_fit_servo_datasets", "test_fit_valve_datasets", "test_fit_robustness", "test_fit_relief_delay",
+SLOW_MODULES = ("test_servo_datasets", "test_valve_datasets", "test_robustness", "test_relief_valve_delay",
                 "test_fleet")
 
 

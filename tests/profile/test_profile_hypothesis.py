@@ -14,8 +14,7 @@ from hypothesis import strategies as st
 from imm_ident.profile import read_profile, write_profile
 from imm_ident.profile import schema as S
 from imm_ident.profile.io import check_plain
-
-from test_profile import same_typed
+from tests.helpers.profiles import same_typed
 
 SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 

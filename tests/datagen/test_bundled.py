@@ -14,7 +14,7 @@ import pytest
 
 from datagen import bundled as ds
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "datasets"
 LOG_SUFFIXES = (".mcap", ".csv")
 

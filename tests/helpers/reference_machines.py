@@ -21,7 +21,7 @@ from ruamel.yaml import YAML
 
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 BAR = 1.0e5
 MM = 1.0e-3
 MPA = 1.0e6

@@ -1,15 +1,12 @@
 """The friction fit's helpers (quieter_velocity, balanced_subsample), the per-group
-weights of `core.stats.group_weights`, and the pump fit's priors on small inputs."""
+weights of `core.stats.group_weights`, on small inputs."""
 
 from __future__ import annotations
-
-import copy
 
 import numpy as np
 
 from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
 from imm_ident.fitters.friction import Signals, balanced_subsample, odd_window, quieter_velocity, smooth
-from test_fit_servo import TRUTH, cushion_logs, dry_logs, measured  # noqa: F401 (fixtures)
 
 
 def test_balanced_subsample_spreads_over_the_speeds():
@@ -83,27 +80,3 @@ def test_group_weights_too_few_groups_for_a_spread():
     g = np.repeat([0, 1], 50)
     _, tau2 = group_weights(r, g, 2)
     assert tau2 == 0.0
-
-
-def test_pump_priors_hold_a_fitted_oil_modulus_within_its_stderr(dry_logs, cushion_logs):
-    """A fitted supply-line modulus 30 % off: with a tight stderr it is held there and
-    eta_voln takes the error; with a wide one the logs move it and eta_voln is right."""
-    from imm_ident.fitters.pump import OIL_PRIORS, PumpFitter, priors
-
-    logs = [measured(lg, seed=80 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
-    truth = TRUTH["pump"]["eta_voln"]["value"]
-    out = {}
-    for rel_err in (1e-4, 0.5):
-        prof = copy.deepcopy(TRUTH)
-        b0 = prof["oil"]["supply_line"]["beta0"]
-        b0["value"] *= 0.7
-        b0["stderr"] = rel_err * b0["value"]
-        assert set(priors(prof, OIL_PRIORS)) == {"supply_line_beta0"}
-        res = PumpFitter().fit(logs, prof)
-        assert res.ok
-        out[rel_err] = res.params["eta_voln"]
-    tight, wide = out[1e-4], out[0.5]
-    assert abs(wide.value - truth) < max(3 * wide.stderr, 0.002)
-    # held at a modulus 30 % off, eta_voln takes the error: more than a point off
-    assert abs(tight.value - truth) > 0.01
-    assert abs(tight.value - truth) > 3 * abs(wide.value - truth)

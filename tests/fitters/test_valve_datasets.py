@@ -18,7 +18,7 @@ from imm_ident.fitters.friction_valve import ValveFrictionFitter
 from imm_ident.fitters.relief_valve import ReliefValveFitter
 from imm_ident.models.curves import evaluate_curve
 
-DATA = Path(__file__).resolve().parents[1] / "datasets" / "demo-valve-01"
+DATA = Path(__file__).resolve().parents[2] / "datasets" / "demo-valve-01"
 SWEEPS = ["flow_valve_sweep_1.mcap", "flow_valve_sweep_2.mcap"]
 RELIEF = ["relief_valve_steps_5V.mcap", "relief_valve_steps_2V.csv"]
 

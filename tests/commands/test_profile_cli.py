@@ -11,7 +11,7 @@ import pytest
 
 from imm_ident.profile import SCHEMA_FILE, json_schema
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def test_shipped_schema_is_the_generated_one():

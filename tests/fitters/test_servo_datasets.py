@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "datasets" / "demo-servo-01"
 pytestmark = pytest.mark.skipif(not (DATA / "truth.yaml").exists() or not list(DATA.glob("dry_run_*.mcap")), reason="bundled dataset demo-servo-01 not generated")
 

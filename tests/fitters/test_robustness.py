@@ -1,6 +1,6 @@
 """Fits that hold on a machine they were not built on, or refuse (issue 19).
 
-The machine at the top of issue 19 (tests/reference_machines.py): a larger servo machine
+The machine at the top of issue 19 (tests/helpers/reference_machines.py): a larger servo machine
 with three dry runs at 250, 500 and 1000 Hz, another controller tuning, 0.15 s
 standstills, and a +1 bar zero error on one log's cylinder-pressure transducer. Before
 issue 19 `fit friction` gave d_c = 5202 N (r2 = -14.7) and wrote it. Tolerances are the
@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import reference_machines as rm
+from tests.helpers import reference_machines as rm
 from imm_ident.fitters.base import get_fitter
 
 TOL = {"d_c": 0.03, "d_v": 0.03, "d_q": 0.10, "v_t0": 0.10}
@@ -173,7 +173,7 @@ def test_bulk_modulus_without_v_t0_uses_its_default_and_widens_its_errors(tmp_pa
     from imm_ident.logs import read_log, write_log
     from imm_ident.profile import read_profile
 
-    root = Path(__file__).resolve().parents[1] / "datasets" / "demo-servo-01"
+    root = Path(__file__).resolve().parents[2] / "datasets" / "demo-servo-01"
     logs = []
     for name in ("melt_cushion_small.mcap", "melt_cushion_large.mcap"):
         lg = read_log(root / name)

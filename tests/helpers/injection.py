@@ -1,4 +1,4 @@
-"""Synthetic injections for the process-fitter tests, and checks of the generator itself.
+"""Synthetic injections for the process-fitter tests (checked in test_injection.py).
 
 `injection_log` integrates (21) of the paper with (23)-(25) for a prescribed screw
 velocity in filling and a prescribed melt pressure in packing (the machine controller
@@ -15,7 +15,6 @@ import copy
 from pathlib import Path
 
 import numpy as np
-import pytest
 import yaml
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
@@ -27,7 +26,7 @@ from imm_ident.models.friction import cylinder_friction
 from imm_ident.models.mold import mold_flow, r_no_packing
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TRUTH_PATH = ROOT / "examples" / "demo-servo-01.yaml"
 
 
@@ -204,28 +203,3 @@ def with_profile_gaps(prof: dict, *drop: str) -> dict:
             node = node[k]
         node.pop(last)
     return out
-
-
-def test_generator_reaches_fill_end_and_conserves_volume():
-    prof = truth_profile()
-    log = injection_log(prof, "A", 0.1, noise=0.0)
-    x = log["screw_position"].values
-    p = log["melt_pressure"].values
-    t_fe = float(log.metadata["t_fe"])
-    assert x.min() < _v(prof["molds"]["A"], "fill_end")
-    assert p.max() > 1e7
-    # before the melt contact the pressure is ambient
-    assert np.all(np.abs(p[x > _v(prof["molds"]["A"], "fill_start") + 1e-4]) < 1e4)
-    assert 0.2 < t_fe < 1.0
-
-
-@pytest.mark.parametrize("mold", ["A", "B"])
-def test_generator_mold_flow_matches_stroke(mold):
-    """Volume pushed by the screw from contact to fill end is about the mold's volume."""
-    prof = truth_profile()
-    m = prof["molds"][mold]
-    log = injection_log(prof, mold, 0.08, noise=0.0)
-    stroke = _v(m, "fill_start") - _v(m, "fill_end")
-    x = log["screw_position"].values
-    assert x.min() < _v(m, "fill_end") < x.max()
-    assert stroke > 0.02

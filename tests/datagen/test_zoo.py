@@ -20,7 +20,7 @@ from datagen import bundled as ds
 from imm_ident.models.curves import evaluate_curve
 from imm_ident.profile.io import check_plain
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 N_DRAWS = 150
 
 

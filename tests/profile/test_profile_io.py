@@ -22,28 +22,12 @@ from imm_ident.profile import (
     write_profile,
 )
 from imm_ident.profile.io import float_text
+from tests.helpers.profiles import same_typed
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SERVO = EXAMPLES / "demo-servo-01.yaml"
 VALVE = EXAMPLES / "demo-valve-01.yaml"
 METRICS = {"rmse": 12.5, "nrmse": 0.0123, "r2": 0.998, "n_samples": 4000}
-
-
-def same_typed(a, b, where="") -> None:
-    """Equal values of equal types, floats compared bit for bit (NaN equal to NaN)."""
-    assert type(a) is type(b), f"{where}: {type(a).__name__} {a!r} vs {type(b).__name__} {b!r}"
-    if isinstance(a, dict):
-        assert list(a) == list(b), f"{where}: keys {list(a)} vs {list(b)}"
-        for k in a:
-            same_typed(a[k], b[k], f"{where}.{k}")
-    elif isinstance(a, list):
-        assert len(a) == len(b), where
-        for i, (x, y) in enumerate(zip(a, b)):
-            same_typed(x, y, f"{where}[{i}]")
-    elif isinstance(a, float):
-        assert repr(a) == repr(b), f"{where}: {a!r} vs {b!r}"
-    else:
-        assert a == b, f"{where}: {a!r} vs {b!r}"
 
 
 def pyyaml_agrees(path: Path) -> None:

@@ -20,7 +20,7 @@ import pytest
 from imm_ident.errors import LogError
 from imm_ident.logs import read_log
 
-SUITE = Path(__file__).resolve().parents[2] / "shared" / "external" / "mcap-conformance"
+SUITE = Path(__file__).resolve().parents[3] / "shared" / "external" / "mcap-conformance"
 if not SUITE.is_dir():  # a clone beside shared/ (the project's layout), or the shared tree itself
     SUITE = Path("/work/shared/external/mcap-conformance")
 FILES = sorted(SUITE.glob("*/*.mcap"))

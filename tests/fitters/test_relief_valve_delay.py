@@ -26,7 +26,7 @@ from imm_ident.profile import read_profile
 from imm_ident.sim import valve
 from imm_ident.sim.sensors import measure
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DELAY = 0.003  # [s], a whole number of the simulator's 0.1 ms steps (it rounds a delay up to one)
 
 

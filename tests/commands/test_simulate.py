@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 from imm_ident.cli import app
 from imm_ident.logs import read_log
 
-VALVE = Path(__file__).parents[1] / "examples" / "demo-valve-01.yaml"
+VALVE = Path(__file__).parents[2] / "examples" / "demo-valve-01.yaml"
 
 
 def test_flow_valve_sweep_to_mcap_in_machine_units(run_cli, tmp_path):

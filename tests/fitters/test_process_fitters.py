@@ -1,6 +1,6 @@
 """Round trips of the process fitters: simulate -> fit -> recover (issue 8 tolerances).
 
-Synthetic injections come from `test_fit_process_synth.injection_log` (the paper's
+Synthetic injections come from `tests/helpers/injection.py` (the paper's
 (21), (23)-(25) with a prescribed velocity and packing pressure, seeded sensor noise).
 """
 
@@ -19,9 +19,9 @@ from imm_ident.fitters.filling import FillingFitter
 from imm_ident.fitters.flow_index import FlowIndexFitter
 from imm_ident.models.curves import evaluate_curve
 
-from test_fit_process_synth import injection_log, truth_profile, with_profile_gaps
+from tests.helpers.injection import injection_log, truth_profile, with_profile_gaps
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATASET = ROOT / "datasets" / "demo-servo-01"
 
 SENSOR = {"melt_sensor": True}

@@ -15,7 +15,7 @@ from imm_ident.models.flow_valve import delayed_command, flow_coefficient, valve
 from imm_ident.models.relief_valve import second_order_step
 from imm_ident.sim.valve import ValveMachine, response_to_log, run_experiment
 
-PROFILE = yaml.safe_load((Path(__file__).parents[1] / "examples" / "demo-valve-01.yaml").read_text())
+PROFILE = yaml.safe_load((Path(__file__).parents[2] / "examples" / "demo-valve-01.yaml").read_text())
 P0 = 101325.0
 
 

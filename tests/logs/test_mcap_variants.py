@@ -280,7 +280,7 @@ def test_fit_warns_of_the_topics_it_did_not_read(tmp_path, capsys):
 
     p = _write(tmp_path / "w.mcap", repeat_channels=False)
     prof = tmp_path / "p.yaml"
-    prof.write_text((Path(__file__).parents[1] / "recipes" / "demo-servo-01.start.yaml").read_text())
+    prof.write_text((Path(__file__).parents[2] / "recipes" / "demo-servo-01.start.yaml").read_text())
     try:
         main(["fit", "pump", str(p), "-p", str(prof), "--dry"])
     except SystemExit:

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from test_fit_valve import BAR, ROOT, measured, truth
+from tests.helpers.valve_logs import BAR, ROOT, measured, truth
 
 EXAMPLE = ROOT / "examples" / "demo-valve-01.yaml"
 

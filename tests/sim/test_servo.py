@@ -16,7 +16,7 @@ from imm_ident.sim import servo_kernel as k
 from imm_ident.sim.controller import ServoController
 from imm_ident.sim.servo import ServoMachine, gauge, response_to_log, run_experiment, simulate
 
-PROFILE = YAML(typ="safe").load((Path(__file__).parents[1] / "examples" / "demo-servo-01.yaml").read_text())
+PROFILE = YAML(typ="safe").load((Path(__file__).parents[2] / "examples" / "demo-servo-01.yaml").read_text())
 
 
 @pytest.fixture(scope="module")

@@ -21,7 +21,7 @@ from imm_ident.errors import ProfileError
 from imm_ident.profile import read_profile, update_profile, write_profile
 from imm_ident.profile import lock as L
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 VALVE = ROOT / "datasets" / "demo-valve-01"
 
 # one writer: waits at the barrier, then merges its own polymers, one fits record each

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SERVO = ROOT / "examples" / "demo-servo-01.yaml"
 VALVE = ROOT / "examples" / "demo-valve-01.yaml"
 

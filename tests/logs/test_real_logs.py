@@ -14,7 +14,7 @@ import pytest
 from imm_ident.logs import read_log
 from imm_ident.logs.geometry import for_profile, screw_area
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 REAL = ROOT.parent / "shared" / "external" / "real"
 if not REAL.is_dir():
     REAL = Path("/work/shared/external/real")

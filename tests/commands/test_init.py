@@ -24,7 +24,7 @@ from imm_ident.profile import read_profile, read_unfilled
 from imm_ident.profile.check import REQUIRED
 from imm_ident.profile.start import given_values, starting_profile
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 VALVE_LOGS = ROOT / "datasets" / "demo-valve-01"
 SERVO_LOGS = ROOT / "datasets" / "demo-servo-01"
 

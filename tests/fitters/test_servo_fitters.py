@@ -25,7 +25,7 @@ from imm_ident.models import pump as mpump
 from imm_ident.models.curves import evaluate_curve
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TRUTH = YAML(typ="safe").load((ROOT / "examples" / "demo-servo-01.yaml").read_text())
 FS = 10_000.0  # rate of the clean synthetic signals [Hz]
 
@@ -415,6 +415,30 @@ def test_pump_bad_input(dry_logs):
     del prof["constants"]["pump_displacement"]
     with pytest.raises(ProfileError, match="constants.pump_displacement"):
         PumpFitter().fit([measured(dry_logs[0], seed=5)], prof)
+
+
+def test_pump_priors_hold_a_fitted_oil_modulus_within_its_stderr(dry_logs, cushion_logs):
+    """A fitted supply-line modulus 30 % off: with a tight stderr it is held there and
+    eta_voln takes the error; with a wide one the logs move it and eta_voln is right."""
+    from imm_ident.fitters.pump import OIL_PRIORS, PumpFitter, priors
+
+    logs = [measured(lg, seed=80 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
+    truth = TRUTH["pump"]["eta_voln"]["value"]
+    out = {}
+    for rel_err in (1e-4, 0.5):
+        prof = copy.deepcopy(TRUTH)
+        b0 = prof["oil"]["supply_line"]["beta0"]
+        b0["value"] *= 0.7
+        b0["stderr"] = rel_err * b0["value"]
+        assert set(priors(prof, OIL_PRIORS)) == {"supply_line_beta0"}
+        res = PumpFitter().fit(logs, prof)
+        assert res.ok
+        out[rel_err] = res.params["eta_voln"]
+    tight, wide = out[1e-4], out[0.5]
+    assert abs(wide.value - truth) < max(3 * wide.stderr, 0.002)
+    # held at a modulus 30 % off, eta_voln takes the error: more than a point off
+    assert abs(tight.value - truth) > 0.01
+    assert abs(tight.value - truth) > 3 * abs(wide.value - truth)
 
 
 # ------------------------------------------------------------------------------------

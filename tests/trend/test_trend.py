@@ -17,7 +17,7 @@ from imm_ident import trend as T
 from imm_ident.errors import BadInput
 from imm_ident.profile import read_profile, write_profile
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 AGING = ROOT / "datasets" / "demo-servo-01-aging"
 
 

@@ -1,0 +1,56 @@
+"""Simulated, measured logs of the bundled valve machine for the valve fitters' tests.
+
+The valve simulator (imm_ident.sim.valve) runs the true machine of
+examples/demo-valve-01.yaml (`truth`); `layer` is a sensor layer as a real DAQ records
+it (noise, ADC quantization, a jittered clock, a constant offset on one pressure sensor);
+`clean` and `measured` cache their logs per experiment and options.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from imm_ident.sim.sensors import Sensor, SensorLayer, measure
+
+ROOT = Path(__file__).resolve().parents[2]
+BAR = 1e5
+
+
+def truth() -> dict:
+    from imm_ident.profile import read_profile
+
+    return read_profile(ROOT / "examples" / "demo-valve-01.yaml")
+
+
+def layer(rate: float, noise_factor: float, offset_on: str) -> SensorLayer:
+    """Sensors as a real DAQ: 0.3 bar noise, 14 bit over -3..207 bar, 16-bit position."""
+    p = dict(noise=0.3 * BAR * noise_factor, span=(-3 * BAR, 207 * BAR), bits=14)
+    sensors = {
+        "screw_position": Sensor(noise=2e-6 * noise_factor, span=(0.0, 0.2), bits=16),
+        "screw_velocity": Sensor(noise=3e-4 * noise_factor, resolution=1e-5),
+        "line_pressure": Sensor(**p, offset=0.4 * BAR if offset_on == "line_pressure" else 0.0),
+        "cylinder_pressure": Sensor(**p, offset=0.4 * BAR if offset_on == "cylinder_pressure" else 0.0),
+    }
+    return SensorLayer(sensors=sensors, rate=rate, jitter=0.02 / rate)
+
+
+_CACHE: dict = {}
+
+
+def clean(kind: str, **options):
+    """A clean simulated log (cached per kind and options)."""
+    from imm_ident.sim import valve
+
+    key = (kind, tuple(sorted((k, str(v)) for k, v in options.items())))
+    if key not in _CACHE:
+        resp = valve.run_experiment(truth(), kind, options=options or None)
+        _CACHE[key] = valve.response_to_log(resp, {"experiment": kind, "machine": "demo-valve-01"})
+    return _CACHE[key]
+
+
+def measured(kind: str, rate: float, offset_on: str, seed: int = 7, **options):
+    noise = 1.0 if rate >= 1000 else 2.0
+    key = ("measured", kind, rate, offset_on, seed, tuple(sorted((k, str(v)) for k, v in options.items())))
+    if key not in _CACHE:
+        _CACHE[key] = measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
+    return _CACHE[key]
