@@ -5,9 +5,14 @@
   checked, a fresh mapping for each test.
 - `run_cli(*args, cwd=None, env=None, timeout=600)`: `python -m imm_ident ARGS` through a
   real subprocess (what a user runs: the console entry, its exit code, stdout and
-  stderr apart); arguments may be paths.
+  stderr apart) of this checkout, from any `cwd`, without the caller's
+  IMM_IDENT_PROFILE; `env` is added to the environment; arguments may be paths.
 - `cli(*args)`: the same command in this process through `imm_ident.cli.main`, with the
   same exit codes and one-line errors; a `subprocess.CompletedProcess` too, and fast.
+
+What test modules share that is not a fixture (generators of synthetic logs, reference
+machines) is in tests/helpers/, imported as `tests.helpers.NAME`; no test module imports
+another.
 
 The long round trips (simulate or read the bundled logs, fit, recover; whole
 calibrations) are marked `slow`, by module below or by their own marker: CI and the
@@ -74,10 +79,13 @@ def valve_truth(_truths) -> dict:
 
 @pytest.fixture(scope="session")
 def run_cli():
+    base = {k: v for k, v in os.environ.items() if k != "IMM_IDENT_PROFILE"}  # a test names its profile itself
+    base["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))  # this checkout, from any cwd
+
     def run(*args, cwd: str | Path | None = None, env: dict[str, str] | None = None,
             timeout: float = 600) -> subprocess.CompletedProcess:
         return subprocess.run([sys.executable, "-m", "imm_ident", *map(str, args)], capture_output=True, text=True,
-                              cwd=cwd, env=None if env is None else {**os.environ, **env}, timeout=timeout)
+                              cwd=cwd, env={**base, **(env or {})}, timeout=timeout)
 
     return run
 

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import textwrap
 
 import pytest
@@ -84,16 +82,16 @@ def test_bad_recipes_name_the_line(tree, bad, message, line):
     assert f"r.yaml:{line}:" in str(exc.value)
 
 
-def test_bad_recipe_through_the_cli_is_exit_2_one_line(tree):
+def test_bad_recipe_through_the_cli_is_exit_2_one_line(run_cli, tree):
     p = write(tree, GOOD.replace("friction: [logs/dry", "frictionn: [logs/dry"))
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(p)], capture_output=True, text=True)
+    r = run_cli("calibrate", str(p))
     assert r.returncode == 2
     assert "unknown fitter 'frictionn'" in r.stderr
     assert "Traceback" not in r.stderr
 
 
-def test_missing_recipe_file_is_exit_2(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(tmp_path / "none.yaml")], capture_output=True, text=True)
+def test_missing_recipe_file_is_exit_2(run_cli, tmp_path):
+    r = run_cli("calibrate", str(tmp_path / "none.yaml"))
     assert r.returncode == 2
     assert "no such recipe file" in r.stderr
 

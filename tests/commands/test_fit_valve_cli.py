@@ -9,35 +9,13 @@ from __future__ import annotations
 
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-from tests.helpers.valve_logs import BAR, ROOT, measured, truth
+from tests.helpers.valve_logs import ROOT, measured, truth, write_vendor_csv
 
 EXAMPLE = ROOT / "examples" / "demo-valve-01.yaml"
-
-
-def run(*args: str) -> subprocess.CompletedProcess:
-    """Through a real subprocess (slow to start: keep these few)."""
-    return subprocess.run([sys.executable, "-m", "imm_ident", *args], capture_output=True, text=True, timeout=120)
-
-
-def invoke(capsys, *args: str) -> tuple[int, str, str]:
-    """In this process, through the CLI's own entry point: (exit code, stdout, stderr)."""
-    from imm_ident.cli import main
-
-    capsys.readouterr()
-    try:
-        main(list(args))
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 @pytest.fixture(scope="module")
@@ -59,10 +37,10 @@ def fresh_profile(d: Path, name: str) -> Path:
     return p
 
 
-def test_cli_flow_valve_writes_its_section(files):
+def test_cli_flow_valve_writes_its_section(run_cli, files):
     d, sweep, _ = files
     prof = fresh_profile(d, "p_flow.yaml")
-    r = run("fit", "flow-valve", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "plots"))
+    r = run_cli("fit", "flow-valve", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "plots"))
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out["section"] == "flow_valve"
@@ -78,10 +56,11 @@ def test_cli_flow_valve_writes_its_section(files):
     assert list((d / "plots").glob("*.png"))
 
 
-def test_cli_relief_valve_text_report(files, capsys):
+def test_cli_relief_valve_text_report(cli, files):
     d, _, relief = files
     prof = fresh_profile(d, "p_relief.yaml")
-    code, out, err = invoke(capsys, "fit", "relief-valve", str(relief), "-p", str(prof))
+    r = cli("fit", "relief-valve", str(relief), "-p", str(prof))
+    code, out, err = r.returncode, r.stdout, r.stderr
     assert code == 0, err
     assert "natural_frequency" in out and "[[Parameters]]" in out
     from imm_ident.profile import read_profile
@@ -91,54 +70,17 @@ def test_cli_relief_valve_text_report(files, capsys):
     assert rv["damping_ratio"]["value"] == pytest.approx(0.45, rel=0.05)
 
 
-def test_cli_wrong_log_is_exit_2(files):
+def test_cli_wrong_log_is_exit_2(run_cli, files):
     d, sweep, _ = files
     prof = fresh_profile(d, "p_bad.yaml")
     before = prof.read_bytes()
-    r = run("fit", "relief-valve", str(sweep), "-p", str(prof))
+    r = run_cli("fit", "relief-valve", str(sweep), "-p", str(prof))
     assert r.returncode == 2
     assert "relief_valve_steps" in r.stderr and "Traceback" not in r.stderr
     assert prof.read_bytes() == before
 
 
-def write_vendor_csv(log, path: Path) -> Path:
-    """A controller's trace export: own column names, ms, mm, bar, ';' and decimal commas."""
-    cols = {
-        "Time_ms": ("time", 1e3),
-        "FV.rCmd": ("flow_valve_voltage", 1.0),
-        "RV.rCmd": ("relief_valve_voltage", 1.0),
-        "Inj1.rPos": ("screw_position", 1e3),
-        "Hyd.rLinePrs": ("line_pressure", 1 / BAR),
-        "Inj1.rActPrs": ("cylinder_pressure", 1 / BAR),
-    }
-    t = log["screw_position"].t
-    data = []
-    for name, (ch, k) in cols.items():
-        data.append(t * k if ch == "time" else log[ch].at(t) * k)
-    arr = np.vstack(data).T
-    import io
-
-    buf = io.StringIO()
-    np.savetxt(buf, arr, fmt="%.6f", delimiter=";")
-    path.write_text(";".join(cols) + "\n" + buf.getvalue().replace(".", ","), encoding="utf-8")
-    mp = path.with_name("vendor-map.yaml")
-    mp.write_text(
-        "channels:\n"
-        '  flow_valve_voltage: {source: "FV.rCmd", unit: V}\n'
-        '  relief_valve_voltage: {source: "RV.rCmd", unit: V}\n'
-        '  screw_position: {source: "Inj1.rPos", unit: mm}\n'
-        '  line_pressure: {source: "Hyd.rLinePrs", unit: bar}\n'
-        '  cylinder_pressure: {source: "Inj1.rActPrs", unit: bar}\n'
-        'time: {source: "Time_ms", unit: ms}\n'
-        "metadata:\n"
-        "  experiment: flow_valve_sweep\n"
-        "  machine: demo-valve-01\n",
-        encoding="utf-8",
-    )
-    return mp
-
-
-def test_vendor_csv_through_a_map(tmp_path, capsys):
+def test_vendor_csv_through_a_map(cli, tmp_path):
     from imm_ident.fitters.flow_valve import FlowValveFitter
     from imm_ident.fitters.friction_valve import ValveFrictionFitter
     from imm_ident.logs import read_log
@@ -158,16 +100,18 @@ def test_vendor_csv_through_a_map(tmp_path, capsys):
     prof_path = tmp_path / "p.yaml"
     shutil.copyfile(EXAMPLE, prof_path)
     before = prof_path.read_bytes()
-    code, out, err = invoke(capsys, "fit", "flow-valve", str(csv), "-p", str(prof_path), "--map", str(mp), "--json", "--dry")
+    r = cli("fit", "flow-valve", str(csv), "-p", str(prof_path), "--map", str(mp), "--json", "--dry")
+    code, out, err = r.returncode, r.stdout, r.stderr
     assert code == 0, err
     assert abs(json.loads(out)["params"]["saturation_voltage"]["value"] - 9.1) < 0.1
     assert prof_path.read_bytes() == before  # --dry
 
 
-def test_cli_friction_on_a_valve_machine_dispatches_to_the_valve_fitter(files, capsys):
+def test_cli_friction_on_a_valve_machine_dispatches_to_the_valve_fitter(cli, files):
     d, sweep, _ = files
     prof = fresh_profile(d, "p_friction.yaml")
-    code, out, err = invoke(capsys, "fit", "friction", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "fplots"))
+    r = cli("fit", "friction", str(sweep), "-p", str(prof), "--json", "--plots", str(d / "fplots"))
+    code, out, err = r.returncode, r.stdout, r.stderr
     assert code == 0, err
     res = json.loads(out)
     assert res["section"] == "friction"

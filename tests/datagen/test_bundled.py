@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import filecmp
 import functools
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -108,9 +106,9 @@ def test_csv_dialects_are_what_the_plans_say():
 # --- readable by the project's own reader ----------------------------------------------
 
 
-def test_inspect_reads_every_bundled_file():
+def test_inspect_reads_every_bundled_file(run_cli):
     logs = [str(p) for p in bundled_logs()]
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "inspect", *logs], capture_output=True, text=True)
+    r = run_cli("inspect", *logs)
     if "not implemented yet" in r.stderr:
         pytest.skip("imm-ident inspect is not implemented yet")
     assert r.returncode == 0, r.stderr[-2000:]

@@ -7,8 +7,6 @@ Synthetic injections come from `tests/helpers/injection.py` (the paper's
 from __future__ import annotations
 
 import functools
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -206,16 +204,12 @@ needs_dataset = pytest.mark.skipif(not (DATASET / "truth.yaml").exists(), reason
 
 
 @needs_dataset
-def test_bundled_flow_index_cli(tmp_path):
+def test_bundled_flow_index_cli(run_cli, tmp_path):
     import shutil
 
     prof = tmp_path / "profile.yaml"
     shutil.copy(DATASET / "truth.yaml", prof)
-    r = subprocess.run(
-        [sys.executable, "-m", "imm_ident", "fit", "flow-index", *map(str, sorted(DATASET.glob("injection_A_*.mcap"))), "-p", str(prof), "--json", "--dry"],
-        capture_output=True,
-        text=True,
-    )
+    r = run_cli("fit", "flow-index", *map(str, sorted(DATASET.glob("injection_A_*.mcap"))), "-p", str(prof), "--json", "--dry")
     assert r.returncode == 0, r.stderr
     import json
 
@@ -223,11 +217,7 @@ def test_bundled_flow_index_cli(tmp_path):
     assert abs(out["params"]["flow_index"]["value"] - 0.35) < 0.02
     # a single speed: refused, exit 1, profile untouched
     before = prof.read_bytes()
-    r = subprocess.run(
-        [sys.executable, "-m", "imm_ident", "fit", "flow-index", str(DATASET / "injection_A_slow.mcap"), "-p", str(prof)],
-        capture_output=True,
-        text=True,
-    )
+    r = run_cli("fit", "flow-index", str(DATASET / "injection_A_slow.mcap"), "-p", str(prof))
     assert r.returncode == 1
     assert "two or more different speeds" in r.stderr
     assert "Traceback" not in r.stderr
@@ -280,7 +270,7 @@ def test_bundled_packing_parameters(mold):
 
 
 @needs_dataset
-def test_bundled_filling_cli_writes_section(tmp_path):
+def test_bundled_filling_cli_writes_section(run_cli, tmp_path):
     import shutil
 
     from imm_ident.profile import read_profile
@@ -288,7 +278,7 @@ def test_bundled_filling_cli_writes_section(tmp_path):
     prof = tmp_path / "profile.yaml"
     shutil.copy(DATASET / "truth.yaml", prof)
     logs_b = [str(f) for f in sorted(DATASET.glob("injection_B_*")) if f.suffix in (".mcap", ".csv")]
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "fit", "filling", *logs_b, "-p", str(prof), "--plots", str(tmp_path / "plots")], capture_output=True, text=True)
+    r = run_cli("fit", "filling", *logs_b, "-p", str(prof), "--plots", str(tmp_path / "plots"))
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "plots" / "filling.png").exists()
     p = read_profile(prof)

@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import copy
 import math
-import subprocess
-import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -91,11 +89,7 @@ def test_friction_takes_a_zero_from_the_speeds_the_logs_share(machine):
         assert abs(res.params[k].value / truth(machine, k) - 1.0) < tol, (k, res.params[k].value)
 
 
-def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "imm_ident", *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=600)
-
-
-def test_fit_cli_writes_right_values_or_exits_1_with_the_profile_untouched(machine, dry, dry_no_rest, tmp_path):
+def test_fit_cli_writes_right_values_or_exits_1_with_the_profile_untouched(run_cli, machine, dry, dry_no_rest, tmp_path):
     from imm_ident.profile import read_profile
 
     start = copy.deepcopy(machine)
@@ -104,12 +98,12 @@ def test_fit_cli_writes_right_values_or_exits_1_with_the_profile_untouched(machi
     bad = rm.write_logs(dry_no_rest, tmp_path / "bad")
     prof = rm.write_profile(start, tmp_path / "machine.yaml")
     before = prof.read_bytes()
-    r = _cli("fit", "friction", *bad, "-p", prof)
+    r = run_cli("fit", "friction", *bad, "-p", prof)
     assert r.returncode == 1, r.stderr
     err = [ln for ln in r.stderr.splitlines() if ln.startswith("error:")]
     assert len(err) == 1 and "friction fit refused (" in err[0] and "left as it was" in err[0]
     assert prof.read_bytes() == before
-    r = _cli("fit", "friction", *good, "-p", prof)
+    r = run_cli("fit", "friction", *good, "-p", prof)
     assert r.returncode == 0, r.stderr
     fr = read_profile(prof)["friction"]
     for k, tol in TOL.items():
@@ -166,7 +160,7 @@ def test_slow_channel_put_on_the_grid_by_a_cubic():
     assert lin > 0.2 and cub < 0.05 * lin
 
 
-def test_bulk_modulus_without_v_t0_uses_its_default_and_widens_its_errors(tmp_path):
+def test_bulk_modulus_without_v_t0_uses_its_default_and_widens_its_errors(run_cli, tmp_path):
     """The melt cushions without a melt sensor take the melt pressure from the force
     balance (1), which needs friction.v_t0. A friction fit that left it out does not block
     `fit bulk-modulus`: the sourced default is used, said, and its range widens the errors."""
@@ -183,7 +177,7 @@ def test_bulk_modulus_without_v_t0_uses_its_default_and_widens_its_errors(tmp_pa
     res_full = get_fitter("bulk-modulus").fit([read_log(p) for p in logs], prof)
     del prof["friction"]["v_t0"]
     path = rm.write_profile(prof, tmp_path / "no_vt0.yaml")
-    r = _cli("fit", "bulk-modulus", *logs, "-p", path, "--json")
+    r = run_cli("fit", "bulk-modulus", *logs, "-p", path, "--json")
     assert r.returncode == 0, r.stderr
     import json
 
@@ -214,7 +208,7 @@ def test_defaults_agree_with_the_schema():
 def test_flow_valve_dead_zone_between_coarse_levels_says_so():
     """Levels 0.5 V apart bracket the 1.71 V dead zone between 1.5 V (no flow) and 2.0 V
     (flow): the stated error is at least the bracket's, 0.5 / sqrt(12) V."""
-    from test_fit_valve import measured, truth as valve_truth
+    from tests.helpers.valve_logs import measured, truth as valve_truth
 
     volts = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 8.5, 9.0, 9.5, 10.0]
     log = measured("flow_valve_sweep", 1000.0, "none", voltages=volts)

@@ -8,8 +8,6 @@ channel map.
 from __future__ import annotations
 
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -182,18 +180,14 @@ def test_friction_from_vendor_csv_through_a_map(truth, dry, tmp_path):
 # ------------------------------------------------------------------------------------
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "imm_ident", *map(str, args)], capture_output=True, text=True, cwd=ROOT, timeout=300)
-
-
-def test_cli_fit_pump_writes_its_section(tmp_path):
+def test_cli_fit_pump_writes_its_section(run_cli, tmp_path):
     from imm_ident.profile import read_profile
 
     prof = tmp_path / "machine.yaml"
     shutil.copy(DATA / "truth.yaml", prof)
     before = read_profile(prof)
     logs = sorted(DATA.glob("dry_run_*.mcap"))[:2] + sorted(DATA.glob("melt_cushion_*.mcap"))
-    r = run("fit", "pump", *logs, "-p", prof)
+    r = run_cli("fit", "pump", *logs, "-p", prof)
     assert r.returncode == 0, r.stderr
     assert "[[Fit: pump -> pump]]" in r.stdout and "eta_voln" in r.stdout
     after = read_profile(prof)
@@ -221,11 +215,11 @@ def test_fit_bulk_modulus_writes_nested_polymer_section(tmp_path):
     assert pp["flow_index"]["source"] == "given"  # the rest of the polymer is kept
 
 
-def test_cli_bad_input_exit_2(tmp_path):
+def test_cli_bad_input_exit_2(run_cli, tmp_path):
     prof = tmp_path / "machine.yaml"
     shutil.copy(DATA / "truth.yaml", prof)
     text = prof.read_text()
-    r = run("fit", "friction", DATA / "melt_cushion_small.mcap", "-p", prof)
+    r = run_cli("fit", "friction", DATA / "melt_cushion_small.mcap", "-p", prof)
     assert r.returncode == 2 and "dry_run" in r.stderr
     assert prof.read_text() == text
 

@@ -133,7 +133,7 @@ def test_valve_friction_on_the_bundled_sweeps():
 def test_vendor_csv_export_of_a_bundled_sweep(tmp_path):
     from imm_ident.logs import read_log
 
-    from test_fit_valve_cli import write_vendor_csv
+    from tests.helpers.valve_logs import write_vendor_csv
 
     csv = tmp_path / "trace.csv"
     mp = write_vendor_csv(log(SWEEPS[0]), csv)

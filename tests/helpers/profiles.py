@@ -1,6 +1,12 @@
-"""Comparing profiles as data: equal values of equal types."""
+"""The example profiles, and comparing profiles: as data (equal values of equal types), by comments."""
 
 from __future__ import annotations
+
+from pathlib import Path
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+SERVO = EXAMPLES / "demo-servo-01.yaml"
+VALVE = EXAMPLES / "demo-valve-01.yaml"
 
 
 def same_typed(a, b, where="") -> None:
@@ -18,3 +24,7 @@ def same_typed(a, b, where="") -> None:
         assert repr(a) == repr(b), f"{where}: {a!r} vs {b!r}"
     else:
         assert a == b, f"{where}: {a!r} vs {b!r}"
+
+
+def comment_lines(text: str) -> list[str]:
+    return [ln.strip() for ln in text.splitlines() if ln.strip().startswith("#")]

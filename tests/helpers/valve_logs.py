@@ -3,12 +3,16 @@
 The valve simulator (imm_ident.sim.valve) runs the true machine of
 examples/demo-valve-01.yaml (`truth`); `layer` is a sensor layer as a real DAQ records
 it (noise, ADC quantization, a jittered clock, a constant offset on one pressure sensor);
-`clean` and `measured` cache their logs per experiment and options.
+`clean` and `measured` cache their logs per experiment and options; `write_vendor_csv`
+writes a log as a controller's CSV export with its channel map.
 """
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
+
+import numpy as np
 
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
@@ -54,3 +58,38 @@ def measured(kind: str, rate: float, offset_on: str, seed: int = 7, **options):
     if key not in _CACHE:
         _CACHE[key] = measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
     return _CACHE[key]
+
+
+def write_vendor_csv(log, path: Path) -> Path:
+    """A controller's trace export: own column names, ms, mm, bar, ';' and decimal commas."""
+    cols = {
+        "Time_ms": ("time", 1e3),
+        "FV.rCmd": ("flow_valve_voltage", 1.0),
+        "RV.rCmd": ("relief_valve_voltage", 1.0),
+        "Inj1.rPos": ("screw_position", 1e3),
+        "Hyd.rLinePrs": ("line_pressure", 1 / BAR),
+        "Inj1.rActPrs": ("cylinder_pressure", 1 / BAR),
+    }
+    t = log["screw_position"].t
+    data = []
+    for name, (ch, k) in cols.items():
+        data.append(t * k if ch == "time" else log[ch].at(t) * k)
+    arr = np.vstack(data).T
+    buf = io.StringIO()
+    np.savetxt(buf, arr, fmt="%.6f", delimiter=";")
+    path.write_text(";".join(cols) + "\n" + buf.getvalue().replace(".", ","), encoding="utf-8")
+    mp = path.with_name("vendor-map.yaml")
+    mp.write_text(
+        "channels:\n"
+        '  flow_valve_voltage: {source: "FV.rCmd", unit: V}\n'
+        '  relief_valve_voltage: {source: "RV.rCmd", unit: V}\n'
+        '  screw_position: {source: "Inj1.rPos", unit: mm}\n'
+        '  line_pressure: {source: "Hyd.rLinePrs", unit: bar}\n'
+        '  cylinder_pressure: {source: "Inj1.rActPrs", unit: bar}\n'
+        'time: {source: "Time_ms", unit: ms}\n'
+        "metadata:\n"
+        "  experiment: flow_valve_sweep\n"
+        "  machine: demo-valve-01\n",
+        encoding="utf-8",
+    )
+    return mp

@@ -10,8 +10,6 @@ this process (416 subprocesses would take minutes); a few also through a real on
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from collections import Counter
 from pathlib import Path
 
@@ -89,8 +87,8 @@ def test_inspect_exits_0_on_every_file(capsys):
     "OneMessage/OneMessage-ch-chx-mx-rch-st.mcap",  # schemas not repeated
     "OneSchemalessMessage/OneSchemalessMessage-pad.mcap",  # no summary, no chunks, padded records
 ])
-def test_inspect_through_a_real_subprocess(name):
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "inspect", str(SUITE / name)], capture_output=True, text=True)
+def test_inspect_through_a_real_subprocess(run_cli, name):
+    r = run_cli("inspect", str(SUITE / name))
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""
     n = sum(reference_counts(SUITE / name).values())

@@ -4,8 +4,6 @@ their strokes found, and the filling fit run on the CSV with the example start p
 from __future__ import annotations
 
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -56,8 +54,8 @@ def test_a_map_may_name_the_charts_codes():
 
 
 @pytest.mark.parametrize("path, args", [(CSV, ("--map", str(MAP))), (CHART, ())])
-def test_inspect_shows_the_strokes(path, args):
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "inspect", str(path), *args], capture_output=True, text=True)
+def test_inspect_shows_the_strokes(run_cli, path, args):
+    r = run_cli("inspect", str(path), *args)
     assert r.returncode == 0, r.stderr
     assert "injection stroke" in r.stdout and "pull-back" in r.stdout  # injecting, then dosing
     first = next(line for line in r.stdout.splitlines() if line.strip().startswith("injection stroke"))
@@ -75,11 +73,10 @@ def test_the_profile_turns_volumes_into_positions():
     assert "screw_position" not in log.channels  # the log itself is left as read
 
 
-def test_fit_filling_on_the_real_csv_runs_to_a_report(tmp_path):
+def test_fit_filling_on_the_real_csv_runs_to_a_report(run_cli, tmp_path):
     prof = tmp_path / "arburg.yaml"
     shutil.copy(START, prof)
-    r = subprocess.run([sys.executable, "-m", "imm_ident", "fit", "filling", str(CSV), "--map", str(MAP), "-p", str(prof)],
-                       capture_output=True, text=True)
+    r = run_cli("fit", "filling", str(CSV), "--map", str(MAP), "-p", str(prof))
     assert r.returncode in (0, 1), r.stderr
     assert "Traceback" not in r.stderr
     assert "[[Fit: filling -> molds.upper-workpiece]]" in r.stdout

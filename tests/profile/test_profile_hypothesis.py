@@ -191,7 +191,7 @@ def test_update_changes_only_the_keys_given(data):
 
     from imm_ident.profile import ProfileInvalid, fits_record, update_profile
 
-    from test_profile import SERVO, VALVE, comment_lines
+    from tests.helpers.profiles import SERVO, VALVE, comment_lines
 
     example = data.draw(st.sampled_from([SERVO, VALVE]))
     prof = read_profile(example)

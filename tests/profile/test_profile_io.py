@@ -22,11 +22,8 @@ from imm_ident.profile import (
     write_profile,
 )
 from imm_ident.profile.io import float_text
-from tests.helpers.profiles import same_typed
+from tests.helpers.profiles import SERVO, VALVE, comment_lines, same_typed
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-SERVO = EXAMPLES / "demo-servo-01.yaml"
-VALVE = EXAMPLES / "demo-valve-01.yaml"
 METRICS = {"rmse": 12.5, "nrmse": 0.0123, "r2": 0.998, "n_samples": 4000}
 
 
@@ -163,10 +160,6 @@ def test_write_refuses_an_invalid_profile_and_leaves_the_file(servo: Path):
 
 
 # --- merging ---------------------------------------------------------------------------
-
-
-def comment_lines(text: str) -> list[str]:
-    return [ln.strip() for ln in text.splitlines() if ln.strip().startswith("#")]
 
 
 def test_update_replaces_only_the_keys_given_and_keeps_comments(servo: Path, monkeypatch, tmp_path: Path):
