@@ -18,7 +18,7 @@ from imm_ident.fitters.friction_valve import ValveFrictionFitter
 from imm_ident.fitters.relief_valve import ReliefValveFitter
 from imm_ident.models.curves import evaluate_curve
 
-DATA = Path(__file__).resolve().parents[1] / "datasets" / "demo-valve-01"
+DATA = Path(__file__).resolve().parents[2] / "datasets" / "demo-valve-01"
 SWEEPS = ["flow_valve_sweep_1.mcap", "flow_valve_sweep_2.mcap"]
 RELIEF = ["relief_valve_steps_5V.mcap", "relief_valve_steps_2V.csv"]
 
@@ -133,7 +133,7 @@ def test_valve_friction_on_the_bundled_sweeps():
 def test_vendor_csv_export_of_a_bundled_sweep(tmp_path):
     from imm_ident.logs import read_log
 
-    from test_fit_valve_cli import write_vendor_csv
+    from tests.helpers.valve_logs import write_vendor_csv
 
     csv = tmp_path / "trace.csv"
     mp = write_vendor_csv(log(SWEEPS[0]), csv)
