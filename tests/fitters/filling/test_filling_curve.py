@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import PchipInterpolator
 
-from filling_traces import CURVE, X_FE, make_trace
+from tests.helpers.filling_traces import CURVE, X_FE, make_trace
 from imm_ident.errors import FitFailed
 from imm_ident.fitters.filling import build_curve, position_bins, select_knots, set_fill_end
 from imm_ident.models.curves import evaluate_curve

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from filling_traces import CONSTANTS, X_FE, make_trace
+from tests.helpers.filling_traces import CONSTANTS, X_FE, make_trace
 from imm_ident.errors import FitFailed
 from imm_ident.fitters.filling import FillStart, crossing_time, find_fill_end, locate_fill_end, set_fill_end
 

@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from filling_traces import CONSTANTS
+from tests.helpers.filling_traces import CONSTANTS
 from imm_ident.fitters.filling import FillStart, compression_offset, fill_start, pressure_rise
 from imm_ident.fitters.melt import ProcessConstants
 from imm_ident.models.antechamber import melt_compliance, polymer_bulk_modulus

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from filling_traces import CONSTANTS, CURVE, PACKING, X_FE, make_trace
+from tests.helpers.filling_traces import CONSTANTS, CURVE, PACKING, X_FE, make_trace
 from imm_ident.fitters.filling import at_edge, fit_packing, set_fill_end
 
 # two packing tests at high pressure (they separate r_fz from the time constants) and an
