@@ -9,7 +9,7 @@ units a controller exports.
 
 Everything is fixed: the experiment programs below, one seed per log (derived from
 the log's name), the log start times (`T0_NS`, no wall clock anywhere), the float
-formatting of the CSVs. A rerun gives the same bytes; `tests/test_datasets.py`
+formatting of the CSVs. A rerun gives the same bytes; `tests/datagen/test_bundled.py`
 regenerates one log and compares.
 
     python -m datagen.bundled                  # everything into datasets/

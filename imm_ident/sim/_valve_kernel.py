@@ -3,7 +3,7 @@
 The equations are those of `imm_ident.models.flow_valve`, `.actuator` and
 `.relief_valve`, written out again here as scalar code so that numba compiles one loop
 (a call per step into the vectorised numpy functions would cost microseconds each).
-`tests/test_sim_valve*.py` checks the two against each other.
+`tests/sim/test_valve.py` checks the two against each other.
 
 Scheme, step h (docs/models-valve.md, "Integration"):
 - ram: symplectic Euler (v first, then x with the new v) with the stick band of 6.18
