@@ -104,14 +104,10 @@ def parameter(profile: dict[str, Any], path: Sequence[str], needed_by: str, prov
 
 
 def has_parameter(profile: dict[str, Any], path: Sequence[str]) -> bool:
-    node: Any = profile
-    try:
-        for key in path:
-            node = node[key]
-        float(node["value"])
-        return True
-    except (KeyError, TypeError, ValueError):
-        return False
+    """Whether the profile holds a value at the key path `path` (`access.has_value`)."""
+    from imm_ident.fitters.core.access import has_value
+
+    return has_value(profile, tuple(path))
 
 
 def value(profile: dict[str, Any], path: Sequence[str], *, needed_by: str, provider: str | None = None, used: list[Default]) -> float:
