@@ -26,6 +26,7 @@ from imm_ident.fitters.core.stats import effective_samples_factor
 from imm_ident.fitters.filling.injection import Prepared, first_true
 from imm_ident.fitters.melt import ProcessConstants, bulk_modulus
 from imm_ident.models.antechamber import melt_compliance
+from imm_ident.fitters.core.multistart import best_of
 
 R_UNIT = "Pa s^n m^-n"
 # the pressure about which the second compressibility correction is linear, and its scale [Pa]
@@ -271,13 +272,12 @@ def fit_packing(
     tried: list[Any] = []  # the starting parameter sets, for the fit's check against them
 
     def multistart(x_fe):
-        best = None
-        for lr, t1, t2 in starts or ((ln_fe, 0.03, 0.1), (ln_fe, 0.1, 0.5), (ln_fe, 0.01, 0.03)):
+        def run(start):
+            lr, t1, t2 = start
             tried.append(params(x_fe, lr, t1, t2, False))
-            r = lmfit.minimize(resid, tried[-1], method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=max_nfev)
-            if best is None or r.chisqr < best.chisqr:
-                best = r
-        return best
+            return lmfit.minimize(resid, tried[-1], method="least_squares", loss="soft_l1", f_scale=5.0, max_nfev=max_nfev)
+
+        return best_of(starts or ((ln_fe, 0.03, 0.1), (ln_fe, 0.1, 0.5), (ln_fe, 0.01, 0.03)), run)[0]
 
     best = multistart(x_fe0)
     if free_fill_end:

@@ -39,6 +39,7 @@ from imm_ident.fitters.core.servo_logs import check_logs
 from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
 from imm_ident.fitters.friction.plots import FrictionFigure, plot_friction
 from imm_ident.fitters.friction.strokes import UNITS, Plateau, StrokeData, balanced_subsample, linear_fit, on_plateau, overlap_offset, plateau_index, plateau_line, stroke_samples
+from imm_ident.fitters.core.multistart import best_of
 
 __all__ = ["FrictionFitter"]
 
@@ -162,15 +163,14 @@ class FrictionFitter:
             z = (residual(r.params, vs_, Fs_) / f_scale) ** 2
             return float(np.sum(2.0 * (np.sqrt(1.0 + z) - 1.0)))  # soft_l1 of scipy
 
-        best, best_cost = None, np.inf
         start_params = []
-        for _, vt, coef in starts:
-            p0 = make_params(coef, vt)
-            start_params.append(p0)
-            r = lmfit.minimize(residual, p0, args=(vs_, Fs_), method="least_squares", loss="soft_l1", f_scale=f_scale)
-            c = robust_cost(r)
-            if c < best_cost:
-                best, best_cost = r, c
+
+        def run(start):
+            _, vt, coef = start
+            start_params.append(make_params(coef, vt))
+            return lmfit.minimize(residual, start_params[-1], args=(vs_, Fs_), method="least_squares", loss="soft_l1", f_scale=f_scale)
+
+        best, _ = best_of(starts, run, cost=robust_cost)
         # outliers out, then a plain least-squares fit for the covariance
         res0 = residual(best.params, v, F)
         # each log's plateaus and its transients against their own scatter about their own

@@ -26,6 +26,7 @@ from imm_ident.fitters.core.access import ambient, constant
 from imm_ident.fitters.core.checks import Check, lmfit_checks
 from imm_ident.fitters.core.estimates import fit_metrics
 from imm_ident.fitters.pump.flow_samples import FlowSamples
+from imm_ident.fitters.core.multistart import best_of
 
 __all__ = ["VolumeBalanceFit", "block_sums", "density_ratio", "fit_volume_balance", "flow_metrics", "flow_model"]
 
@@ -167,12 +168,8 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
             for cav in vary:
                 alt[f"{cav}_beta0"].set(value=min(alt[f"{cav}_beta0"].value * f, 4.9e9))
             starts.append(alt)
-    best, best_c = None, np.inf
-    for st_ in starts:
-        r = lmfit.minimize(residual, st_, method="least_squares", loss="soft_l1", f_scale=2.0)
-        c = float(np.sum(np.sqrt(1.0 + residual(r.params) ** 2 / 4.0)))
-        if c < best_c:
-            best, best_c = r, c
+    best, _ = best_of(starts, lambda st_: lmfit.minimize(residual, st_, method="least_squares", loss="soft_l1", f_scale=2.0),
+                      cost=lambda r: float(np.sum(np.sqrt(1.0 + residual(r.params) ** 2 / 4.0))))
     z = residual(best.params)[: sig_all.size]
     keep = np.abs(z - np.median(z)) < 5.0 * max(1.0, 1.4826 * float(np.median(np.abs(z - np.median(z)))))
 

@@ -19,6 +19,7 @@ from imm_ident.fitters import segments as seg
 from imm_ident.fitters.core import access
 from imm_ident.fitters.relief_valve.steady import ReliefLog
 from imm_ident.models.relief_valve import second_order_step
+from imm_ident.fitters.core.multistart import best_of
 
 
 class StepWindow(NamedTuple):
@@ -87,16 +88,16 @@ def initial_transient(wins: Sequence[StepWindow], dt: float) -> SecondOrder:
             for d in np.linspace(0.0, min(0.2, T[-1] / 3), 11)]
     sse = [float(np.sum((second_order_step(T, 0.0, 0.0, 1.0, wn, z, d) - g) ** 2)) for wn, z, d in grid]
     order = np.argsort(sse)
-    best = None
-    for i in order[:3]:
+
+    def run(i):
         wn, z, d = grid[int(i)]
         pars = lmfit.Parameters()
         pars.add("wn", value=wn, min=0.5, max=math.pi / dt)
         pars.add("z", value=z, min=0.02, max=3.0)
         pars.add("d", value=d, min=0.0, max=max(T[-1] / 2, dt))
-        r = lmfit.minimize(lambda pp: second_order_step(T, 0.0, 0.0, 1.0, pp["wn"].value, pp["z"].value, pp["d"].value) - g, pars, method="leastsq")
-        if best is None or r.chisqr < best.chisqr:
-            best = r
+        return lmfit.minimize(lambda pp: second_order_step(T, 0.0, 0.0, 1.0, pp["wn"].value, pp["z"].value, pp["d"].value) - g, pars, method="leastsq")
+
+    best, _ = best_of(order[:3], run)
     return SecondOrder(best.params["wn"].value, best.params["z"].value, best.params["d"].value)
 
 
