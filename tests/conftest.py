@@ -9,6 +9,10 @@
   IMM_IDENT_PROFILE; `env` is added to the environment; arguments may be paths.
 - `cli(*args)`: the same command in this process through `imm_ident.cli.main`, with the
   same exit codes and one-line errors; a `subprocess.CompletedProcess` too, and fast.
+- `dry_logs`, `cushion_logs`: two clean dry runs and two clean melt cushions of the
+  synthetic servo machine of tests/helpers/servo_machine.py, built once for the session
+  and shared by the friction, pump and bulk-modulus round trips; read only (the tests
+  measure them into new logs or copy what they change).
 
 What test modules share that is not a fixture (generators of synthetic logs, reference
 machines) is in tests/helpers/, imported as `tests.helpers.NAME`; no test module imports
@@ -104,3 +108,17 @@ def cli(capsys):
         return subprocess.CompletedProcess(list(args), code, out.out, out.err)
 
     return call
+
+
+@pytest.fixture(scope="session")
+def dry_logs() -> list:
+    from tests.helpers.servo_machine import dry_run_logs
+
+    return dry_run_logs()
+
+
+@pytest.fixture(scope="session")
+def cushion_logs() -> list:
+    from tests.helpers.servo_machine import cushion_run_logs
+
+    return cushion_run_logs()

@@ -1,23 +1,22 @@
-"""Servo-pump fitters (friction, pump, bulk-modulus): simulate -> fit -> recover.
+"""A synthetic servo-pump machine for the round trips of the servo fitters (friction,
+pump, bulk modulus): the true profile `TRUTH` (examples/demo-servo-01.yaml), clean
+dry-run and melt-cushion logs, and the sensor layer that makes them look measured.
 
-The synthetic logs here are made by inverting the models of `imm_ident.models`: the screw
-motion and the pressures are prescribed, the friction force, the flows, the pump speed
-and the drive torque follow from eqs. (1), (2), (5), (7)-(14), (20)-(21) of the paper.
-A sensor layer (noise, ADC and encoder quantization, a pressure offset, jitter) then makes
-them look measured. Tolerances are those of issue 7 (twice them at 250 Hz with doubled
-noise).
+The logs are made by inverting the models of `imm_ident.models`: the screw motion and
+the pressures are prescribed, the friction force, the flows, the pump speed and the
+drive torque follow from eqs. (1), (2), (5), (7)-(14), (20)-(21) of the paper. A sensor
+layer (noise, ADC and encoder quantization, a pressure offset, jitter) then makes them
+look measured. The two dry runs and the two cushions the tests share are the fixtures
+`dry_logs` and `cushion_logs` of tests/conftest.py (`dry_run_logs`, `cushion_run_logs`).
 """
 
 from __future__ import annotations
 
-import copy
 from pathlib import Path
 
 import numpy as np
-import pytest
 from ruamel.yaml import YAML
 
-from imm_ident.errors import BadInput, ProfileError
 from imm_ident.logs.model import Channel, Log
 from imm_ident.models import friction as mfr
 from imm_ident.models import oil as moil
@@ -120,7 +119,7 @@ def dry_run(prof, speeds=(-0.005, -0.01, -0.02, -0.04, -0.08, -0.12, -0.16), *, 
         "pump_speed": n,
         "motor_torque": tau,
     }
-    return _log(t, chans, {"experiment": "dry_run", "machine": "demo-servo-01"}), {"t_stop": ts}
+    return memory_log(t, chans, {"experiment": "dry_run", "machine": "demo-servo-01"}), {"t_stop": ts}
 
 
 def melt_cushion(prof, cushion=0.03, *, approach=0.01, stroke=0.003, polymer="PP"):
@@ -177,10 +176,11 @@ def melt_cushion(prof, cushion=0.03, *, approach=0.01, stroke=0.003, polymer="PP
         "motor_torque": tau,
         "melt_pressure": p_ac_g,
     }
-    return _log(t, chans, {"experiment": "melt_cushion", "machine": "demo-servo-01", "polymer": polymer}), {"peak": float(p_ac_g.max())}
+    return memory_log(t, chans, {"experiment": "melt_cushion", "machine": "demo-servo-01", "polymer": polymer}), {"peak": float(p_ac_g.max())}
 
 
-def _log(t, chans, meta):
+def memory_log(t, chans, meta):
+    """An in-memory log of the channels `chans` on the time base `t`."""
     return Log(path=None, format="memory", metadata=meta, channels={k: Channel(k, t, np.asarray(v, float)) for k, v in chans.items()})
 
 
@@ -219,8 +219,9 @@ def measured(log, seed, **kw):
     return out
 
 
-@pytest.fixture(scope="module")
-def dry_logs():
+def dry_run_logs():
+    """Two dry runs of the true machine (two speed staircases from two start positions),
+    with the speed setpoint."""
     prof = TRUTH
     logs = []
     for k, (speeds, x0) in enumerate(
@@ -234,391 +235,11 @@ def dry_logs():
     return logs
 
 
-def rel(a, b):
-    return abs(a - b) / abs(b)
-
-
-# ------------------------------------------------------------------------------------
-# friction
-# ------------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("rate,noise,factor", [(1000.0, 1.0, 1.0), (250.0, 2.0, 2.0)])
-def test_friction_round_trip(dry_logs, rate, noise, factor):
-    from imm_ident.fitters.friction import FrictionFitter
-
-    logs = [measured(lg, seed=10 + i, rate=rate, noise=noise, p_offset=0.3e5, drop=("screw_velocity",) if i else ()) for i, lg in enumerate(dry_logs)]
-    res = FrictionFitter().fit(logs, TRUTH)
-    fr = TRUTH["friction"]
-    got = {k: e.value for k, e in res.params.items()}
-    assert res.ok
-    assert rel(got["d_c"], fr["d_c"]["value"]) < 0.03 * factor, got
-    assert rel(got["d_v"], fr["d_v"]["value"]) < 0.03 * factor, got
-    assert rel(got["d_q"], fr["d_q"]["value"]) < 0.10 * factor, got
-    assert rel(got["v_t0"], fr["v_t0"]["value"]) < 0.10 * factor, got
-    for e in res.params.values():
-        assert e.stderr is not None and e.stderr > 0
-    assert abs(res.metrics["cylinder_pressure_offset"] - 0.3e5) < 2e3
-    assert any(s.label.startswith("constant velocity") for s in res.segments)
-
-
-def test_friction_narrow_speed_range_warns(dry_logs):
-    from imm_ident.fitters.friction import FrictionFitter
-
-    log, _ = dry_run(TRUTH, (-0.06, -0.07, -0.08, -0.09), x_start=0.2)
-    res = FrictionFitter().fit([measured(log, seed=3)], TRUTH)
-    text = " ".join(res.warnings)
-    assert "narrow speed range" in text and "d_q and d_v are correlated" in text
-    assert "v_t0 is not determined" in text and "v_t0" not in res.params
-
-
-def test_friction_bad_input(dry_logs):
-    from imm_ident.fitters.friction import FrictionFitter
-
-    log = measured(dry_logs[0], seed=4, drop=("cylinder_pressure",))
-    with pytest.raises(BadInput, match="cylinder_pressure"):
-        FrictionFitter().fit([log], TRUTH)
-    prof = copy.deepcopy(TRUTH)
-    del prof["constants"]["moving_mass"]
-    with pytest.raises(ProfileError, match="constants.moving_mass"):
-        FrictionFitter().fit([measured(dry_logs[0], seed=4)], prof)
-    other = measured(dry_logs[0], seed=4)
-    other.metadata["experiment"] = "melt_cushion"
-    with pytest.raises(BadInput, match="dry_run"):
-        FrictionFitter().fit([other], TRUTH)
-
-
-def test_friction_plot(dry_logs, tmp_path):
-    from imm_ident.fitters.friction import FrictionFitter
-
-    fitter = FrictionFitter()
-    res = fitter.fit([measured(dry_logs[0], seed=5)], TRUTH)
-    paths = fitter.plot(res, tmp_path)
-    assert paths and all(p.exists() and p.stat().st_size > 10_000 for p in paths)
-
-
-# ------------------------------------------------------------------------------------
-# pump
-# ------------------------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def cushion_logs():
+def cushion_run_logs():
+    """Two melt cushions of the true machine (20 mm and 60 mm), with the speed setpoint."""
     t_dt = val(TRUTH, "pump", "dead_time")
     return [setpoint(melt_cushion(TRUTH, c)[0], t_dt) for c in (0.02, 0.06)]
 
 
-def eta_hm_error(curve):
-    """Largest deviation of a fitted eta_hm curve from the truth over its knots' range."""
-    xs = np.linspace(curve.x[0], curve.x[-1], 40)
-    return float(np.max(np.abs(evaluate_curve((curve.x, curve.y, curve.interpolation), xs) - evaluate_curve(TRUTH["pump"]["eta_hm"], xs))))
-
-
-@pytest.mark.parametrize("rate,noise,factor", [(1000.0, 1.0, 1.0), (250.0, 2.0, 2.0)])
-def test_pump_round_trip(dry_logs, cushion_logs, rate, noise, factor):
-    from imm_ident.fitters.pump import PumpFitter
-
-    logs = [measured(lg, seed=20 + i, rate=rate, noise=noise, p_offset=0.3e5, drop=("screw_velocity",) if i % 2 else ()) for i, lg in enumerate(dry_logs + cushion_logs)]
-    res = PumpFitter().fit(logs, TRUTH)
-    pu = TRUTH["pump"]
-    got = {k: e.value for k, e in res.params.items()}
-    assert abs(got["dead_time"] - pu["dead_time"]["value"]) < 1e-3 * factor
-    assert abs(got["eta_vol0"] - pu["eta_vol0"]["value"]) < 0.005 * factor
-    assert abs(got["eta_voln"] - pu["eta_voln"]["value"]) < 0.005 * factor
-    assert rel(got["inertia"], pu["inertia"]["value"]) < 0.10 * factor
-    curve = res.curves["eta_hm"]
-    assert curve.x[-1] > 1.2e7  # the knots cover the pressures reached (140 bar here)
-    assert eta_hm_error(curve) < 0.01 * factor
-    for name in ("dead_time", "eta_vol0", "eta_voln", "inertia", "d_c_mot", "d_v_mot"):
-        assert res.params[name].stderr is not None and res.params[name].stderr > 0
-    assert res.params["p_voln"].stderr is None and res.params["p_voln"].note == "given"
-    # the pump-pressure sensor's zero error is found from the zero-flow stretches
-    assert abs(res.metrics["pump_pressure_offset"] - 0.6e5) < 0.1e5
-
-
-def test_pump_without_torque_and_setpoint(dry_logs):
-    from imm_ident.fitters.pump import PumpFitter
-
-    logs = [measured(lg, seed=30 + i, drop=("motor_torque", "pump_speed_setpoint")) for i, lg in enumerate(dry_logs)]
-    res = PumpFitter().fit(logs, TRUTH)
-    assert set(res.params) == {"eta_vol0", "eta_voln", "p_voln"}
-    text = " ".join(res.warnings)
-    assert "dead_time not fitted" in text and "inertia, d_c_mot, d_v_mot and eta_hm not fitted" in text
-
-
-def test_pump_without_oil_and_p_voln(dry_logs, cushion_logs):
-    from imm_ident.fitters.pump import PumpFitter
-
-    prof = copy.deepcopy(TRUTH)
-    del prof["oil"]["cylinder"], prof["oil"]["supply_line"], prof["pump"]["p_voln"]
-    logs = [measured(lg, seed=40 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
-    res = PumpFitter().fit(logs, prof)
-    assert "fitted jointly" in " ".join(res.warnings)
-    # p_voln is put at the highest pressure reached; eta there follows the truth's (8)
-    p_voln = res.params["p_voln"].value
-    assert 1.3e7 < p_voln < 1.6e7 and res.params["p_voln"].stderr is None
-    pu = TRUTH["pump"]
-    truth_at = mpump.volumetric_efficiency(p_voln, 101325.0, pu["eta_vol0"]["value"], pu["eta_voln"]["value"], pu["p_voln"]["value"])
-    assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
-    # the oil's compliance fitted alongside makes eta at high pressure much less sure
-    e = res.params["eta_voln"]
-    assert e.stderr is not None and 0 < e.stderr < 0.02
-    assert abs(e.value - truth_at) < 3 * e.stderr
-
-
-def test_pump_fits_the_supply_line_alongside(dry_logs, cushion_logs):
-    """The cylinder's modulus given, the supply line's not: fitted with eta_vol, reported."""
-    from imm_ident.fitters.pump import PumpFitter
-
-    prof = copy.deepcopy(TRUTH)
-    del prof["oil"]["supply_line"]
-    logs = [measured(lg, seed=60 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
-    res = PumpFitter().fit(logs, prof)
-    pu = TRUTH["pump"]
-    assert abs(res.params["eta_vol0"].value - pu["eta_vol0"]["value"]) < 0.005
-    # two dry runs and two cushions leave eta_voln correlated with the supply line's
-    # modulus (-0.9): its error bar is 0.7 points, and the truth lies within three
-    e = res.params["eta_voln"]
-    assert e.stderr is not None and e.stderr < 0.01
-    assert abs(e.value - pu["eta_voln"]["value"]) < 3 * e.stderr
-    # the supply line's pressure is taken from the (quieter) cylinder transducer and the
-    # valve drop (13a), which the measured pump pressure confirms
-    assert res.metrics["flow_supply_pressure_from_cylinder"] == 1.0
-    assert abs(res.metrics["valve_drop_ratio"] - 1.0) < 0.1
-    tb = [TRUTH["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1")]
-    got = [res.metrics[f"supply_line.{k}"] for k in ("beta0", "beta1")]
-    pg = np.linspace(1.1e6, 1.5e7, 20)
-    assert np.max(np.abs((got[0] + got[1] * pg) / (tb[0] + tb[1] * pg) - 1)) < 0.05
-    assert any("oil.supply_line" in w and "beta0 =" in w for w in res.warnings)
-    assert "supply_line_beta0" not in res.params  # reported, not written
-    assert abs(res.metrics["corr_eta_voln_supply_line_beta1"]) < 0.95
-
-
-def test_pump_without_valve_constants_uses_the_pump_pressure(dry_logs, cushion_logs):
-    from imm_ident.fitters.pump import PumpFitter
-
-    prof = copy.deepcopy(TRUTH)
-    del prof["constants"]["valve_area"]
-    logs = [measured(lg, seed=70 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
-    res = PumpFitter().fit(logs, prof)
-    assert res.metrics["flow_supply_pressure_from_cylinder"] == 0.0
-    assert "valve_drop_ratio" not in res.metrics
-    assert abs(res.params["eta_voln"].value - TRUTH["pump"]["eta_voln"]["value"]) < 0.005
-
-
-def test_pump_bad_input(dry_logs):
-    from imm_ident.fitters.pump import PumpFitter
-
-    with pytest.raises(BadInput, match="pump_speed"):
-        PumpFitter().fit([measured(dry_logs[0], seed=5, drop=("pump_speed",))], TRUTH)
-    prof = copy.deepcopy(TRUTH)
-    del prof["constants"]["pump_displacement"]
-    with pytest.raises(ProfileError, match="constants.pump_displacement"):
-        PumpFitter().fit([measured(dry_logs[0], seed=5)], prof)
-
-
-def test_pump_priors_hold_a_fitted_oil_modulus_within_its_stderr(dry_logs, cushion_logs):
-    """A fitted supply-line modulus 30 % off: with a tight stderr it is held there and
-    eta_voln takes the error; with a wide one the logs move it and eta_voln is right."""
-    from imm_ident.fitters.pump import OIL_PRIORS, PumpFitter, priors
-
-    logs = [measured(lg, seed=80 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
-    truth = TRUTH["pump"]["eta_voln"]["value"]
-    out = {}
-    for rel_err in (1e-4, 0.5):
-        prof = copy.deepcopy(TRUTH)
-        b0 = prof["oil"]["supply_line"]["beta0"]
-        b0["value"] *= 0.7
-        b0["stderr"] = rel_err * b0["value"]
-        assert set(priors(prof, OIL_PRIORS)) == {"supply_line_beta0"}
-        res = PumpFitter().fit(logs, prof)
-        assert res.ok
-        out[rel_err] = res.params["eta_voln"]
-    tight, wide = out[1e-4], out[0.5]
-    assert abs(wide.value - truth) < max(3 * wide.stderr, 0.002)
-    # held at a modulus 30 % off, eta_voln takes the error: more than a point off
-    assert abs(tight.value - truth) > 0.01
-    assert abs(tight.value - truth) > 3 * abs(wide.value - truth)
-
-
-# ------------------------------------------------------------------------------------
-# bulk modulus
-# ------------------------------------------------------------------------------------
-
-
-def beta_error(bm, p_lo, p_hi):
-    from imm_ident.models.antechamber import polymer_bulk_modulus
-
-    tb = [TRUTH["polymers"]["PP"]["bulk_modulus"][k]["value"] for k in ("beta0", "beta1", "beta2")]
-    pg = np.linspace(p_lo, p_hi, 50)
-    fit = polymer_bulk_modulus(pg, *(bm[k]["value"] for k in ("beta0", "beta1", "beta2")))
-    return float(np.max(np.abs(fit / polymer_bulk_modulus(pg, *tb) - 1.0)))
-
-
-@pytest.mark.parametrize("rate,noise,factor,drop", [(1000.0, 1.0, 1.0, ()), (250.0, 2.0, 2.0, ()), (1000.0, 1.0, 1.0, ("melt_pressure",))])
-def test_polymer_bulk_modulus_round_trip(cushion_logs, rate, noise, factor, drop):
-    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
-
-    logs = [measured(lg, seed=50 + i, rate=rate, noise=noise, p_offset=0.3e5, drop=drop) for i, lg in enumerate(cushion_logs)]
-    res = BulkModulusFitter().fit(logs, TRUTH)
-    assert res.section == ("polymers", "PP")
-    bm = res.extra["bulk_modulus"]
-    assert set(bm) == {"beta0", "beta1", "beta2"} and all(e["unit"] for e in bm.values())
-    assert rel(bm["beta0"]["value"], 1.0e9) < 0.03 * factor
-    assert beta_error(bm, res.metrics["p_min"], res.metrics["p_max"]) < 0.03 * factor
-    assert res.metrics["p_max"] > 8e7
-    rs = res.params["screw_stiffness"]
-    assert rel(rs.value, 5.0e-12) < 0.10 * factor and rs.stderr > 0
-    # the section as the profile gets it: nested bulk_modulus plus screw_stiffness
-    vals = res.section_values()
-    assert vals["bulk_modulus"]["beta0"]["source"] == "fit/bulk_modulus"
-    assert vals["screw_stiffness"]["unit"] == "m/Pa"
-    if drop:
-        assert "force balance" in res.segments[0].label
-
-
-def test_polymer_one_cushion_volume(cushion_logs):
-    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
-
-    res = BulkModulusFitter().fit([measured(cushion_logs[1], seed=60)], TRUTH)
-    assert "screw_stiffness" not in res.params
-    assert "one cushion volume only" in " ".join(res.warnings)
-    # r_s held at the profile's value: beta still comes out right
-    assert rel(res.extra["bulk_modulus"]["beta0"]["value"], 1.0e9) < 0.03
-
-
-@pytest.mark.parametrize("rate,noise,factor", [(1000.0, 1.0, 1.0), (250.0, 2.0, 2.0)])
-def test_oil_bulk_modulus_round_trip(dry_logs, rate, noise, factor):
-    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
-    from imm_ident.models.oil import bulk_modulus
-
-    prof = copy.deepcopy(TRUTH)
-    prof["oil"]["supply_line"] = {"beta0": {"value": 1.0e9, "unit": "Pa"}, "beta1": {"value": 0.0, "unit": "1"}, "beta2": {"value": 0.0, "unit": "1/Pa"}}
-    logs = [measured(lg, seed=70 + i, rate=rate, noise=noise) for i, lg in enumerate(dry_logs)]
-    res = BulkModulusFitter().fit(logs, prof)
-    assert res.section == ("oil",)
-    sl = res.extra["supply_line"]
-    pg = np.linspace(2e6, 1.4e7, 20)
-    tb = [TRUTH["oil"]["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")]
-    fit = bulk_modulus(pg, sl["beta0"]["value"], sl["beta1"]["value"], sl["beta2"]["value"])
-    assert np.max(np.abs(fit / bulk_modulus(pg, *tb) - 1)) < 0.05 * factor
-    assert sl["beta0"]["stderr"] > 0
-
-
-def test_bulk_modulus_bad_input(dry_logs, cushion_logs):
-    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
-
-    prof = copy.deepcopy(TRUTH)
-    del prof["pump"]["eta_vol0"]
-    with pytest.raises(ProfileError, match="pump.eta_vol0.*fit pump"):
-        BulkModulusFitter().fit([measured(dry_logs[0], seed=8)], prof)
-    prof = copy.deepcopy(TRUTH)
-    del prof["friction"]
-    with pytest.raises(ProfileError, match="friction.d_v.*fit friction"):
-        BulkModulusFitter().fit([measured(cushion_logs[0], seed=8, drop=("melt_pressure",))], prof)
-
-
-def test_friction_offset_as_free_parameter_without_rest(dry_logs):
-    """Logs cut to the strokes (no zero-flow stretch): the starts from rest through the
-    Coulomb ramp determine the pressure offset, which is fitted as a free parameter."""
-    from imm_ident.fitters.friction import FrictionFitter
-
-    cut = []
-    for lg in dry_logs:
-        t = lg["screw_position"].t
-        v = lg["screw_velocity"].values
-        t0 = t[np.argmax(v < -1e-5)] - 0.01
-        t1 = t[np.flatnonzero(lg["screw_position"].values <= 0)[0]] + 0.3
-        m = (t > t0) & (t < t1)
-        cut.append(_log(t[m] - t0, {k: c.values[m] for k, c in lg.channels.items()}, dict(lg.metadata)))
-    res = FrictionFitter().fit([measured(lg, seed=80 + i, p_offset=0.3e5) for i, lg in enumerate(cut)], TRUTH)
-    assert "fitted as a free parameter" in " ".join(res.warnings)
-    off, err = res.metrics["cylinder_pressure_offset"], res.metrics["cylinder_pressure_offset_stderr"]
-    assert abs(off - 0.3e5) < max(3 * err, 2e3) and err < 5e3
-    assert rel(res.params["d_c"].value, 1500.0) < 0.03
-
-
-def _spiked(log, channel, n, height, seed):
-    """A copy of `log` with `n` single-sample spikes of `height` on `channel`."""
-    rng = np.random.default_rng(seed)
-    ch = log[channel]
-    vals = ch.values.copy()
-    idx = rng.choice(np.arange(100, vals.size - 100), n, replace=False)
-    vals[idx] += height
-    chans = dict(log.channels)
-    chans[channel] = Channel(channel, ch.t, vals)
-    return Log(path=log.path, format=log.format, metadata=dict(log.metadata), channels=chans)
-
-
-def test_friction_and_pump_robust_to_spikes(dry_logs, cushion_logs):
-    from imm_ident.fitters.friction import FrictionFitter
-    from imm_ident.fitters.pump import PumpFitter
-
-    clean = [measured(lg, seed=90 + i, p_offset=0.3e5) for i, lg in enumerate(dry_logs)]
-    spiked = [_spiked(_spiked(lg, "cylinder_pressure", 30, 40e5, i), "motor_torque", 30, 80.0, 10 + i) for i, lg in enumerate(clean)]
-    a = FrictionFitter().fit(clean, TRUTH)
-    b = FrictionFitter().fit(spiked, TRUTH)
-    assert b.metrics["n_spikes_removed"] >= a.metrics["n_spikes_removed"] + 50
-    for k in ("d_v", "d_c", "v_t0"):
-        assert abs(b.params[k].value - a.params[k].value) < 0.5 * a.params[k].stderr, k
-    pa = PumpFitter().fit(clean + [measured(lg, seed=95 + i) for i, lg in enumerate(cushion_logs)], TRUTH)
-    pb = PumpFitter().fit(spiked + [measured(lg, seed=95 + i) for i, lg in enumerate(cushion_logs)], TRUTH)
-    for k in ("inertia", "eta_vol0", "eta_voln"):
-        assert abs(pb.params[k].value - pa.params[k].value) < 1.0 * pa.params[k].stderr, k
-
-
-# ------------------------------------------------------------------------------------
-# shared helpers: the Hampel filter, pooled zero readings, the torque's lead
-# ------------------------------------------------------------------------------------
-
-
-def test_despike_keeps_ramp_corners_and_peaks():
-    """A 250 Hz pressure step (3 bar a sample) with an overshoot peak two samples wide:
-    nothing is a spike; single spikes on it, on the ramp and on the flat, are."""
-    from imm_ident.fitters.friction import despike
-
-    rng = np.random.default_rng(0)
-    k = np.arange(2000)
-    y = np.where(k < 1000, 0.0, np.minimum((k - 1000) * 3.2e5, 40e5))
-    y = y + 3e5 * np.exp(-0.5 * ((k - 1014) / 1.2) ** 2)  # overshoot at the ramp's end
-    y = y + rng.normal(0.0, 0.1e5, k.size)
-    out, n = despike(y)
-    assert n == 0 and np.array_equal(out, y)
-    spiked = y.copy()
-    at = [300, 1005, 1500]
-    spiked[at] += 40e5
-    out, n = despike(spiked)
-    assert n == 3
-    assert np.max(np.abs(out[at] - y[at])) < 1e5
-
-
-def test_pool_offsets_one_zero_or_each_its_own():
-    from imm_ident.fitters.friction import ZeroReading, pool_offsets
-
-    rng = np.random.default_rng(1)
-    reads = [ZeroReading(f"log{i}", 0.5e5 + rng.normal(0, 2e3), 2e3, 50, ((0.0, 0.2),)) for i in range(6)]
-    po = pool_offsets(reads + [None])
-    assert po.consistent and po.n_readings == 6
-    assert abs(po.stderr - 2e3 / np.sqrt(6)) < 1.0
-    assert len(set(po.per_log)) == 1 and po.per_log[-1] == po.value  # all logs share it
-    assert abs(po.value - 0.5e5) < 4 * po.stderr
-    # a zero that moved by 0.1 bar between logs: each keeps its own
-    drift = reads[:3] + [ZeroReading(r.log, r.value + 0.1e5, r.stderr, r.n, r.stretches) for r in reads[3:]]
-    po = pool_offsets(drift)
-    assert not po.consistent
-    assert po.per_log == tuple(r.value for r in drift)
-    assert pool_offsets([None, None]) is None
-
-
-def test_friction_pools_the_offset_and_carries_its_error(dry_logs):
-    """Each log's own zero reading scatters with the noise; the logs share one offset,
-    whose error goes into the parameters' error bars (d_c above all)."""
-    from imm_ident.fitters.friction import FrictionFitter
-
-    logs = [measured(lg, seed=110 + i, rate=250.0, noise=2.0, p_offset=0.3e5) for i, lg in enumerate(dry_logs)]
-    res = FrictionFitter().fit(logs, TRUTH)
-    assert res.metrics["cylinder_pressure_offset_logs"] == 2
-    e = res.metrics["cylinder_pressure_offset_stderr"]
-    assert 0 < e < 0.05e5
-    assert abs(res.metrics["cylinder_pressure_offset"] - 0.3e5) < 4 * e
-    assert not any("disagree" in w for w in res.warnings)
+def rel(a, b):
+    return abs(a - b) / abs(b)

@@ -139,3 +139,19 @@ def test_initial_rest_however_short():
     m = initial_rest(t, cmd, 0.5)
     assert m is not None and m.sum() == pytest.approx(70, abs=2)
     assert initial_rest(t, np.where(t < 0.053, 0.0, 5.0), 0.5) is None  # 3 ms after the 50 ms margin: too short
+
+
+def test_pool_offsets_one_zero_or_each_its_own():
+    rng = np.random.default_rng(1)
+    reads = [ZeroReading(f"log{i}", 0.5e5 + rng.normal(0, 2e3), 2e3, 50, ((0.0, 0.2),)) for i in range(6)]
+    po = pool_offsets(reads + [None])
+    assert po.consistent and po.n_readings == 6
+    assert abs(po.stderr - 2e3 / np.sqrt(6)) < 1.0
+    assert len(set(po.per_log)) == 1 and po.per_log[-1] == po.value  # all logs share it
+    assert abs(po.value - 0.5e5) < 4 * po.stderr
+    # a zero that moved by 0.1 bar between logs: each keeps its own
+    drift = reads[:3] + [ZeroReading(r.log, r.value + 0.1e5, r.stderr, r.n, r.stretches) for r in reads[3:]]
+    po = pool_offsets(drift)
+    assert not po.consistent
+    assert po.per_log == tuple(r.value for r in drift)
+    assert pool_offsets([None, None]) is None

@@ -96,3 +96,21 @@ def test_grow_widens_by_n_samples_on_both_sides(n):
     assert np.flatnonzero(g).tolist() == list(range(10 - n, 11 + n))
     assert g is not m
     assert not grow(np.zeros(5, bool), 2).any()
+
+
+def test_despike_keeps_ramp_corners_and_peaks():
+    """A 250 Hz pressure step (3 bar a sample) with an overshoot peak two samples wide:
+    nothing is a spike; single spikes on it, on the ramp and on the flat, are."""
+    rng = np.random.default_rng(0)
+    k = np.arange(2000)
+    y = np.where(k < 1000, 0.0, np.minimum((k - 1000) * 3.2e5, 40e5))
+    y = y + 3e5 * np.exp(-0.5 * ((k - 1014) / 1.2) ** 2)  # overshoot at the ramp's end
+    y = y + rng.normal(0.0, 0.1e5, k.size)
+    out, n = despike(y)
+    assert n == 0 and np.array_equal(out, y)
+    spiked = y.copy()
+    at = [300, 1005, 1500]
+    spiked[at] += 40e5
+    out, n = despike(spiked)
+    assert n == 3
+    assert np.max(np.abs(out[at] - y[at])) < 1e5
