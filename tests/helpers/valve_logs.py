@@ -3,8 +3,11 @@
 The valve simulator (imm_ident.sim.valve) runs the true machine of
 examples/demo-valve-01.yaml (`truth`); `layer` is a sensor layer as a real DAQ records
 it (noise, ADC quantization, a jittered clock, a constant offset on one pressure sensor);
-`clean` and `measured` cache their logs per experiment and options; `write_vendor_csv`
-writes a log as a controller's CSV export with its channel map.
+`clean` and `measured` cache their logs per experiment and options; `fitted` caches a
+fitter's fit of one measured log, so that the plot and outlier tests reuse the round
+trips' fits; `RATES` are the two recordings every round trip runs at (1 kHz, and 200 Hz
+with doubled noise); `write_vendor_csv` writes a log as a controller's CSV export with
+its channel map.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import io
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from imm_ident.sim.sensors import Sensor, SensorLayer, measure
 
@@ -58,6 +62,20 @@ def measured(kind: str, rate: float, offset_on: str, seed: int = 7, **options):
     if key not in _CACHE:
         _CACHE[key] = measure(clean(kind, **options), layer(rate, noise, offset_on), seed=seed)
     return _CACHE[key]
+
+
+_FITS: dict = {}
+
+
+def fitted(fitter, kind: str, rate: float, offset_on: str):
+    """The fit of one measured log (cached: the plot test reuses the round trips' fits)."""
+    key = ("fit", type(fitter).__name__, kind, rate, offset_on)
+    if key not in _FITS:
+        _FITS[key] = fitter.fit([measured(kind, rate, offset_on)], truth())
+    return _FITS[key]
+
+
+RATES = [pytest.param(1000.0, id="1kHz"), pytest.param(200.0, id="200Hz-2xnoise")]
 
 
 def write_vendor_csv(log, path: Path) -> Path:

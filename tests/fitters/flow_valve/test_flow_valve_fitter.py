@@ -1,12 +1,14 @@
-"""Round trips for the valve-machine fitters: simulate -> measure -> fit -> recover.
+"""The flow-valve fitter (imm_ident.fitters.flow_valve): simulate -> measure -> fit ->
+recover.
 
 The valve simulator (imm_ident.sim.valve) runs the true machine of
 examples/demo-valve-01.yaml; a sensor layer adds noise, ADC quantization, a jittered
-clock and a constant offset on one pressure sensor; the fitters must recover the true
-values within the tolerances of issue 6: dead zone within 0.05 V, saturation within
-0.1 V, K_v within 3 % over 3-8 V, relief knots within 1 % in pressure, natural frequency
-and damping within 5 %, delays within one sample period, F_c within 5 %. Every log is
-fitted at 1 kHz and again at 200 Hz with doubled noise.
+clock and a constant offset on one pressure sensor (tests/helpers/valve_logs.py); the
+fitter must recover the true values within the tolerances of issue 6: dead zone within
+0.05 V, saturation within 0.1 V, K_v within 3 % over 3-8 V, the delay within one sample
+period. Every log is fitted at 1 kHz and again at 200 Hz with doubled noise. The bad
+input, plot and outlier tests feed the same sweeps (and the relief steps) to the
+relief-valve and valve-friction fitters beside it.
 """
 
 from __future__ import annotations
@@ -21,24 +23,10 @@ from imm_ident.fitters.flow_valve import FlowValveFitter
 from imm_ident.fitters.friction_valve import ValveFrictionFitter
 from imm_ident.fitters.relief_valve import ReliefValveFitter
 from imm_ident.models.curves import evaluate_curve
-from imm_ident.sim.sensors import Sensor, SensorLayer, measure
-from tests.helpers.valve_logs import BAR, clean, layer, measured, truth
-
-_FITS: dict = {}
+from imm_ident.sim.sensors import measure
+from tests.helpers.valve_logs import BAR, RATES, fitted, layer, measured, truth
 
 
-def fitted(fitter, kind: str, rate: float, offset_on: str):
-    """The fit of one measured log (cached: the plot test reuses the round trips' fits)."""
-    key = ("fit", type(fitter).__name__, kind, rate, offset_on)
-    if key not in _FITS:
-        _FITS[key] = fitter.fit([measured(kind, rate, offset_on)], truth())
-    return _FITS[key]
-
-
-RATES = [pytest.param(1000.0, id="1kHz"), pytest.param(200.0, id="200Hz-2xnoise")]
-
-
-# --- flow valve ---------------------------------------------------------------------------
 @pytest.mark.parametrize("rate", RATES)
 def test_flow_valve_round_trip(rate):
     prof = truth()
@@ -80,135 +68,6 @@ def test_flow_valve_sweep_without_saturation_says_so():
     assert sat.value == pytest.approx(8.0)  # the highest plateau, a lower bound, not invented
     assert any("saturation" in w for w in res.warnings)
     assert res.section_values()["saturation_voltage"]["stderr"] is None
-
-
-# --- relief valve ---------------------------------------------------------------------------
-@pytest.mark.parametrize("rate", RATES)
-def test_relief_valve_round_trip(rate):
-    prof = truth()
-    res = fitted(ReliefValveFitter(), "relief_valve_steps", rate, "cylinder_pressure")
-    rv = prof["relief_valve"]
-    c = res.curves["calibration"]
-    assert len(c.x) == 3
-    tx, ty = np.array(rv["calibration"]["x"]), np.array(rv["calibration"]["y"])
-    got = evaluate_curve((c.x, c.y, "linear"), tx)
-    assert np.max(np.abs(got / ty - 1)) < 0.01
-    p = res.params
-    assert p["natural_frequency"].value == pytest.approx(rv["natural_frequency"]["value"], rel=0.05)
-    assert p["damping_ratio"].value == pytest.approx(rv["damping_ratio"]["value"], rel=0.05)
-    assert abs(p["delay"].value - rv["delay"]["value"]) < 1.0 / rate
-    for k in ("natural_frequency", "damping_ratio", "delay"):
-        assert p[k].stderr is not None and p[k].stderr > 0
-    assert res.section == ("relief_valve",)
-    assert res.metrics["transient_r2"] > 0.99
-
-
-def relief_log_with_rest(offset_on: str, rate: float = 1000.0, seed: int = 3):
-    """Relief steps that begin unpressurised (flow valve shut for 0.5 s), then 5 V flow."""
-    from imm_ident.sim import valve
-
-    m = valve.ValveMachine.from_profile(truth())
-    volts = np.linspace(0.844, 9.91, 12)
-    step = 0.8
-    t_knots, vf, vr = [0.0, 0.5 - 1e-6, 0.5], [0.0, 0.0, 5.0], [volts[0]] * 3
-    for i, V in enumerate(volts):
-        ts = 1.0 + i * step
-        t_knots += [ts - 1e-6, ts]
-        vf += [5.0, 5.0]
-        vr += [vr[-1], V]
-    t_end = 1.0 + len(volts) * step
-    t_knots.append(t_end)
-    vf.append(5.0)
-    vr.append(volts[-1])
-    resp = m.simulate(np.array(t_knots), np.array(vf), np.array(vr), x0=0.03, fixed=True, t_end=t_end)
-    log = valve.response_to_log(resp, {"experiment": "relief_valve_steps", "machine": "demo-valve-01"})
-    return measure(log, layer(rate, 1.0, offset_on), seed=seed)
-
-
-def test_relief_offset_removed_against_the_unpressurised_start():
-    prof = truth()
-    log = relief_log_with_rest("line_pressure")
-    res = ReliefValveFitter().fit([log], prof)
-    assert res.metrics["offset_line_pressure"] == pytest.approx(0.4 * BAR, abs=0.05 * BAR)
-    c = res.curves["calibration"]
-    tx, ty = np.array(prof["relief_valve"]["calibration"]["x"]), np.array(prof["relief_valve"]["calibration"]["y"])
-    assert np.max(np.abs(evaluate_curve((c.x, c.y, "linear"), tx) / ty - 1)) < 0.01
-
-
-# --- friction -------------------------------------------------------------------------------
-@pytest.mark.parametrize("rate", RATES)
-def test_valve_friction_round_trip(rate):
-    prof = truth()
-    res = fitted(ValveFrictionFitter(), "flow_valve_sweep", rate, "cylinder_pressure")
-    assert res.section == ("friction",)
-    assert res.params["coulomb_force"].value == pytest.approx(prof["friction"]["coulomb_force"]["value"], rel=0.05)
-    assert res.params["coulomb_force"].stderr > 0
-    # the 0.4 bar offset on the cylinder sensor is 80 N on A_a: it was removed
-    assert abs(res.params["coulomb_force"].value - 800.0) < 0.4 * BAR * 2e-3 / 2
-    dv = res.params["breakaway_velocity"]
-    assert dv.stderr is not None and dv.stderr > 0
-    if dv.note is None:
-        assert dv.value == pytest.approx(prof["friction"]["breakaway_velocity"]["value"], rel=0.25)
-    else:
-        assert "bracketed" in dv.note
-        assert abs(dv.value - prof["friction"]["breakaway_velocity"]["value"]) < 2 * dv.stderr
-
-
-def test_breakaway_velocity_only_bracketed_is_written_inside_its_bracket():
-    # a sweep that starts at 3 V: every plateau slides steadily, no stick shows where D_v
-    # is; the slowest stroke (about 10 mm/s at 3 V) bounds it from above. The value written is
-    # inside [0, that speed] with the bracket's error, never the bound without one
-    prof = truth()
-    lg = measured("flow_valve_sweep", 1000.0, "none", voltages=[0.5, 3.0, 4.0, 5.0, 6.0])
-    res = ValveFrictionFitter().fit([lg], prof)
-    dv = res.params["breakaway_velocity"]
-    assert res.metrics["n_stick_slip"] == 0
-    bound = min(r["speed"] for r in res.plot_data["rows"])
-    assert 0.0 < dv.value < bound
-    assert dv.stderr is not None and dv.stderr >= bound / np.sqrt(12) * (1 - 1e-9)
-    assert "bracketed" in dv.note and f"{bound:.4g} m/s" in dv.note
-    assert abs(dv.value - prof["friction"]["breakaway_velocity"]["value"]) < 2 * dv.stderr
-    assert any("only bracketed" in w for w in res.warnings)
-
-
-@pytest.mark.parametrize("rate", RATES)
-def test_strokes_slower_than_the_breakaway_velocity_jerk(rate):
-    # 6.18: below D_v the ram cannot slide; at 200 Hz its sticks are shorter than a few
-    # samples and show as scatter of the velocity, not as a stick fraction
-    from imm_ident.fitters.friction_valve import jerky
-
-    res = fitted(ValveFrictionFitter(), "flow_valve_sweep", rate, "cylinder_pressure")
-    Dv = truth()["friction"]["breakaway_velocity"]["value"]
-    rows, sweeps = res.plot_data["rows"], res.plot_data["sweeps"]
-    assert any(r["speed"] < Dv for r in rows) and any(r["speed"] > 5 * Dv for r in rows)
-    for r in rows:
-        if r["speed"] < Dv:
-            assert jerky(r, sweeps), r["speed"]
-        elif r["speed"] > 5 * Dv:
-            assert not jerky(r, sweeps), r["speed"]
-
-
-def test_stick_velocity_is_the_quieter_of_transducer_and_encoder():
-    # a fine encoder (0.2 um) beside a velocity transducer scattering by 3 mm/s: the
-    # sticks are looked for in the position's derivative; with the bundled sensors
-    # (2 um encoder, 0.3 mm/s transducer) in the logged velocity
-    from imm_ident.fitters.flow_valve import ZERO_LIMIT, load_sweep
-    from imm_ident.fitters.friction_valve import stick_velocity
-
-    def sweep(x_noise: float, bits: int, v_noise: float):
-        p = dict(noise=0.3 * BAR, span=(-3 * BAR, 207 * BAR), bits=14)
-        sensors = {"screw_position": Sensor(noise=x_noise, span=(0.0, 0.2), bits=bits),
-                   "screw_velocity": Sensor(noise=v_noise, resolution=1e-5),
-                   "line_pressure": Sensor(**p), "cylinder_pressure": Sensor(**p)}
-        lg = measure(clean("flow_valve_sweep"), SensorLayer(sensors=sensors, rate=1000.0, jitter=2e-5), seed=11)
-        return load_sweep(lg, p_limit=ZERO_LIMIT * truth()["constants"]["supply_pressure"]["value"])
-
-    fine = sweep(2e-7, 24, 3e-3)
-    v, derived = stick_velocity(fine)
-    assert derived and np.std(v - fine.v_meas) > 1e-3
-    bundled = sweep(2e-6, 16, 3e-4)
-    v, derived = stick_velocity(bundled)
-    assert not derived and np.array_equal(v, bundled.v_meas)
 
 
 # --- bad input ------------------------------------------------------------------------------
