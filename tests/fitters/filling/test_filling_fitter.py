@@ -1,36 +1,27 @@
-"""Round trips of the process fitters: simulate -> fit -> recover (issue 8 tolerances).
+"""The filling fitter (imm_ident.fitters.filling): simulate -> fit -> recover (issue 8
+tolerances).
 
 Synthetic injections come from `tests/helpers/injection.py` (the paper's
-(21), (23)-(25) with a prescribed velocity and packing pressure, seeded sensor noise).
+(21), (23)-(25) with a prescribed velocity and packing pressure, seeded sensor noise);
+the bundled injections of datasets/demo-servo-01, and the same programs simulated at
+250 Hz with doubled noise and without the melt sensor (on which the flow index is
+checked too), go through the fitter and the command.
 """
 
 from __future__ import annotations
 
 import functools
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from imm_ident.errors import FitFailed, ProfileError
+from imm_ident.errors import ProfileError
 from imm_ident.fitters.filling import FillingFitter
 from imm_ident.fitters.flow_index import FlowIndexFitter
 from imm_ident.models.curves import evaluate_curve
 
 from tests.helpers.injection import injection_log, truth_profile, with_profile_gaps
-
-ROOT = Path(__file__).resolve().parents[2]
-DATASET = ROOT / "datasets" / "demo-servo-01"
-
-SENSOR = {"melt_sensor": True}
-NO_SENSOR = {"melt_sensor": False, "rate": 250.0, "noise": 2.0, "velocity": False}
-
-
-@functools.lru_cache(maxsize=None)
-def logs(mold: str, speeds: tuple[float, ...], kind: str):
-    kw = SENSOR if kind == "sensor" else NO_SENSOR
-    prof = truth_profile()
-    return tuple(injection_log(prof, mold, v, seed=11 + i, **kw) for i, v in enumerate(speeds))
+from tests.helpers.process_logs import DATASET, bundled, logs, needs_dataset
 
 
 @functools.lru_cache(maxsize=None)
@@ -49,38 +40,6 @@ def curve_errors(result, mold: str):
     return float(np.median(rel)), float(rel.max())
 
 
-# --------------------------------------------------------------------------------------
-# flow index
-# --------------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("kind, tol", [("sensor", 0.02), ("nosensor", 0.04)])
-def test_flow_index_recovers_n_from_two_molds_two_speeds(kind, tol):
-    all_logs = list(logs("A", (0.04, 0.12), kind)) + list(logs("B", (0.05, 0.10), kind))
-    res = FlowIndexFitter().fit(all_logs, truth_profile())
-    n = res.params["flow_index"]
-    assert res.section == ("polymers", "PP")
-    assert abs(n.value - 0.35) < tol
-    assert n.stderr is not None and 0 < n.stderr < tol
-    assert res.metrics["n_bins"] >= 10
-
-
-def test_flow_index_single_speed_refuses():
-    with pytest.raises(FitFailed, match="two or more different speeds"):
-        FlowIndexFitter().fit(list(logs("A", (0.04,), "sensor")), truth_profile())
-    # two logs at the same speed are one speed too
-    prof = truth_profile()
-    same = [injection_log(prof, "A", 0.06, seed=s) for s in (1, 2)]
-    with pytest.raises(FitFailed, match="two or more different speeds"):
-        FlowIndexFitter().fit(same, prof)
-
-
-def test_flow_index_missing_bulk_modulus_names_key_and_command():
-    prof = with_profile_gaps(truth_profile(), "polymers.PP.bulk_modulus")
-    with pytest.raises(ProfileError, match=r"polymers\.PP\.bulk_modulus.*imm-ident fit bulk-modulus"):
-        FlowIndexFitter().fit(list(logs("A", (0.04,), "sensor")), prof)
-
-
 def test_filling_without_melt_sensor_needs_friction():
     prof = with_profile_gaps(truth_profile(), "friction")
     with pytest.raises(ProfileError, match=r"friction\.d_v.*imm-ident fit friction"):
@@ -91,11 +50,6 @@ def test_filling_needs_flow_index():
     prof = with_profile_gaps(truth_profile(), "polymers.PP.flow_index")
     with pytest.raises(ProfileError, match=r"polymers\.PP\.flow_index.*imm-ident fit flow-index"):
         FillingFitter().fit(list(logs("A", (0.04, 0.12), "sensor")), prof)
-
-
-# --------------------------------------------------------------------------------------
-# filling
-# --------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("mold", ["A", "B"])
@@ -200,40 +154,6 @@ def test_filling_pressure_offset_is_removed():
 # the bundled dataset (datasets/demo-servo-01, made by the project's own simulator)
 # --------------------------------------------------------------------------------------
 
-needs_dataset = pytest.mark.skipif(not (DATASET / "truth.yaml").exists(), reason="datasets/demo-servo-01 not built")
-
-
-@needs_dataset
-def test_bundled_flow_index_cli(run_cli, tmp_path):
-    import shutil
-
-    prof = tmp_path / "profile.yaml"
-    shutil.copy(DATASET / "truth.yaml", prof)
-    r = run_cli("fit", "flow-index", *map(str, sorted(DATASET.glob("injection_A_*.mcap"))), "-p", str(prof), "--json", "--dry")
-    assert r.returncode == 0, r.stderr
-    import json
-
-    out = json.loads(r.stdout)
-    assert abs(out["params"]["flow_index"]["value"] - 0.35) < 0.02
-    # a single speed: refused, exit 1, profile untouched
-    before = prof.read_bytes()
-    r = run_cli("fit", "flow-index", str(DATASET / "injection_A_slow.mcap"), "-p", str(prof))
-    assert r.returncode == 1
-    assert "two or more different speeds" in r.stderr
-    assert "Traceback" not in r.stderr
-    assert prof.read_bytes() == before
-
-
-def _bundled(mold: str, *, drop_melt: bool = False):
-    from imm_ident.logs import read_log
-
-    files = [f for f in sorted(DATASET.glob(f"injection_{mold}_*")) if f.suffix in (".mcap", ".csv")]
-    lgs = [read_log(f) for f in files]
-    if drop_melt:
-        for lg in lgs:
-            lg.channels.pop("melt_pressure", None)
-    return lgs
-
 
 @needs_dataset
 @pytest.mark.parametrize("mold, drop_melt, k", [("A", False, 1.0), ("B", False, 1.0), ("A", True, 2.0)])
@@ -241,7 +161,7 @@ def test_bundled_filling(mold, drop_melt, k):
     from imm_ident.profile import read_profile
 
     prof = read_profile(DATASET / "truth.yaml")
-    res = FillingFitter().fit(_bundled(mold, drop_melt=drop_melt), prof)
+    res = FillingFitter().fit(bundled(mold, drop_melt=drop_melt), prof)
     m = prof["molds"][mold]
     assert abs(res.params["fill_start"].value - m["fill_start"]["value"]) < 0.5e-3 * k
     assert abs(res.params["fill_end"].value - m["fill_end"]["value"]) < 0.5e-3 * k
@@ -324,18 +244,3 @@ def test_simulated_250hz_without_melt_sensor_doubled_noise(mold):
     assert med < 0.10 and worst < 0.30
     # the packing tests are among the plans: (24) within twice issue 8's tolerances
     within_tolerance_and_errors(res, m, k=2.0)
-
-
-@needs_dataset
-@pytest.mark.parametrize("drop_melt, tol", [(False, 0.02), (True, 0.04)])
-def test_bundled_flow_index_both_molds(drop_melt, tol):
-    """Molds A and B (B's fast log is the vendor CSV through its map), each and together."""
-    from imm_ident.profile import read_profile
-
-    prof = read_profile(DATASET / "truth.yaml")
-    n_true = prof["polymers"]["PP"]["flow_index"]["value"]
-    lg_a, lg_b = _bundled("A", drop_melt=drop_melt), _bundled("B", drop_melt=drop_melt)
-    for lgs in (lg_a, lg_b, lg_a + lg_b):
-        e = FlowIndexFitter().fit(lgs, prof).params["flow_index"]
-        assert abs(e.value - n_true) < tol
-        assert e.stderr is not None and e.stderr < tol / 2
