@@ -340,4 +340,28 @@ def fmt_outcome(o: MachineOutcome) -> str:
     lines = [f"{o.machine}: {verdict} ({o.summary()}) in {o.seconds:.1f} s"]
     lines.append(f"  profile: {o.profile_path if all(f.ok for f in o.fits) else '(not written: a fit failed)'}")
     lines.append(f"  report:  {o.report_path}")
+    lines.extend(_failures(o))
     return "\n".join(lines)
+
+
+def _failures(o: MachineOutcome, most: int = 8) -> list[str]:
+    """One line per failed fit, truth check and validated channel that decides the
+    verdict (the first `most`, then how many more), so that a FAIL says why without
+    opening the report."""
+    out = [f"  fit {f.subsystem} failed: {f.error or 'see the report'}" for f in o.fits if not f.ok]
+    for t in o.truth_checks:
+        if t.counts and not t.passed:
+            if t.fitted is None or t.true is None:
+                out.append(f"  {t.key}: {t.error_text} (tolerance {t.tolerance})")
+            else:
+                out.append(f"  {t.key}: {t.fitted:.6g} against the true {t.true:.6g} ({t.error_text}; tolerance {t.tolerance})")
+    for v in o.validations:
+        name = Path(v.log).name
+        if v.error:
+            out.append(f"  validate {name}: {v.error}")
+        for c in v.channels:
+            if not c.passed:
+                out.append(f"  validate {name}: {c.channel} fit {c.overall.fit_percent:.1f} % below {c.threshold:.1f} %")
+    if len(out) > most:
+        out = out[:most] + [f"  ... and {len(out) - most} more (see the report)"]
+    return out

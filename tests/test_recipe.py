@@ -159,3 +159,33 @@ def test_outcome_of_a_worker_process_pickles(tmp_path):
     with pytest.raises(Exception):
         pickle.dumps(o)  # the plot data holds a local function
     assert pickle.loads(pickle.dumps(without_plot_data(o))).fits[0].result.params["inertia"].value == 0.02
+
+
+def test_a_failed_calibration_says_why_in_its_summary(tmp_path):
+    """fmt_outcome names each failed fit, truth check and validated channel (at most eight
+    lines, then how many more), and nothing for a machine that passed."""
+    from types import SimpleNamespace
+
+    from imm_ident.calibration import FitOutcome, MachineOutcome, TruthCheck, ValidationOutcome, fmt_outcome
+
+    def channel(name, fit, threshold):
+        return SimpleNamespace(channel=name, passed=fit >= threshold, threshold=threshold, overall=SimpleNamespace(fit_percent=fit))
+
+    o = MachineOutcome("m1", tmp_path / "r.yaml", tmp_path / "m1.yaml")
+    o.fits = [FitOutcome("pump", [], True, 1.0), FitOutcome("filling", [], False, 1.0, error="fill end not found")]
+    o.truth_checks = [TruthCheck("friction.d_c", 260.0, 250.0, "5 %", True, "+4.00 %"),
+                      TruthCheck("pump.eta_voln", 0.8, 0.9, "2 %", False, "-11.11 %"),
+                      TruthCheck("friction.d_v", None, None, "5 %", False, "missing in fit"),
+                      TruthCheck("friction.v_t0", 0.5, 1.0, "5 %", False, "-50.00 %", known="not excited")]
+    o.validations = [ValidationOutcome(tmp_path / "inj.csv", [channel("melt_pressure", 61.0, 80.0), channel("screw_position", 99.0, 90.0)])]
+    text = fmt_outcome(o)
+    assert text.startswith("m1: FAIL")
+    assert "fit filling failed: fill end not found" in text
+    assert "pump.eta_voln: 0.8 against the true 0.9 (-11.11 %; tolerance 2 %)" in text
+    assert "friction.d_v: missing in fit" in text
+    assert "v_t0" not in text and "d_c" not in text and "screw_position" not in text  # passed or known to miss
+    assert "validate inj.csv: melt_pressure fit 61.0 % below 80.0 %" in text
+    o.truth_checks += [TruthCheck(f"k{i}", 1.0, 2.0, "1 %", False, "-50 %") for i in range(10)]
+    assert "... and 6 more (see the report)" in fmt_outcome(o)  # 1 fit, 12 checks and 1 channel failed
+    ok = MachineOutcome("m2", tmp_path / "r.yaml", tmp_path / "m2.yaml", fits=[FitOutcome("pump", [], True, 1.0)])
+    assert fmt_outcome(ok).count("\n") == 2
