@@ -109,7 +109,7 @@ def process_constants(
 
         def friction(k: str) -> float:
             if f"friction.{k}" in upstream.defaults():
-                return upstream.value(profile, ("friction", k), needed_by=needed_by, provider="friction", used=used)
+                return upstream.value(profile, ("friction", k), needed_by=needed_by, used=used)
             return value(profile, ("friction", k), needed_by=needed_by)
 
         kw["friction"] = tuple(friction(k) for k in ("d_v", "d_q", "d_c", "v_t0"))

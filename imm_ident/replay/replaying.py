@@ -186,10 +186,11 @@ def with_defaults(profile: Mapping) -> tuple[dict, list[str]]:
     servo machine, friction.breakaway_velocity of the valve machine) where it lacks one,
     as the downstream fitters take them; and a warning per default used."""
     from imm_ident.fitters.core import upstream
+    from imm_ident.fitters.core.access import has_value
 
     out, warnings = dict(profile), []
     for key, d in upstream.defaults_of(_drive(profile).name).items():
-        if not upstream.has_parameter(out, key.split(".")):
+        if not has_value(out, key):
             out = upstream.with_value(out, key, d.value, d.unit)
             warnings.append(f"{key} is not in the profile (an earlier fit left it undetermined): the replay uses its "
                             f"default {d.value:g} {d.unit} ({d.source})")

@@ -14,11 +14,8 @@ import numpy as np
 
 from imm_ident.errors import ProfileError
 from imm_ident.fitters.core.access import has_value, provider_hint, value
+from imm_ident.fitters.core.access import key_path as _path
 from imm_ident.models import curves
-
-
-def _path(key: str | Sequence[str]) -> tuple[str, ...]:
-    return tuple(key.split(".")) if isinstance(key, str) else tuple(key)
 
 
 def missing(key: str | Sequence[str], needed_by: str) -> ProfileError:

@@ -60,7 +60,7 @@ def melt_pressure_from_force(sig: Signals, profile: dict[str, Any], polymer: str
     D_s = constant(profile, "screw_diameter", "bulk-modulus")
     A_ac = math.pi / 4 * D_s**2
     used = [] if used is None else used
-    fr = [upstream.value(profile, ("friction", k), needed_by="bulk-modulus", provider="friction", used=used) for k in ("d_v", "d_q", "d_c", "v_t0")]
+    fr = [upstream.value(profile, ("friction", k), needed_by="bulk-modulus", used=used) for k in ("d_v", "d_q", "d_c", "v_t0")]
     v = sig.smooth("screw_position", deriv=1)
     a = np.gradient(v, sig.dt)
     F = cylinder_friction(v, *fr)  # eq. (2)

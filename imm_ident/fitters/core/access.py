@@ -13,7 +13,7 @@ from typing import Any, Sequence
 from imm_ident.errors import ProfileError
 from imm_ident.models.oil import AMBIENT_PRESSURE
 
-__all__ = ["AMBIENT_PRESSURE", "ambient", "constant", "has_value", "provider_hint", "value"]
+__all__ = ["AMBIENT_PRESSURE", "ambient", "constant", "has_value", "key_path", "provider_hint", "value"]
 
 # where the values of a section come from, when no fitter writes them
 _GIVEN = {
@@ -24,7 +24,8 @@ _GIVEN = {
 }
 
 
-def _path(key: str | Sequence[str]) -> tuple[str, ...]:
+def key_path(key: str | Sequence[str]) -> tuple[str, ...]:
+    """A profile key as a key path: "oil.cylinder.beta0" -> ("oil", "cylinder", "beta0")."""
     return tuple(key.split(".")) if isinstance(key, str) else tuple(key)
 
 
@@ -34,7 +35,7 @@ def provider_hint(key: str | Sequence[str]) -> str:
     value is found."""
     from imm_ident.registry import writers
 
-    path = _path(key)
+    path = key_path(key)
     who = writers(".".join(path))
     if len(who) == 1:
         return f"run `imm-ident fit {who[0]}` first"
@@ -63,14 +64,14 @@ def _lookup(profile: dict[str, Any], path: tuple[str, ...]) -> float | None:
 
 def has_value(profile: dict[str, Any], key: str | Sequence[str]) -> bool:
     """Whether the profile holds a numeric value at `key` ("section.name" or a key path)."""
-    return _lookup(profile, _path(key)) is not None
+    return _lookup(profile, key_path(key)) is not None
 
 
 def value(profile: dict[str, Any], key: str | Sequence[str], *, needed_by: str, default: float | None = None, hint: str | None = None) -> float:
     """The value [SI] at `key` ("section.name" or a key path), `default` when it is
     missing and a default is given, else a ProfileError: "profile has no KEY (needed by
     `imm-ident fit NEEDED_BY`; HINT)"."""
-    path = _path(key)
+    path = key_path(key)
     v = _lookup(profile, path)
     if v is not None:
         return v

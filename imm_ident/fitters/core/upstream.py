@@ -19,6 +19,8 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 from imm_ident.errors import ProfileError
+from imm_ident.fitters.core.access import has_value
+from imm_ident.fitters.core.access import value as access_value
 from imm_ident.fitters.base import nested_parameters
 
 DEFAULTS_FILE = Path(__file__).resolve().parents[2] / "profile" / "defaults.yaml"
@@ -93,29 +95,12 @@ def check_default(d: Default) -> None:
                 raise ProfileError(f"{DEFAULTS_FILE}: {d.key}: {v:g} {d.unit} is not a valid {d.key} ({exc.errors()[0]['msg']})") from None
 
 
-def parameter(profile: dict[str, Any], path: Sequence[str], needed_by: str, provider: str | None = None) -> float:
-    """A fitted or given parameter's value at the key path `path`, or a ProfileError
-    naming the fit that provides it (`access.provider_hint`, from the registry).
-
-    `provider` is no longer read: who writes a key is the registry's declaration."""
-    from imm_ident.fitters.core.access import value as profile_value
-
-    return profile_value(profile, tuple(path), needed_by=needed_by)
-
-
-def has_parameter(profile: dict[str, Any], path: Sequence[str]) -> bool:
-    """Whether the profile holds a value at the key path `path` (`access.has_value`)."""
-    from imm_ident.fitters.core.access import has_value
-
-    return has_value(profile, tuple(path))
-
-
-def value(profile: dict[str, Any], path: Sequence[str], *, needed_by: str, provider: str | None = None, used: list[Default]) -> float:
+def value(profile: dict[str, Any], path: Sequence[str], *, needed_by: str, used: list[Default]) -> float:
     """The profile's value at `path`, or its default (appended to `used`), or a ProfileError."""
     key = ".".join(path)
     d = defaults().get(key)
-    if d is None or has_parameter(profile, path):
-        return parameter(profile, path, needed_by, provider)
+    if d is None or has_value(profile, path):
+        return access_value(profile, tuple(path), needed_by=needed_by)
     if all(u.key != key for u in used):
         used.append(d)
     return d.value

@@ -12,12 +12,11 @@ from imm_ident.fitters.core.offsets import PooledOffset, ZeroReading, offset_war
 from imm_ident.fitters.core.servo_logs import Signals, quieter_velocity, slow_channels_cubic
 from imm_ident.fitters.core.signals import despike, odd_window, quieter, smooth, velocity_noise
 from imm_ident.fitters.core.stats import effective_samples_factor
-from imm_ident.fitters.core.upstream import has_parameter, parameter
 from imm_ident.fitters.friction.fitter import FrictionFitter
 from imm_ident.fitters.friction.strokes import UNITS, Plateau, StrokeData, StrokeInfo, balanced_subsample, stroke_samples
 
 __all__ = [
     "UNITS", "FrictionFitter", "Plateau", "PooledOffset", "Signals", "StrokeData", "StrokeInfo", "ZeroReading", "balanced_subsample", "despike",
-    "effective_samples_factor", "has_parameter", "odd_window", "offset_warnings", "parameter", "pool_offsets", "quieter", "quieter_velocity", "runs",
+    "effective_samples_factor", "odd_window", "offset_warnings", "pool_offsets", "quieter", "quieter_velocity", "runs",
     "slow_channels_cubic", "smooth", "stroke_samples", "velocity_noise",
 ]
