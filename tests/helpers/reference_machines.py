@@ -162,12 +162,13 @@ def dry_run_log(profile: dict, run: DryRun):
 CUSHIONS = (("cushion_small_500Hz", 500.0, 0.015, 21), ("cushion_large_1000Hz", 1000.0, 0.10, 22))
 
 
-def cushion_log(profile: dict, name: str, rate: float, cushion: float, seed: int):
-    """One melt cushion test (nozzle shut, 170 bar hydraulic, PP), a standstill before it, recorded."""
+def cushion_log(profile: dict, name: str, rate: float, cushion: float, seed: int, ramp_time: float = 2.0):
+    """One melt cushion test (nozzle shut, 170 bar hydraulic reached in `ramp_time` [s], PP),
+    a standstill before it, recorded."""
     from datagen.bundled import with_rest
     from imm_ident.sim import servo
 
-    opts = {"dt_out": 1.0e-3, "h": 2.5e-4, "cushion": cushion, "peak_pressure": 17 * MPA, "ramp_time": 2.0, "hold_time": 0.5,
+    opts = {"dt_out": 1.0e-3, "h": 2.5e-4, "cushion": cushion, "peak_pressure": 17 * MPA, "ramp_time": ramp_time, "hold_time": 0.5,
             **{k: v for k, v in TUNING.items() if k not in ("accel_max",)}}
     meta = {"experiment": "melt_cushion", "machine": profile["machine"]["id"], "polymer": "PP"}
     clean = servo.response_to_log(servo.run_experiment(profile, "melt_cushion", polymer="PP", options=opts), meta)

@@ -22,6 +22,7 @@ from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.access import ambient, constant, has_value, value
 from imm_ident.fitters.core.offsets import runs
 from imm_ident.fitters.core.servo_logs import Signals, prepare
+from imm_ident.fitters.core.signals import grow
 from imm_ident.fitters.core.upstream import Default
 
 __all__ = ["CushionData", "cushion_samples", "cushion_zero", "melt_pressure_from_force"]
@@ -98,8 +99,13 @@ def cushion_samples(log: Any, profile: dict[str, Any], polymer: str, warnings: l
     dp = np.gradient(p_g, sig.dt)
     x = sig.smooth("screw_position")
     v = np.gradient(x, sig.dt)
-    # in contact: clearly above ambient; the block sums need runs without gaps
-    ok = p_g > p_contact
+    # in contact: clearly above ambient over the whole smoothing window, so that no
+    # smoothed sample reaches back over the pressure's kink at the melt contact (or at
+    # the lift-off): smoothing spreads the kink over the window (50 ms at 100 Hz) and
+    # moves pressure rise out of the first block that the screw's travel still shows,
+    # which biased beta0 low by up to a quarter on slow logs. The block sums need runs
+    # without gaps
+    ok = ~grow(~(p_g > p_contact), sig.window_a // 2)
     ok[: sig.window_a] = False
     ok[-sig.window_a :] = False
     nb = max(2, int(round(t_block / sig.dt)))

@@ -49,6 +49,22 @@ def test_polymer_bulk_modulus_round_trip(cushion_logs, rate, noise, factor, drop
         assert "force balance" in res.segments[0].label
 
 
+def test_polymer_fast_compression_slow_log():
+    """A compression in 0.25 s logged at 100 Hz: the melt pressure kinks at the contact
+    within a smoothing window (5 samples), and a block that reached back over the kink
+    lost pressure rise that the screw travel still showed (beta0 biased, 3.4 sigma here;
+    -24 % on a zoo machine with a short cushion)."""
+    from imm_ident.fitters.bulk_modulus import BulkModulusFitter
+    from tests.helpers.reference_machines import cushion_log, large_servo_machine
+
+    prof = large_servo_machine()
+    logs = [cushion_log(prof, f"cushion_{i}", 100.0, c, 7 + i, ramp_time=0.25) for i, c in enumerate((0.015, 0.07))]
+    res = BulkModulusFitter().fit(logs, prof)
+    b, truth = res.extra["bulk_modulus"]["beta0"], prof["polymers"]["PP"]["bulk_modulus"]["beta0"]["value"]
+    assert res.ok and rel(b["value"], truth) < 0.03
+    assert abs(b["value"] - truth) < 2.0 * b["stderr"]
+
+
 def test_polymer_one_cushion_volume(cushion_logs):
     from imm_ident.fitters.bulk_modulus import BulkModulusFitter
 
