@@ -65,40 +65,40 @@ polymers:
       b9: {value: 1.0e-8, unit: 1/Pa, source: given}
       c1: {value: 0.0894, unit: '1', source: given}
     bulk_modulus:
-      beta0: {value: 1006150012.0358716, unit: Pa, stderr: 7051481.836006304, source: fit/bulk_modulus}
-      beta1: {value: 9.803179637653317, unit: '1', stderr: 0.3042594668639839, source: fit/bulk_modulus}
-      beta2: {value: -3.734663510588134e-9, unit: 1/Pa, stderr: 2.2777263867038445e-9, source: fit/bulk_modulus}
-    screw_stiffness: {value: 5.005024596210662e-12, unit: m/Pa, stderr: 7.1280039623215e-14, source: fit/bulk_modulus}
-    flow_index: {value: 0.3500377655632377, unit: '1', stderr: 0.001623283427746495, source: fit/flow_index}
+      beta0: {value: 992385215.8579239, unit: Pa, stderr: 7707861.7279998325, source: fit/bulk_modulus}
+      beta1: {value: 10.184741396589384, unit: '1', stderr: 0.32818658439932924, source: fit/bulk_modulus}
+      beta2: {value: -5.882173402575495e-9, unit: 1/Pa, stderr: 2.43242986121183e-9, source: fit/bulk_modulus}
+    screw_stiffness: {value: 4.980463914127931e-12, unit: m/Pa, stderr: 7.55222875521697e-14, source: fit/bulk_modulus}
+    flow_index: {value: 0.3500269269141458, unit: '1', stderr: 0.001624425732976205, source: fit/flow_index}
 molds:
   A:
     polymer: PP
-    fill_start: {value: 0.05501037391954652, unit: m, stderr: 5.9521979547612424e-6, source: fit/filling}
-    fill_end: {value: 0.023200070152732892, unit: m, stderr: 1.198450791123467e-6, source: fit/filling}
-    r_fz: {value: 94132038.51247841, unit: Pa s^n m^-n, stderr: 5118612.518999379, source: fit/filling}
-    t_fz1: {value: 0.04792238411664647, unit: s, stderr: 0.002823612059550351, source: fit/filling}
-    t_fz2: {value: 0.09785093615149044, unit: s, stderr: 0.0015205877256536605, source: fit/filling}
+    fill_start: {value: 0.055014339916711105, unit: m, stderr: 6.189595656562424e-6, source: fit/filling}
+    fill_end: {value: 0.023200364214112177, unit: m, stderr: 1.2013923755560596e-6, source: fit/filling}
+    r_fz: {value: 94514014.84631617, unit: Pa s^n m^-n, stderr: 4797237.177119691, source: fit/filling}
+    t_fz1: {value: 0.04684065659162286, unit: s, stderr: 0.0026159572501503817, source: fit/filling}
+    t_fz2: {value: 0.09863216367050999, unit: s, stderr: 0.00146847514032619, source: fit/filling}
     r_no_x:
-      x: [0.023200070152732892, 0.023393792758779276, 0.02408836344694686, 0.02497553230962431, 0.025868299192988706, 0.03163447815318618, 0.03420596717117679, 0.035332167419193664, 0.03596994476174085, 0.03758758613546506, 0.0384342667386761, 0.03972184300060662, 0.040005018686473, 0.042287461464633025, 0.04342366200260333, 0.04356680972137848, 0.04414377000146327, 0.044974196886876434, 0.045938553496701603, 0.04801189435204942, 0.04849863850498161, 0.049901219956165456, 0.050626665033200166, 0.052783610885970104, 0.05410323842341088, 0.05501037391954652]
-      y: [120182194.70671722, 102014935.17725627, 57477069.255984955, 42893399.265265934, 36133402.24591563, 32330976.08552213, 29998094.062676292, 24646101.519643884, 21883556.493050024, 19196078.60485674, 18577111.25274788, 18912558.539033603, 18194901.68406535, 18483260.97489014, 17872870.086354382, 18491744.87429685, 17326278.850467518, 18150534.88745264, 17417976.850198995, 16881592.374657094, 15265273.34258376, 8316746.291772185, 7323707.689673218, 6057776.129562622, 5232561.853253986, 5232561.853253986]
+      x: [0.023200364214112177, 0.023393764682669252, 0.023950376830924755, 0.024975534944764104, 0.025868288034638462, 0.03163449449623575, 0.03420481011675422, 0.03533217709484739, 0.035969903633393446, 0.03758754646139225, 0.038434244695734726, 0.03972181263789226, 0.04000499775440275, 0.04228748957473125, 0.04342369962316913, 0.04356684104527315, 0.04414374213992187, 0.04497422564767421, 0.0459385633982729, 0.0480135946640711, 0.0484986258367536, 0.049901281543388944, 0.05062670656201973, 0.05278581515902808, 0.05410312346671957, 0.055014339916711105]
+      y: [119841759.07673953, 101876609.14966433, 61716065.55139294, 42885917.653868176, 36132835.8323315, 32329722.70604499, 29993517.147410434, 24644416.068977766, 21883365.175349336, 19196565.852690887, 18577661.82319454, 18912958.482085843, 18195433.1874492, 18483733.151934545, 17873400.159222215, 18492198.987282913, 17326784.8845578, 18151077.35538441, 17418591.750268273, 16888397.63023106, 15279235.515062572, 8321642.173397353, 7325203.0457061995, 6059005.579045838, 5234083.40982472, 5234083.40982472]
       x_unit: m
       y_unit: Pa s^n m^-n
-      y_stderr: [274510.1121208515, 4866812.112036085, 704653.7116502692, 265133.6330088783, 233737.28339007983, 247578.76669479566, 274179.3372469438, 218178.83489501142, 258127.77032265972, 186713.41519015311, 190343.74063326366, 202218.75148263347, 194729.0368141365, 203547.99250265444, 189294.62705684578, 216760.0013534564, 193973.95862017668, 221082.38582124954, 159656.52714069787, 210303.56956128718, 185461.0140255282, 104888.25927892594, 85656.94946464962, 83677.39105492135, 159999.5803873628, 239999.37058104423]
+      y_stderr: [277089.64174648654, 4860225.491719917, 589201.0026494355, 264410.52452294616, 233312.5178713506, 247158.16616518897, 268651.4592451355, 217966.35879422716, 259929.1680321864, 186768.6380674786, 190376.39418126375, 202260.13488871418, 194771.90897187905, 203598.76561969152, 189399.916726373, 216845.0330048613, 194049.23012568944, 221204.72973640033, 159750.6546183125, 211012.13238205752, 186479.82909541953, 104507.91185811741, 85968.55127767009, 76888.04858259216, 161195.76086331703, 241793.64129497556]
       interpolation: pchip
       source: fit/filling
   B:
     polymer: PP
-    fill_start: {value: 0.05001129818707579, unit: m, stderr: 6.876823265968389e-6, source: fit/filling}
-    fill_end: {value: 0.026099637715744115, unit: m, stderr: 1.1508617968730857e-6, source: fit/filling}
-    r_fz: {value: 86986140.82509291, unit: Pa s^n m^-n, stderr: 7191378.704896913, source: fit/filling}
-    t_fz1: {value: 0.0865848850685549, unit: s, stderr: 0.007181700589894443, source: fit/filling}
-    t_fz2: {value: 0.15234398895245785, unit: s, stderr: 0.0026124553329822716, source: fit/filling}
+    fill_start: {value: 0.050013194809831366, unit: m, stderr: 6.7666811144731524e-6, source: fit/filling}
+    fill_end: {value: 0.026099844679992445, unit: m, stderr: 1.141877583815813e-6, source: fit/filling}
+    r_fz: {value: 77352524.5797692, unit: Pa s^n m^-n, stderr: 5335332.82717161, source: fit/filling}
+    t_fz1: {value: 0.07649663506430159, unit: s, stderr: 0.005624153808393915, source: fit/filling}
+    t_fz2: {value: 0.14936711118869192, unit: s, stderr: 0.002121231605420078, source: fit/filling}
     r_no_x:
-      x: [0.026099637715744115, 0.026477053072791818, 0.028156825839000095, 0.029000477664559002, 0.02989124664818113, 0.031774649004898264, 0.03764684521644748, 0.04120711907940005, 0.04297755530894471, 0.045390949255340936, 0.04647952786895768, 0.046720601733991125, 0.04725856202594771, 0.04834544690706761, 0.05001129818707579]
-      y: [150008189.9462052, 90454661.92753853, 36431496.820889786, 32437899.03189057, 28842093.43665891, 26970253.338712156, 22377530.039656375, 19864457.865136255, 17964634.298513446, 16677587.732032418, 15410313.63161392, 15708335.834236072, 14508798.937873745, 13578577.295091895, 13578577.295091895]
+      x: [0.026099844679992445, 0.026476656228684163, 0.02815682961871206, 0.029000449659480794, 0.02989125799685951, 0.03177466948060472, 0.03506345373630587, 0.03669356676385313, 0.037239173487193404, 0.037646878998423096, 0.0406503146642873, 0.04473409546518895, 0.04647950828908309, 0.04672066258309809, 0.04725854594767689, 0.04834529281571225, 0.050013194809831366]
+      y: [149849637.6718905, 90260876.82156901, 36425209.04045079, 32433585.930001587, 28841491.76135973, 26969596.714224428, 24012145.96578274, 23302558.933967758, 22130475.03822497, 22377597.102726396, 19815321.063348424, 16860191.769694842, 15411518.185395904, 15710185.996965053, 14508178.096052684, 13580630.692326343, 13580630.692326343]
       x_unit: m
       y_unit: Pa s^n m^-n
-      y_stderr: [269015.3428805414, 9150024.692362357, 265053.41219125246, 325082.7584293749, 240906.29969653775, 227691.26960020507, 215999.46174105283, 231198.73894601848, 214570.04856926377, 205703.05482558286, 158830.95850739756, 167787.98970975322, 195022.8165574752, 315130.03319917386, 472695.0497987608]
+      y_stderr: [292250.5165198466, 9077071.236736668, 264356.14939981187, 321711.67276047886, 240534.64271996662, 227438.51271198958, 218441.32602549996, 245001.9040183988, 217622.35568598364, 215921.35249602466, 207448.34152241962, 159811.7102413844, 159058.333719582, 168122.99884179703, 195757.3095339696, 316715.99157708645, 475073.9873656297]
       interpolation: pchip
       source: fit/filling
 fits:
@@ -129,7 +129,7 @@ fits:
       - 38 outlier samples (beyond 5 sigma) left out
       - screw_velocity derived from screw_position (smoothing derivative)
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:45:40Z"
+    created: "2026-12-17T14:34:07Z"
   - subsystem: pump
     logs:
       - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -172,36 +172,36 @@ fits:
       - 'profile lacks oil.supply_line: fitted jointly with eta_vol (linear in pressure), not written (`imm-ident fit bulk-modulus` writes the oil section): oil.supply_line: beta0 = 6e+08 Pa +/- 3.6e+05, beta1 = 3.99 +/- 0.066'
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:46:32Z"
+    created: "2026-12-17T14:34:46Z"
   - subsystem: bulk_modulus
     logs:
       - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
       - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
     method: 'eq. (21) with q_no = 0, summed over blocks (screw travel = integral g(p, x) dp), beta of eq. (20); lmfit least_squares (soft_l1, 3 starts) then leastsq without outliers'
     metrics:
-      rmse: 6.465693833995919e-6
-      nrmse: 0.003575361201520251
-      r2: 0.9996544413187903
-      n_samples: 9270
+      rmse: 7.708494563510101e-6
+      nrmse: 0.004450345021316877
+      r2: 0.9995010149161683
+      n_samples: 9230
       n_params: 4
       n_blocks: 92
-      bulk_modulus.beta0: 1006150012.0358716
-      bulk_modulus.beta0.stderr: 7051481.836006304
-      bulk_modulus.beta1: 9.803179637653317
-      bulk_modulus.beta1.stderr: 0.3042594668639839
-      bulk_modulus.beta2: -3.734663510588134e-9
-      bulk_modulus.beta2.stderr: 2.2777263867038445e-9
-      p_min: 2103149.6221504444
+      bulk_modulus.beta0: 992385215.8579239
+      bulk_modulus.beta0.stderr: 7707861.7279998325
+      bulk_modulus.beta1: 10.184741396589384
+      bulk_modulus.beta1.stderr: 0.32818658439932924
+      bulk_modulus.beta2: -5.882173402575495e-9
+      bulk_modulus.beta2.stderr: 2.43242986121183e-9
+      p_min: 2142912.4830264547
       p_max: 164666875.45742953
-      beta_rel_stderr_max: 0.010455866408411566
+      beta_rel_stderr_max: 0.011091732929875399
       n_cushion_volumes: 2
-      cushion_length_min: 0.019949113147270808
-      cushion_length_max: 0.09780168820908569
-      x_s0_fitted: 0.008114972163530798
-      x_s0_fitted_stderr: 4.5243810007532064e-4
+      cushion_length_min: 0.01992896564915858
+      cushion_length_max: 0.0977629014881985
+      x_s0_fitted: 0.007803562229014982
+      x_s0_fitted_stderr: 4.743461434910954e-4
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:46:54Z"
+    created: "2026-12-17T14:35:02Z"
   - subsystem: bulk_modulus
     logs:
       - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -233,7 +233,7 @@ fits:
       - 'the profile''s fitted pump.eta_vol0 and pump.eta_voln fitted again alongside the oil, each held to its value within its stderr'
       - 'oil.cylinder held at the profile''s value (only the sum of both compliances is seen against the end stop)'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:47:12Z"
+    created: "2026-12-17T14:35:16Z"
   - subsystem: pump
     logs:
       - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
@@ -271,59 +271,59 @@ fits:
       - 'the profile''s fitted oil moduli (supply_line.beta0, supply_line.beta1) fitted again alongside eta_vol, each held to its value within its stderr'
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:47:30Z"
+    created: "2026-12-17T14:35:27Z"
   - subsystem: flow_index
     logs:
       - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
       - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
     method: 'Remark 5: ln(p_ac - p0) = n ln(q_no/A_no) + ln r_no,x(x_k) on 28 matched 0.5 mm stroke bins of constant velocity (30.2 mm/s, 136.1 mm/s), q_no from (21), bin nuisances eliminated, lmfit'
     metrics:
-      rmse: 0.005869114457265041
-      nrmse: 0.002630229926634544
-      r2: 0.9996364035394266
+      rmse: 0.005876704886361555
+      nrmse: 0.0026336315596936733
+      r2: 0.9996354624646494
       n_samples: 554
       n_bins: 28
       n_points: 56
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:47:58Z"
+    created: "2026-12-17T14:35:41Z"
   - subsystem: filling
     logs:
       - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
       - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
       - {path: /work/main/datasets/demo-servo-01/injection_A_pack_slow.mcap, sha256: "311a832076de12363d90d64a21f7482640d4aff93c9f1857fd6c1781910946be"}
       - {path: /work/main/datasets/demo-servo-01/injection_A_pack_fast.mcap, sha256: "f08b6e46c04dcb128b0afc3e9be05220b42e62801b52d90a1e4ada53078e4fb6"}
-    method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 26 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, the melt''s compressibility corrected by -0.10 % (and +0.17 % per 50 MPa)'
+    method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 26 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, the melt''s compressibility corrected by +0.19 % (and -0.06 % per 50 MPa)'
     metrics:
-      rmse: 0.046066221345443775
-      nrmse: 0.014652202824696413
-      r2: 0.9935075993386522
-      n_samples: 5646
+      rmse: 0.04537934672942548
+      nrmse: 0.014436374868781042
+      r2: 0.9937002384594915
+      n_samples: 5643
       n_knots: 26
-      packing_rmse_x: 9.625612417459993e-7
+      packing_rmse_x: 9.635301588106454e-7
     warnings:
-      - 'r_fz and t_fz1 correlated (+0.986): the packing phase does not separate them well'
-      - 'r_fz and t_fz2 correlated (+0.994): the packing phase does not separate them well'
-      - 't_fz1 and t_fz2 correlated (+0.968): the packing phase does not separate them well'
+      - 'parameters r_fz and t_fz1 are correlated (+0.985); the logs do not separate them well'
+      - 'parameters r_fz and t_fz2 are correlated (+0.994); the logs do not separate them well'
+      - 'parameters t_fz1 and t_fz2 are correlated (+0.966); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:49:37Z"
+    created: "2026-12-17T14:36:42Z"
   - subsystem: filling
     logs:
       - {path: /work/main/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
       - {path: /work/main/datasets/demo-servo-01/injection_B_fast.csv, sha256: "4100489690b402f542dc22d351668f5f231ffb30f739bca27153101e4b8c4768"}
       - {path: /work/main/datasets/demo-servo-01/injection_B_pack_slow.mcap, sha256: "eda0840b3df0dd08be5e01f1daa01f16106419efd6e4ad40eb196cfa510f12cd"}
       - {path: /work/main/datasets/demo-servo-01/injection_B_pack_fast.mcap, sha256: "3bebc2735284f61b7ddf580ac691a0beabb8ed51af649c9839470a4ad732ded1"}
-    method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 15 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, force balance (1) and melt sensor, weights 0.97 : 0.03, the melt''s compressibility corrected by -0.12 % (and +0.19 % per 50 MPa)'
+    method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 17 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, force balance (1) and melt sensor, weights 0.97 : 0.03, the melt''s compressibility corrected by +0.14 % (and -0.04 % per 50 MPa)'
     metrics:
-      rmse: 0.04233569625417202
-      nrmse: 0.017860824195043267
-      r2: 0.9852537883647056
+      rmse: 0.0426650332767472
+      nrmse: 0.018020722830428174
+      r2: 0.9850056997013976
       n_samples: 4945
-      n_knots: 15
-      packing_rmse_x: 1.0119510849494096e-6
+      n_knots: 17
+      packing_rmse_x: 1.0120721135433972e-6
     warnings:
-      - 'r_fz and t_fz1 correlated (+0.993): the packing phase does not separate them well'
-      - 'r_fz and t_fz2 correlated (+0.997): the packing phase does not separate them well'
-      - 't_fz1 and t_fz2 correlated (+0.983): the packing phase does not separate them well'
+      - 'parameters r_fz and t_fz1 are correlated (+0.990); the logs do not separate them well'
+      - 'parameters r_fz and t_fz2 are correlated (+0.996); the logs do not separate them well'
+      - 'parameters t_fz1 and t_fz2 are correlated (+0.979); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:51:51Z"
+    created: "2026-12-17T14:38:11Z"

@@ -58,7 +58,7 @@ fits:
       n_steps: 21
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:53:46Z"
+    created: "2026-12-17T14:39:53Z"
   - subsystem: relief_valve
     logs:
       - {path: /work/main/datasets/demo-valve-01/relief_valve_steps_2V.csv, sha256: "afc771126d20c026f3fd574be6109d85b676329c10570d93f4283c0df5267183"}
@@ -78,7 +78,7 @@ fits:
       - 8 step(s) do not follow a free second-order response (the flow cannot fill the line as fast) and are left out of the transient fit
       - 'relief_valve_steps_2V.csv: no step rises freely (the flow valve feeds too little to fill the line as fast as the relief valve lets the pressure rise): left out of the transient fit'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:54:29Z"
+    created: "2026-12-17T14:40:24Z"
   - subsystem: friction
     logs:
       - {path: /work/main/datasets/demo-valve-01/flow_valve_sweep_1.mcap, sha256: "bde2425b96daf00606c34a6abd6265b1c1ed953cbe4641e1237f8e15f433e192"}
@@ -93,4 +93,4 @@ fits:
       n_stick_slip: 8
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T09:54:50Z"
+    created: "2026-12-17T14:40:36Z"
