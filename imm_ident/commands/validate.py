@@ -10,7 +10,11 @@ init` writes them: the line names each with its unit), 2 malformed.
 With `--log`: each log's measured inputs are replayed through the simulator and every
 output channel the log has is compared (fit percent of cli.md, RMSE, largest error and
 its time; overall and per phase); exit 0 when every channel with a threshold
-(`--min-fit CHANNEL=PERCENT`) reaches it, 1 when one falls below.
+(`--min-fit CHANNEL=PERCENT`) reaches it, 1 when one falls below. With the profile's
+standard errors, `--bands N` parameter sets (default 100, seeded by `--seed`) are
+replayed as well: each channel's 95 % band of simulated outputs is drawn on the figures
+and the share of measured samples inside it is reported (`imm_ident.replay.bands`);
+`--no-bands` skips them.
 """
 
 from __future__ import annotations
@@ -33,13 +37,17 @@ def validate(
         Optional[list[str]],
         typer.Option("--min-fit", metavar="CHANNEL=PERCENT", help="Least fit percent for a channel (repeatable)."),
     ] = None,
+    bands: Annotated[int, typer.Option("--bands", metavar="N", help="With --log: parameter sets drawn from the profile's standard errors and correlations and replayed, for the 95 % band of simulated outputs (at least 20).")] = 100,
+    no_bands: Annotated[bool, typer.Option("--no-bands", help="With --log: no prediction bands (only the nominal replay).")] = False,
+    seed: Annotated[int, typer.Option("--seed", help="With --log: seed of the drawn parameter sets (the same seed, the same band).")] = 0,
 ) -> int:
     """Check PROFILE: is it well-formed, and complete enough to simulate its machine?"""
     thresholds = parse_min_fit(min_fit or [])
+    draws = band_draws(bands, no_bands)
     result = check_profile(profile)
     if logs:
         return validate_logs(profile, result, logs, channel_map=channel_map, plots=plots, junit=junit,
-                             as_json=as_json, thresholds=thresholds)
+                             as_json=as_json, thresholds=thresholds, bands=draws, seed=seed)
     del channel_map, plots  # used only with logs
 
     if junit is not None:
@@ -72,6 +80,19 @@ def parse_min_fit(items: list[str]) -> dict[str, float]:
             raise BadInput(f"bad --min-fit '{item}': expected CHANNEL=PERCENT with PERCENT in 0..100")
         out[name.strip()] = value
     return out
+
+
+def band_draws(bands: int, no_bands: bool) -> int:
+    """The parameter sets to draw for the prediction bands (0: none); BadInput for fewer
+    than a band needs."""
+    from imm_ident.errors import BadInput
+    from imm_ident.replay.bands import MIN_DRAWS
+
+    if no_bands:
+        return 0
+    if bands < MIN_DRAWS:
+        raise BadInput(f"--bands {bands}: a 95 % band needs at least {MIN_DRAWS} draws (--no-bands for none)")
+    return bands
 
 
 def check_profile(path: Path) -> dict[str, Any]:
@@ -132,7 +153,7 @@ def write_junit(path: Path, result: dict[str, Any]) -> None:
 
 
 def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, channel_map, plots, junit, as_json,
-                  thresholds: dict[str, float]) -> int:
+                  thresholds: dict[str, float], bands: int = 0, seed: int = 0) -> int:
     """Replay each log through the profile's machine and compare; the exit code."""
     from imm_ident.errors import BadInput
     from imm_ident.junit import Case, annotate, write_junit as write
@@ -148,7 +169,8 @@ def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, ch
     if blocking:
         raise BadInput(f"cannot simulate: missing {'; '.join(blocking)}", path=profile)
     prof = read_profile(profile)
-    outcomes = [validate_log(prof, read_log(p, channel_map=channel_map), min_fit=thresholds, plot_dir=plots) for p in logs]
+    outcomes = [validate_log(prof, read_log(p, channel_map=channel_map), min_fit=thresholds, plot_dir=plots, bands=bands, seed=seed)
+                for p in logs]
     passed = all(o.passed for o in outcomes)
     if as_json:
         import json
@@ -160,12 +182,21 @@ def validate_logs(profile: Path, result: dict[str, Any], logs: list[Path], *, ch
                 typer.echo(f"{o.log}: replay failed: {o.error}")
                 continue
             typer.echo(f"{o.log}:")
-            typer.echo(f"  {'channel':<18} {'fit %':>7} {'min %':>6} {'rmse':>10} {'max error':>10} {'at [s]':>7}  unit")
+            band = o.bands.channels if o.bands is not None else {}
+            typer.echo(f"  {'channel':<18} {'fit %':>7} {'min %':>6} {'rmse':>10} {'max error':>10} {'at [s]':>7}"
+                       + (f" {'band %':>7} {'+noise':>7}" if band else "") + "  unit")
             for c in o.channels:
                 m = c.overall
                 mark = "" if c.passed else "  BELOW"
+                b = band.get(c.channel)
+                shares = "" if not band else (f" {100 * b.inside:>7.1f} {100 * b.inside_with_noise:>7.1f}" if b is not None and b.n_samples
+                                              else f" {'-':>7} {'-':>7}")
                 typer.echo(f"  {c.channel:<18} {m.fit_percent:>7.2f} {'' if c.threshold is None else f'{c.threshold:g}':>6} "
-                           f"{m.rmse:>10.4g} {m.max_error:>10.4g} {m.max_error_time:>7.3f}  {c.unit}{mark}")
+                           f"{m.rmse:>10.4g} {m.max_error:>10.4g} {m.max_error_time:>7.3f}{shares}  {c.unit}{mark}")
+            if o.bands is not None:
+                typer.echo(f"  {o.bands.line() if not band else o.bands.line().split(': ')[0]}"
+                           + ("" if not band else ": band % = measured samples inside the band of simulated outputs, "
+                              "+noise = inside it widened by the channel's noise"))
             for pth in o.plots:
                 print(f"plot: {pth}", file=sys.stderr)
         n = sum(len(o.channels) for o in outcomes)

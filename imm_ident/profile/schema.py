@@ -75,6 +75,7 @@ class Parameter(_Strict):
     """
 
     UNIT: ClassVar[str] = ""
+    KIND: ClassVar[str] = "any"  # its physical range, a key of RANGES
 
     value: Optional[Float]
     unit: str
@@ -109,6 +110,7 @@ class Curve(_Strict):
     X_UNIT: ClassVar[str] = ""
     Y_UNIT: ClassVar[str] = ""
     KNOTS: ClassVar[Optional[int]] = None
+    KIND: ClassVar[str] = "any"  # the physical range of its y, a key of RANGES
 
     x: list[Float] = Field(min_length=2)
     y: list[Float] = Field(min_length=2)
@@ -172,7 +174,7 @@ def param(unit: str, kind: str = "any") -> type[Parameter]:
                    Field(..., description="the value in SI; null: still to be filled in")),
             unit=(Literal[unit], ...),  # type: ignore[valid-type]
         )
-        cls.UNIT = unit
+        cls.UNIT, cls.KIND = unit, kind
         _CACHE[key] = cls
     return _CACHE[key]
 
@@ -188,7 +190,7 @@ def curve(name: str, x_unit: str, y_unit: str, y_kind: str = "any", knots: int |
             x_unit=(Literal[x_unit], ...),  # type: ignore[valid-type]
             y_unit=(Literal[y_unit], ...),  # type: ignore[valid-type]
         )
-        cls.X_UNIT, cls.Y_UNIT, cls.KNOTS = x_unit, y_unit, knots
+        cls.X_UNIT, cls.Y_UNIT, cls.KNOTS, cls.KIND = x_unit, y_unit, knots, y_kind
         _CACHE[key] = cls
     return _CACHE[key]
 
@@ -525,28 +527,46 @@ DATA_SHEET: dict[str, dict[str, str]] = {
 }
 
 
-def glossary_entry(drive: str, dotted: str) -> tuple[str, str]:
-    """(unit, description) of a parameter's key path in the drive's profile model.
-
-    `polymers.*` and `molds.*` stand for any id. KeyError for a path that is no parameter.
-    """
+def _entry_model(drive: str, dotted: str) -> tuple[Any, type]:
+    """(field, model) of a parameter's or a curve's key path in the drive's profile
+    model; `polymers.*` and `molds.*` stand for any id. KeyError for another path."""
     model: Any = MODELS[drive]
     parts = dotted.split(".")
     i = 0
     while i < len(parts):
-        field = model.model_fields[parts[i] if parts[i] != "schema" else "schema_"]
+        if not (isinstance(model, type) and issubclass(model, BaseModel)) or issubclass(model, (Parameter, Curve)):
+            break
+        field = model.model_fields.get(parts[i] if parts[i] != "schema" else "schema_")
+        if field is None:
+            break
         ann = field.annotation
         if getattr(ann, "__origin__", None) is dict or str(ann).startswith("dict["):
             ann = ann.__args__[1]
             i += 1  # the id
         i += 1
         model = ann
-        if isinstance(model, type) and issubclass(model, Parameter):
-            if i != len(parts):
-                raise KeyError(dotted)
-            desc = (field.description or "").rsplit(" [", 1)[0]
-            return model.UNIT, desc
+        if isinstance(model, type) and issubclass(model, (Parameter, Curve)) and i == len(parts):
+            return field, model
     raise KeyError(dotted)
+
+
+def glossary_entry(drive: str, dotted: str) -> tuple[str, str]:
+    """(unit, description) of a parameter's key path in the drive's profile model.
+
+    `polymers.*` and `molds.*` stand for any id. KeyError for a path that is no parameter.
+    """
+    field, model = _entry_model(drive, dotted)
+    if not issubclass(model, Parameter):
+        raise KeyError(dotted)
+    desc = (field.description or "").rsplit(" [", 1)[0]
+    return model.UNIT, desc
+
+
+def physical_range(drive: str, dotted: str) -> dict[str, float]:
+    """The physical range of a parameter's value (a curve's y) at a key path, as the
+    pydantic bounds of RANGES (`gt`, `ge`, `lt`, `le`; {} for any value). KeyError for a
+    path that is neither."""
+    return dict(RANGES[_entry_model(drive, dotted)[1].KIND])
 
 
 def _drive_of(data: Any) -> str | None:

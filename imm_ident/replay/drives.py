@@ -57,14 +57,18 @@ class LogValidation:
     offsets: dict[str, float] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     error: str | None = None
+    bands: Any = None  # the prediction bands (`replay.bands.Bands`) when they were asked for
 
     @property
     def passed(self) -> bool:
         return self.error is None and all(c.passed for c in self.channels)
 
     def to_json(self) -> dict[str, Any]:
-        return {"log": self.log, "passed": self.passed, "error": self.error, "offsets": dict(self.offsets),
-                "warnings": list(self.warnings), "channels": [c.to_json() for c in self.channels]}
+        out = {"log": self.log, "passed": self.passed, "error": self.error, "offsets": dict(self.offsets),
+               "warnings": list(self.warnings), "channels": [c.to_json() for c in self.channels]}
+        if self.bands is not None:
+            out["bands"] = self.bands.to_json()
+        return out
 
 
 def check_log_matches(profile: dict, log: Any) -> None:
