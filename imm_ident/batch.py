@@ -39,6 +39,8 @@ class MachineTask:
     baseline: str | None
     plots: bool
     tool: str = __version__
+    bands: int = 0  # parameter sets drawn for each validation log's prediction bands (0: none)
+    seed: int = 0
 
 
 @dataclass
@@ -108,7 +110,8 @@ def outcome_summary(o: MachineOutcome, recipe: str) -> dict[str, Any]:
         "profile": str(o.profile_path), "report": str(o.report_path),
         "fits": [{"subsystem": f.subsystem, "ok": f.ok, "seconds": f.seconds, "error": f.error} for f in o.fits],
         "truth": [t.__dict__ for t in o.truth_checks],
-        "validation": [{"log": str(v.log), "error": v.error, "channels": [c.to_json() for c in v.channels]} for v in o.validations],
+        "validation": [{"log": str(v.log), "error": v.error, "channels": [c.to_json() for c in v.channels],
+                        **({"bands": v.bands.to_json()} if v.bands is not None else {})} for v in o.validations],
     }
 
 
@@ -140,7 +143,7 @@ def run_task(task: MachineTask) -> MachineResult:
         key = input_key(recipe)
         o = without_plot_data(calibration.calibrate_recipe(task.recipe, out_dir=None if task.out_dir is None else Path(task.out_dir),
                                                baseline=None if task.baseline is None else Path(task.baseline),
-                                               plots=task.plots))
+                                               plots=task.plots, bands=task.bands, seed=task.seed))
     except ImmIdentError as exc:
         return _failure(task, str(exc), exc.exit_code)
     record = _record(outcome_summary(o, task.recipe), junit_cases(o))
@@ -176,7 +179,8 @@ def resumable(recipe: Recipe, profile_path: Path) -> dict[str, Any] | None:
         return None  # no record, or one this version cannot read: run again
 
 
-def _plan(recipes: list[str], *, out_dir, baseline, plots: bool, resume: bool) -> tuple[list[MachineTask], list[MachineResult]]:
+def _plan(recipes: list[str], *, out_dir, baseline, plots: bool, resume: bool, bands: int = 0,
+          seed: int = 0) -> tuple[list[MachineTask], list[MachineResult]]:
     """The tasks to run, and the results known before running: bad recipes (exit 2)
     and, with `resume`, the machines whose profile is up to date."""
     tasks, known = [], []
@@ -197,7 +201,7 @@ def _plan(recipes: list[str], *, out_dir, baseline, plots: bool, resume: bool) -
             known.append(MachineResult(r, recipe.name, 0 if rec["summary"]["passed"] else 1, rec, resumed=True))
             continue
         tasks.append(MachineTask(r, sha256_text(r), recipe.name, None if out_dir is None else str(out_dir),
-                                 None if baseline is None else str(baseline), plots))
+                                 None if baseline is None else str(baseline), plots, bands=bands, seed=seed))
     return tasks, known
 
 
@@ -229,6 +233,8 @@ def calibrate_many(
     scheduler: str | None = None,
     retries: int = 1,
     resume: bool = False,
+    bands: int = 0,
+    seed: int = 0,
 ) -> list[MachineResult]:
     """Run several recipes, one task each, and return their results in the given order.
 
@@ -237,9 +243,10 @@ def calibrate_many(
     run here, one after the other. Whichever runs them, each result is reported on stderr
     as it comes in, and a task that raises is tried again `retries` times and then is
     that machine's failure. With `resume`, machines whose profile is up to date for the
-    same recipe and logs are not run again (`resumable`).
+    same recipe and logs are not run again (`resumable`). `bands`, `seed`: the
+    prediction bands of the validation (`calibration.calibrate_recipe`).
     """
-    tasks, known = _plan(recipes, out_dir=out_dir, baseline=baseline, plots=plots, resume=resume)
+    tasks, known = _plan(recipes, out_dir=out_dir, baseline=baseline, plots=plots, resume=resume, bands=bands, seed=seed)
     results: dict[str, MachineResult] = {}
     total, done = len(known) + len(tasks), [0]
 

@@ -61,6 +61,7 @@ class ValidationOutcome:
     channels: list[Any]
     plots: list[Path] = field(default_factory=list)
     error: str | None = None
+    bands: Any = None  # the prediction bands (`replay.bands.Bands`), when drawn
 
     @property
     def passed(self) -> bool:
@@ -192,8 +193,14 @@ def calibrate_recipe(
     out_dir: Path | None = None,
     baseline: Path | None = None,
     plots: bool = True,
+    bands: int = 0,
+    seed: int = 0,
 ) -> MachineOutcome:
-    """Run one recipe end to end. Bad recipe -> BadInput; fit failures are in the outcome."""
+    """Run one recipe end to end. Bad recipe -> BadInput; fit failures are in the outcome.
+
+    `bands` > 0: each validation log is replayed with that many parameter sets drawn
+    from the fitted profile's uncertainty too (seeded by `seed`), for its prediction
+    bands (`replay.bands`)."""
     t_start = time.perf_counter()
     recipe = load_recipe(recipe_path)  # a bad recipe fails here, before any heavy import
 
@@ -240,7 +247,8 @@ def calibrate_recipe(
             fo = FitOutcome(sub, paths, bool(result.ok), time.perf_counter() - t0, result=result)
             if result.ok:
                 record = fits_record(subsystem=fitter_of(sub).replace("-", "_"), logs=paths, method=result.method,
-                                     metrics=result.metrics, warnings=list(result.warnings))
+                                     metrics=result.metrics, warnings=list(result.warnings),
+                                     correlations=result.key_correlations())
                 update_profile(work, result.section, result.section_values(), record)
             else:
                 fo.error = "fit refused: " + (result.failure or "; ".join(result.warnings))
@@ -279,13 +287,14 @@ def calibrate_recipe(
             _progress(name, f"validate {p.name} ...")
             try:
                 v = validate_log(fitted, logs_for([p])[0], min_fit=recipe.min_fit_percent,
-                                 plot_dir=plot_dir / "validation" if plots else None)
-                vo = ValidationOutcome(p, v.channels, v.plots, error=v.error)
+                                 plot_dir=plot_dir / "validation" if plots else None, bands=bands, seed=seed)
+                vo = ValidationOutcome(p, v.channels, v.plots, error=v.error, bands=v.bands)
             except ImmIdentError as exc:
                 vo = ValidationOutcome(p, [], error=str(exc))
             outcome.validations.append(vo)
             figures = ", ".join(f"{c.channel} {c.overall.fit_percent:.1f} %" for c in vo.channels)
-            _progress(name, f"validate {p.name}: {'ok' if vo.passed else 'FAILED'} ({vo.error or figures})")
+            _progress(name, f"validate {p.name}: {'ok' if vo.passed else 'FAILED'} ({vo.error or figures})"
+                      + (f"\n    {vo.bands.line()}" if vo.bands is not None else ""))
     elif recipe.validate_logs:
         outcome.error = "validation skipped: a fit failed"
 
@@ -340,6 +349,7 @@ def fmt_outcome(o: MachineOutcome) -> str:
     lines = [f"{o.machine}: {verdict} ({o.summary()}) in {o.seconds:.1f} s"]
     lines.append(f"  profile: {o.profile_path if all(f.ok for f in o.fits) else '(not written: a fit failed)'}")
     lines.append(f"  report:  {o.report_path}")
+    lines.extend(f"  validate {Path(v.log).name}: {v.bands.line()}" for v in o.validations if v.bands is not None)
     lines.extend(_failures(o))
     return "\n".join(lines)
 

@@ -24,6 +24,10 @@ def _num(v: Any) -> str:
     return html.escape(str(v))
 
 
+def _pct(share: float) -> str:
+    return "&ndash;" if share is None or not math.isfinite(share) else f"{100 * share:.1f} %"
+
+
 _CSS = """
 body{font-family:system-ui,sans-serif;margin:2em;max-width:1100px;color:#222}
 h1{margin-bottom:.2em} .verdict{font-size:1.4em;font-weight:bold;padding:.4em .8em;border-radius:.3em;display:inline-block}
@@ -99,14 +103,24 @@ def write_report(path: Path, outcome: Any) -> Path:
             parts.append(f"<h3>{html.escape(Path(v.log).name)}</h3>")
             if v.error:
                 parts.append(f"<p class='fail'>{html.escape(v.error)}</p>")
+            bands = getattr(v, "bands", None)
+            shown = bands.channels if bands is not None else {}
             parts.append("<table><tr><th class='l'>channel</th><th>fit %</th><th>threshold</th><th>rmse</th>"
-                         "<th>max error</th><th>at [s]</th><th>result</th></tr>")
+                         "<th>max error</th><th>at [s]</th>"
+                         + ("<th>in 95 % band</th><th>in band with noise</th>" if shown else "") + "<th>result</th></tr>")
             for c in v.channels:
                 m = c.overall
+                b = shown.get(c.channel)
+                share = "" if not shown else (f"<td>{_pct(b.inside)}</td><td>{_pct(b.inside_with_noise)}</td>" if b is not None
+                                              else "<td>&ndash;</td><td>&ndash;</td>")
                 parts.append(f"<tr><td class='l'>{html.escape(c.channel)} [{html.escape(c.unit)}]</td><td>{_num(m.fit_percent)}</td>"
                              f"<td>{_num(c.threshold)}</td><td>{_num(m.rmse)}</td><td>{_num(m.max_error)}</td>"
-                             f"<td>{_num(m.max_error_time)}</td><td class='{'pass' if c.passed else 'fail'}'>{'pass' if c.passed else 'FAIL'}</td></tr>")
+                             f"<td>{_num(m.max_error_time)}</td>{share}<td class='{'pass' if c.passed else 'fail'}'>{'pass' if c.passed else 'FAIL'}</td></tr>")
             parts.append("</table>")
+            if bands is not None:
+                parts.append(f"<p class='bands'>{html.escape(bands.line())}. The band holds the simulated outputs of the "
+                             "parameter sets drawn from the profile's standard errors (their uncertainty, not the sensors' "
+                             "noise); with noise, each half-width is combined with 1.96 times the channel's noise.</p>")
             for p in v.plots:
                 parts.append(_img(p))
         parts.append("</section>")

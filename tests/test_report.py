@@ -102,3 +102,19 @@ def test_a_failed_figure_is_shown_and_does_not_fail_the_fit(tmp_path):
     o.fits[0].plot_error = "plot failed: ValueError: no data"
     assert o.passed
     assert "plot failed: ValueError: no data" in write_report(tmp_path / "report.html", o).read_text()
+
+
+def test_the_validation_shows_the_share_inside_the_prediction_band(tmp_path):
+    import numpy as np
+
+    from imm_ident.calibration import fmt_outcome
+    from imm_ident.replay.bands import Bands, band_of
+
+    o = outcome(tmp_path)
+    t = np.linspace(0, 1, 50)
+    band = band_of("cylinder_pressure", t, np.sin(t), np.sin(t) + np.linspace(-1e-3, 1e-3, 40)[:, None], noise=0.0)
+    o.validations[0].bands = Bands(40, 2, 0, 12, channels={"cylinder_pressure": band}, reasons=["diverged"])
+    text = write_report(tmp_path / "report.html", o).read_text()
+    assert "in 95 % band" in text and "100.0 %" in text
+    assert "band 95% of 40 draws over 12 parameters (seed 0), 2 simulation(s) failed (diverged)" in text
+    assert "v.mcap: band 95% of 40 draws" in fmt_outcome(o)

@@ -19,10 +19,14 @@ def calibrate(
     baseline: Annotated[Optional[Path], typer.Option("--baseline", help="A previous profile: the report shows each parameter's drift from it.")] = None,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="Skip the figures (faster).")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the outcome as JSON.")] = False,
+    bands: Annotated[int, typer.Option("--bands", metavar="N", help="Parameter sets drawn from the fitted profile's standard errors and correlations and replayed on each validation log, for the 95 % band of simulated outputs (at least 20).")] = 100,
+    no_bands: Annotated[bool, typer.Option("--no-bands", help="No prediction bands on the validation (faster).")] = False,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the drawn parameter sets (the same seed, the same bands).")] = 0,
 ) -> int:
     """Run every fit of each recipe in dependency order, validate, and write profile and report."""
     from imm_ident.batch import calibrate_many
     from imm_ident.calibration import fmt_outcome
+    from imm_ident.commands.validate import band_draws
     from imm_ident.errors import BadInput
     from imm_ident.junit import Case, annotate, write_junit
 
@@ -30,8 +34,9 @@ def calibrate(
         raise BadInput("no such baseline profile", path=baseline)
     if scheduler is not None and jobs is not None:
         raise BadInput("--jobs and --scheduler: the scheduler's workers decide how many run at once; give one of them")
+    draws = band_draws(bands, no_bands)
     results = calibrate_many([str(r) for r in recipes], out_dir=out, baseline=baseline, plots=not no_plots,
-                             jobs=jobs or 1, scheduler=scheduler, retries=retries, resume=resume)
+                             jobs=jobs or 1, scheduler=scheduler, retries=retries, resume=resume, bands=draws, seed=seed)
     cases: list[Case] = []
     for res in results:
         cases.extend(res.cases())

@@ -164,5 +164,6 @@ def write_result(profile: Path, result, logs: list[Path]) -> None:
         method=result.method,
         metrics=result.metrics,
         warnings=list(result.warnings),
+        correlations=result.key_correlations(),
     )
     update_profile(profile, result.section, result.section_values(), record)

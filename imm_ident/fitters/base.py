@@ -132,6 +132,29 @@ class FitResult:
             out[name] = cur.to_profile(self.subsystem.replace("-", "_"))
         return out
 
+    def key_correlations(self) -> dict[str, float]:
+        """The correlations between parameters this fit writes, `KEY:KEY` by their key
+        paths (the `fits` record's `correlations`). A fitter's name is the parameter's
+        own, a nested one's last part (`beta0` for `bulk_modulus.beta0`) when that is
+        unique, or `ln_NAME` for a parameter fitted as its logarithm (to first order the
+        same correlation); pairs of other names (nuisance parameters) are left out."""
+        own = {n: n for n in (*self.params, *self.nested_params())}
+        for dotted in self.nested_params():
+            last = dotted.rsplit(".", 1)[-1]
+            if sum(d.rsplit(".", 1)[-1] == last for d in self.nested_params()) == 1:
+                own.setdefault(last, dotted)
+
+        def key(name: str) -> str | None:
+            found = own.get(name) or (own.get(name[3:]) if name.startswith("ln_") else None)
+            return None if found is None else ".".join((*self.section, found))
+
+        out: dict[str, float] = {}
+        for (a, b), r in self.correlations.items():
+            ka, kb = key(a), key(b)
+            if ka and kb and ka != kb and math.isfinite(r):
+                out[f"{ka}:{kb}"] = float(max(-1.0, min(1.0, r)))
+        return out
+
     def nested_params(self) -> dict[str, dict[str, Any]]:
         """Parameter mappings nested in `extra` (`bulk_modulus.beta0`, ...), by dotted name."""
         return nested_parameters(self.extra)

@@ -53,11 +53,15 @@ def fits_record(
     method: str = "",
     metrics: Mapping[str, Any] | None = None,
     warnings: Sequence[str] = (),
+    correlations: Mapping[str, float] | None = None,
 ) -> dict[str, Any]:
     """The `fits` record of one fitter run (profile.md): logs as given with their sha256,
-    the method, metrics, warnings, this tool's version and the time (SOURCE_DATE_EPOCH)."""
+    the method, metrics, warnings, this tool's version and the time (SOURCE_DATE_EPOCH);
+    with `correlations` (`KEY:KEY` by key paths, as `FitResult.key_correlations` gives
+    them) those too, where there are any."""
     from imm_ident import __version__
 
+    extra = {"correlations": {str(k): float(v) for k, v in correlations.items()}} if correlations else {}
     return {
         "subsystem": str(subsystem),
         "logs": [{"path": str(p), "sha256": sha256_file(p)} for p in logs],
@@ -66,4 +70,5 @@ def fits_record(
         "warnings": [str(w) for w in warnings],
         "tool": f"imm-ident {__version__}",
         "created": now_utc(),
+        **extra,
     }

@@ -413,6 +413,8 @@ class FitRecord(_Strict):
     warnings: list[str]
     tool: str = Field(min_length=1)
     created: str = Field(pattern=r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d(\.\d+)?Z$")
+    # the fitted parameters' correlations, `KEY:KEY` by their key paths (optional)
+    correlations: dict[Annotated[str, Field(pattern=r"^[^:]+:[^:]+$")], Annotated[float, Strict(), Field(ge=-1.0, le=1.0)]] = None
 
     @field_validator("metrics")
     @classmethod

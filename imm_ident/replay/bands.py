@@ -297,9 +297,10 @@ class Bands:
         return f"{head}: {shares}"
 
 
-def band_of(channel: str, t: np.ndarray, y: np.ndarray, outputs: np.ndarray) -> ChannelBand:
+def band_of(channel: str, t: np.ndarray, y: np.ndarray, outputs: np.ndarray, *, noise: float | None = None) -> ChannelBand:
     """The band of the simulated `outputs` (one row per draw, on the time stamps `t`)
-    and the shares of the measured samples `y` inside it (module doc)."""
+    and the shares of the measured samples `y` inside it (module doc); `noise` [SI]
+    the channel's (None: `channel_noise` of `y`)."""
     outputs = np.asarray(outputs, float).reshape(-1, t.size)
     finite = np.isfinite(outputs)
     enough = finite.sum(axis=0) >= MIN_DRAWS
@@ -314,7 +315,7 @@ def band_of(channel: str, t: np.ndarray, y: np.ndarray, outputs: np.ndarray) -> 
         else:
             lo, mid, hi = np.nanquantile(cols, [q, 0.5, 1.0 - q], axis=0)
         lower[enough], median[enough], upper[enough] = lo, mid, hi
-    noise = channel_noise(y)
+    noise = channel_noise(y) if noise is None else float(noise)
     band = ChannelBand(channel, t, lower, upper, median, noise, math.nan, math.nan, 0)
     ok = enough & np.isfinite(y)
     n = int(ok.sum())
