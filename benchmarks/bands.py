@@ -60,15 +60,20 @@ def validation_costs(machine: str, profile_path: Path, draws: int, repeat: int, 
     return rows
 
 
-def whole_calibrations(machine: str, draws: int) -> tuple[float, float]:
-    walls = []
+def whole_calibrations(machine: str, draws: int) -> list[tuple[float, float]]:
+    """(wall, CPU) [s] of a whole calibrate with --no-bands, then with the bands."""
+    import resource
+
+    out_times = []
     for extra in (["--no-bands"], ["--bands", str(draws)]):
         with tempfile.TemporaryDirectory() as out:
+            c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
             t0 = time.perf_counter()
             subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(ROOT / "recipes" / f"{machine}.yaml"),
                             "--out", out, *extra], check=False, capture_output=True)
-            walls.append(time.perf_counter() - t0)
-    return walls[0], walls[1]
+            c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            out_times.append((time.perf_counter() - t0, c1.ru_utime - c0.ru_utime + c1.ru_stime - c0.ru_stime))
+    return out_times
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -97,9 +102,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  the bands add to a calibrate of {machine}: {added:.1f} s wall, {added_cpu:.1f} s CPU "
                   f"({args.draws} draws on {len(rows)} log(s))")
             if args.calibrate:
-                plain, banded = whole_calibrations(machine, args.draws)
-                print(f"  whole calibrate: {plain:.1f} s wall with --no-bands, {banded:.1f} s with --bands {args.draws} "
-                      f"(added {banded - plain:+.1f} s; ratio {banded / plain:.2f})")
+                (pw, pc), (bw, bc) = whole_calibrations(machine, args.draws)
+                print(f"  whole calibrate: {pw:.1f} s wall ({pc:.1f} s CPU) with --no-bands, {bw:.1f} s wall ({bc:.1f} s CPU) "
+                      f"with --bands {args.draws}: added {bw - pw:+.1f} s wall, {bc - pc:+.1f} s CPU (ratio {bw / pw:.2f}, {bc / pc:.2f})")
     return 0
 
 
