@@ -503,3 +503,16 @@ def test_nan_metric_survives(tmp_path: Path, servo: Path):
     update_profile(servo, ("friction",), {}, rec)
     assert math.isnan(read_profile(servo)["fits"][0]["metrics"]["r2"])
     assert math.isnan(yaml.safe_load(servo.read_text())["fits"][0]["metrics"]["r2"])
+
+
+def test_a_fits_record_keeps_the_correlations_by_key_path(servo: Path):
+    rec = fits_record(subsystem="friction", logs=[], metrics=METRICS,
+                      correlations={"friction.d_v:friction.d_q": -0.93, "friction.d_c:friction.v_t0": 0.5})
+    update_profile(servo, ("friction",), {}, rec)
+    assert read_profile(servo)["fits"][-1]["correlations"] == {"friction.d_v:friction.d_q": -0.93,
+                                                               "friction.d_c:friction.v_t0": 0.5}
+    assert "correlations" not in fits_record(subsystem="friction", logs=[], metrics=METRICS, correlations={})
+    text = servo.read_text()
+    servo.write_text(text.replace("-0.93", "-1.5"))  # no correlation
+    with pytest.raises(ProfileError, match="correlations"):
+        read_profile(servo)
