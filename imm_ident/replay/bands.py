@@ -260,7 +260,10 @@ class ChannelBand:
         return lo, hi
 
     def to_json(self) -> dict[str, Any]:
-        return {"inside": self.inside, "inside_with_noise": self.inside_with_noise, "noise": self.noise,
+        def share(x: float) -> float | None:  # JSON has no NaN: no sample inside the band's span
+            return x if math.isfinite(x) else None
+
+        return {"inside": share(self.inside), "inside_with_noise": share(self.inside_with_noise), "noise": self.noise,
                 "n_samples": self.n_samples}
 
 
@@ -293,7 +296,8 @@ class Bands:
             head += f", {self.failed} simulation(s) failed" + (f" ({self.reasons[0]})" if self.reasons else "")
         if self.note:
             return f"{head}: {self.note}"
-        shares = ", ".join(f"{k} {c.inside:.0%} inside ({c.inside_with_noise:.0%} with noise)" for k, c in self.channels.items())
+        shares = ", ".join(f"{k} {c.inside:.0%} inside ({c.inside_with_noise:.0%} with noise)" if c.n_samples else f"{k} no band"
+                           for k, c in self.channels.items())
         return f"{head}: {shares}"
 
 
