@@ -69,9 +69,11 @@ def whole_calibrations(machine: str, draws: int) -> list[tuple[float, float]]:
         with tempfile.TemporaryDirectory() as out:
             c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(ROOT / "recipes" / f"{machine}.yaml"),
-                            "--out", out, *extra], check=False, capture_output=True)
+            r = subprocess.run([sys.executable, "-m", "imm_ident", "calibrate", str(ROOT / "recipes" / f"{machine}.yaml"),
+                                "--out", out, *extra], check=False, capture_output=True, text=True)
             c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            print(f"  calibrate {' '.join(extra)}: exit {r.returncode}; " + "; ".join(
+                line.strip() for line in r.stderr.splitlines() if "band 95%" in line) or "no bands")
             out_times.append((time.perf_counter() - t0, c1.ru_utime - c0.ru_utime + c1.ru_stime - c0.ru_stime))
     return out_times
 
