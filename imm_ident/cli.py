@@ -15,7 +15,7 @@ from typing import Annotated, Callable, Optional
 import typer
 
 from imm_ident import __version__
-from imm_ident.commands import calibrate, fit, init, inspect, schema, simulate, trend, validate
+from imm_ident.commands import calibrate, fit, init, inspect, plan, schema, simulate, trend, validate
 from imm_ident.errors import ImmIdentError
 
 app = typer.Typer(
@@ -66,6 +66,7 @@ for _name, _func in (
     ("validate", validate.validate),
     ("calibrate", calibrate.calibrate),
     ("simulate", simulate.simulate),
+    ("plan", plan.plan),
     ("schema", schema.schema),
     ("trend", trend.trend),
 ):

@@ -42,7 +42,7 @@ FITTERS = registry.fitter_names()
 # and pump before filling, flow index before r_no)
 DEPENDS: dict[str, tuple[str, ...]] = registry.depends()
 
-_TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options"}
+_TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options", "plan"}  # plan: the sheet of `imm-ident plan`
 _VALIDATE_KEYS = {"logs", "min_fit_percent"}
 _TRUTH_KEYS = {"profile", "tolerances", "known"}
 

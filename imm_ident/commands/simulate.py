@@ -23,8 +23,9 @@ SERVO_KINDS = registry.drive("servo_pump").experiments
 
 def simulate(
     profile: Annotated[Path, typer.Argument(help="Machine profile (YAML, profile.md) to simulate.", show_default=False)],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Log to write: NAME.mcap or NAME.csv.", show_default=False)],
     experiment: Annotated[
-        str,
+        Optional[str],
         typer.Option(
             "--experiment",
             "-e",
@@ -32,8 +33,7 @@ def simulate(
             "dry_run, melt_cushion, injection (servo machine).",
             show_default=False,
         ),
-    ],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Log to write: NAME.mcap or NAME.csv.", show_default=False)],
+    ] = None,
     mold: Annotated[Optional[str], typer.Option("--mold", help="Mold id (profile `molds`), for injection.")] = None,
     polymer: Annotated[Optional[str], typer.Option("--polymer", help="Polymer id (profile `polymers`).")] = None,
     units: Annotated[
@@ -53,12 +53,30 @@ def simulate(
         Optional[list[str]],
         typer.Option("--option", help="Experiment option KEY=VALUE (YAML value), e.g. --option flow_voltage=2; repeatable."),
     ] = None,
+    plan: Annotated[Optional[Path], typer.Option("--plan", help="A plan file of `imm-ident plan`: run its step --step.")] = None,
+    step: Annotated[Optional[int], typer.Option("--step", help="The step of --plan to run (1, 2, ...).")] = None,
 ) -> int:
     """Simulate one experiment on the machine of PROFILE and write it as a log."""
     import sys
 
-    result = run_simulation(profile, experiment, mold=mold, polymer=polymer, duration=duration, seed=seed,
-                            options=parse_options(option or []))
+    from imm_ident.errors import BadInput
+
+    options = parse_options(option or [])
+    if plan is not None or step is not None:
+        if plan is None or step is None:
+            raise BadInput("--plan and --step go together")
+        if experiment is not None:
+            raise BadInput("--experiment and --plan exclude each other: the plan's step names the experiment")
+        from imm_ident.plan.sheet import read_step
+
+        planned = read_step(plan, step)
+        experiment = planned["experiment"]
+        mold = mold or planned.get("mold")
+        polymer = polymer or planned.get("polymer")
+        options = {**planned.get("options", {}), **options}
+    elif experiment is None:
+        raise BadInput("give --experiment KIND (or --plan PLAN --step N)")
+    result = run_simulation(profile, experiment, mold=mold, polymer=polymer, duration=duration, seed=seed, options=options)
     from imm_ident.logs import write_log
 
     unit_map = parse_units(units, list(result.channels))
