@@ -45,6 +45,9 @@ def plan(
     _check_constants(prof, profile)
     if not budget > 0:
         raise BadInput(f"--budget must be positive, got {budget} min")
+    out_dir = out if out is not None else Path(f"{(prof.get('machine') or {}).get('id') or profile.stem}-plan")
+    if out_dir.exists() and not out_dir.is_dir():
+        raise BadInput("--out: exists and is not a folder", path=out_dir)
     lim = read_limits(limits) if limits is not None else {}
     logs = read_logs(have or [], channel_map=map_file)
     machine_id = str((prof.get("machine") or {}).get("id", ""))
@@ -60,7 +63,6 @@ def plan(
 
     result = make_plan(prof, have=logs, limits=lim, budget_s=budget * 60.0, criterion=criterion.lower(),
                        limits_path=str(limits) if limits else "--limits", progress=progress)
-    out_dir = out if out is not None else Path(f"{machine_id or profile.stem}-plan")
     target = write_plan(result, out_dir, profile, [(Path(p), log.metadata) for p, log in zip(have or [], logs)])
     if as_json:
         typer.echo(json.dumps(result.to_json(), indent=2))

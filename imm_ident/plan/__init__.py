@@ -64,7 +64,7 @@ def _prior_information(op: OperatingPoint) -> np.ndarray:
 
 def make_plan(profile: Mapping, *, have: Sequence[Any] = (), limits: Mapping[str, float] | None = None,
               budget_s: float = 3600.0, criterion: str = "d", limits_path: str = "--limits",
-              progress=None) -> Plan:
+              fit_have: bool = True, progress=None) -> Plan:
     """The plan for the machine of `profile` (module doc). `progress(text)` hears of each step."""
     import time
 
@@ -77,7 +77,7 @@ def make_plan(profile: Mapping, *, have: Sequence[Any] = (), limits: Mapping[str
         raise BadInput(f"--criterion '{criterion}' is not d or a")
     drive = (profile.get("machine") or {}).get("drive")
     t0 = time.perf_counter()
-    op = operating_point(profile, have, limits)
+    op = operating_point(profile, have, limits, fit_have=fit_have, say=say)
     cands.check_limits(op.limits, drive, limits_path)
     candidates = cands.servo_candidates(op) if drive == "servo_pump" else cands.valve_candidates(op)
     if not candidates:

@@ -84,7 +84,7 @@ def servo_candidates(op: OperatingPoint) -> list[Candidate]:
     ctrl = {"pressure_limit": p_max, "speed_max": lim["pump_speed_max"], "torque_max": lim["torque_max"]}
     out: list[Candidate] = []
     x_stop = get_value(op.profile, "constants.end_stop_position") or 0.0
-    x_start = _r(stroke, 0.001)
+    x_start = math.floor(stroke / 0.001 + 1e-9) * 0.001  # rounded down: within the stroke
     dry = (
         ("slow", (0.02, 0.04, 0.08, 0.16), (0.2, 0.5, 0.8)),
         ("mid", (0.1, 0.25, 0.5), (0.1, 0.4, 0.7)),
@@ -159,6 +159,12 @@ def servo_candidates(op: OperatingPoint) -> list[Candidate]:
                     description=f"injection into mold {mold} at {speed / MM:.0f} mm/s, {what} at {level / BAR:.0f} bar hydraulic",
                 ))
     return out
+
+
+def valve_candidates(op: OperatingPoint) -> list[Candidate]:
+    from imm_ident.plan.valve import valve_candidates as make
+
+    return make(op)
 
 
 def check_limits(limits: Mapping[str, float], drive: str, path: str) -> None:

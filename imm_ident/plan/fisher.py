@@ -127,7 +127,7 @@ def _replayed(op: OperatingPoint, log: Any) -> list[int]:
     out = []
     for j, p in enumerate(op.parameters):
         parts = p.key.split(".")
-        if p.key == "pump.dead_time" or (parts[0] == "molds" and parts[-1] in PACKING):
+        if p.key in ("pump.dead_time", *BRACKETED) or (parts[0] == "molds" and parts[-1] in PACKING):
             continue
         if parts[0] == "molds" and (exp != "injection" or parts[1] != mold):
             continue
@@ -165,10 +165,39 @@ def log_information(op: OperatingPoint, drive: str, log: Any, *, rates: Mapping[
         except (SimulationError, BadInput, ProfileError, ArithmeticError, ValueError):
             ys[j] = None
     F = information(y0, ys, np.full(len(keys), STEP), chans, weights)
+    if drive == "valve" and log.metadata.get("experiment") == "flow_valve_sweep":
+        F += bracket_information(op, log)
     if drive == "servo_pump":
         F += dead_time_information(op, log, chans, rates)
         if log.metadata.get("experiment") == "injection" and log.metadata.get("mold"):
             F += packing_information(op, log.metadata["mold"], ref, chans, rates)
+    return F
+
+
+#: the kinks of the flow valve's curve (6.13): a sweep's levels bracket them
+BRACKETED = ("flow_valve.dead_zone_voltage", "flow_valve.saturation_voltage")
+
+
+def bracket_information(op: OperatingPoint, log: Any) -> np.ndarray:
+    """The dead zone and saturation voltages as a sweep's levels bracket them: a kink of
+    the valve's curve moves no plateau's flow until it crosses a level, so its finite
+    difference is zero; the flow-valve fit gives it a standard error of at least the
+    bracket's width / sqrt(12) (README, `fit`), the information 12 / width^2 here."""
+    keys = [p.key for p in op.parameters]
+    F = np.zeros((len(keys),) * 2)
+    if "flow_valve_voltage" not in log:
+        return F
+    levels = np.unique(np.round(log["flow_valve_voltage"].values, 3))
+    levels = levels[levels > 0]
+    for key in BRACKETED:
+        if key not in keys:
+            continue
+        j = keys.index(key)
+        v = op.parameters[j].value
+        below, above = levels[levels < v], levels[levels > v]
+        if below.size and above.size:
+            width = float(above[0] - below[-1])
+            F[j, j] = 12.0 * (op.parameters[j].scale / width) ** 2
     return F
 
 
@@ -242,7 +271,13 @@ def packing_information(op: OperatingPoint, mold: str, ref: Any, chans: Mapping[
         moved[j] += STEP * scales[j]
         S[:, j] = (position(*moved) - y0) / STEP
     S -= S.mean(axis=0)  # the position offset of each log
+    # the packing fit's pressure: the melt sensor and the force balance (1) of the cylinder
+    # transducer (2 A_ci / A_ac times its noise) weighted by their inverse variances
+    # (fitters/filling/injection.py, packing_pressure)
     sig_p = chans["melt_pressure"].sigma
+    if "cylinder_pressure" in chans:
+        s_fb = chans["cylinder_pressure"].sigma * 2.0 * m.A_ci / m.A_ac
+        sig_p = sig_p * s_fb / math.hypot(sig_p, s_fb)
     sig_x = chans["screw_position"].sigma if "screw_position" in chans else 0.0
     sigma = math.hypot(float(np.median(compliance)) * sig_p, sig_x)
     rate = (rates or {}).get("screw_position") or chans["screw_position"].rate

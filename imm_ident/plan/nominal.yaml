@@ -93,18 +93,18 @@ servo_pump:
     prior: 1.0
     source: engineering estimate, the compliance of screw and barrel of a 40 mm unit (datasets/demo-servo-01/README.md)
   molds.*.r_fz:
-    share: 10.0
+    share: 0.85
     of: r_no_end
     prior: 1.0
-    source: engineering estimate, the frozen resistance ten times the filling resistance at the fill end
+    source: the freezing resistance of eq. (24) 0.5-1.2 times r_no,x at the fill end (datagen/ranges.py, the zoo's range from the examples), the middle
   molds.*.t_fz1:
-    value: 0.05
+    value: 0.075
     prior: 1.0
-    source: engineering estimate; the pressure time constant of a mold about 0.1 s (Moldex3D, machine-ranges.md, section 6), half of it before freezing starts
+    source: t_fz1 of eq. (24) 0.03-0.12 s (datagen/ranges.py, from the examples), the middle
   molds.*.t_fz2:
-    value: 0.1
+    value: 0.15
     prior: 1.0
-    source: the pressure time constant of a mold about 0.1 s (Moldex3D, machine-ranges.md, section 6)
+    source: t_fz2 of eq. (24) 0.07-0.25 s (datagen/ranges.py, from the examples), the middle
   limits.pressure_max:
     value: 1.9e+7
     source: the controller's injection pressure limit (imm_ident/sim/controller.py, 190 bar), below the 200-250 bar of such platforms (machine-ranges.md, section 3)
@@ -132,3 +132,77 @@ servo_pump:
   molds.*.fill_end:
     prior: 0.05
     source: read off the --have injections of the mold (operating.guess_mold), a few millimetres uncertain
+valve:
+  flow_valve.dead_zone_voltage:
+    value: 1.5
+    prior: 0.3
+    source: dead band of proportional valves, mode 10-20 % of the command (shared/spec/machine-ranges.md, section 8), 15 % of 10 V
+  flow_valve.saturation_voltage:
+    value: 9.0
+    prior: 0.1
+    source: engineering estimate, the flow saturating a little below the full 10 V command (the thesis' valve 9.1 V)
+  flow_valve.flow_coefficient:
+    share: 1.0
+    of: k_max
+    prior: 0.5
+    source: engineering estimate, linear from the dead zone to the saturation, at full opening the ram at 0.1 m/s against the supply pressure
+  flow_valve.delay:
+    value: 0.03
+    prior: 0.5
+    source: a proportional valve without position feedback, 0-100 % in 30-100 ms (machine-ranges.md, section 8)
+  flow_valve.orifice_coefficient:
+    share: 5.0
+    of: k_max
+    prior: 1.0
+    source: engineering estimate, the orifice between line and actuator five times the open valve's coefficient
+  flow_valve.orifice_coefficient_packing:
+    share: 0.01
+    of: k_max
+    prior: 0.0
+    source: the packing orifice, not fitted (the valve fits do not see it)
+  flow_valve.leakage_coefficient:
+    share: 0.01
+    of: leak
+    prior: 1.0
+    source: engineering estimate, a seal leak of 1 % of the open valve's flow at the supply pressure
+  relief_valve.calibration:
+    share: 1.0
+    of: relief
+    prior: 0.2
+    source: engineering estimate, linear from 5 % of relief_pressure_max at 0.8 V to relief_pressure_max at 9.9 V
+  relief_valve.natural_frequency:
+    value: 60.0
+    prior: 0.5
+    source: imm_ident/profile/defaults.yaml (40-400 rad/s with the line, machine-ranges.md, section 8)
+  relief_valve.damping_ratio:
+    value: 0.3
+    prior: 0.5
+    source: imm_ident/profile/defaults.yaml (0.05-0.5, machine-ranges.md, section 8)
+  relief_valve.delay:
+    value: 0.02
+    prior: 0.5
+    source: imm_ident/profile/defaults.yaml (5-30 ms, machine-ranges.md, section 8)
+  friction.coulomb_force:
+    share: 0.025
+    of: force
+    prior: 1.0
+    source: Coulomb friction 1-5 % of the largest force (machine-ranges.md, section 5)
+  friction.breakaway_velocity:
+    value: 0.002
+    prior: 0.5
+    source: imm_ident/profile/defaults.yaml (1-5 mm/s, machine-ranges.md, section 5)
+  limits.flow_voltage_max:
+    value: 10.0
+    source: the 0-10 V command range of the flow valve (thesis 6.1.3)
+  limits.relief_voltage_max:
+    value: 9.91
+    source: the relief valve amplifier's top command of the thesis' calibration (6.1.4.1)
+  limits.stroke_share:
+    value: 0.7
+    source: engineering estimate, the usable stroke 70 % of actuator_volume_at_zero / actuator_area
+  overhead.flow_valve_sweep:
+    value: 60.0
+    source: engineering estimate, the pull-backs between the plateaus' strokes and entering the program
+  overhead.relief_valve_steps:
+    value: 60.0
+    source: engineering estimate, closing on the solid mold and entering the program

@@ -177,6 +177,8 @@ def _limits(drive: str, profile: Mapping, given: Mapping[str, float]) -> dict[st
     c = lambda name: float(get_value(profile, f"constants.{name}"))  # noqa: E731
     if drive == "servo_pump":
         lim["stroke"] = lim.pop("stroke_share") * c("cylinder_volume_at_zero") / c("cylinder_area")
+    else:
+        lim["stroke"] = lim.pop("stroke_share") * c("actuator_volume_at_zero") / c("actuator_area")
     lim.update({k: float(v) for k, v in given.items()})
     if drive == "servo_pump" and "speed_max" not in lim:
         eta = get_value(profile, "pump.eta_voln") or _nominal(drive, "pump.eta_voln")["value"]
@@ -186,6 +188,10 @@ def _limits(drive: str, profile: Mapping, given: Mapping[str, float]) -> dict[st
 
 def _share_base(of: str, profile: Mapping, lim: Mapping[str, float], mold_r_end: float | None) -> float:
     c = lambda name: float(get_value(profile, f"constants.{name}"))  # noqa: E731
+    if (profile.get("machine") or {}).get("drive") == "valve":
+        from imm_ident.plan.valve import share_base
+
+        return share_base(of, profile)
     force = 2.0 * c("cylinder_area") * lim["pressure_max"]
     return {
         "force": force,
@@ -248,7 +254,7 @@ class MoldGuess:
 
     fill_start: float  # [m]
     fill_end: float  # [m]
-    r_no: float  # [Pa s^n m^-n], median over the filling
+    r_no: tuple[float, ...]  # [Pa s^n m^-n], median about each of R_NO_KNOTS
     polymer: str | None
 
 
@@ -284,24 +290,56 @@ def guess_mold(log: Any, profile: Mapping, n: float) -> MoldGuess:
     rising = np.nonzero(p[: i_end + 1] > level / 3.0)[0]
     i_start = int(rising[0]) if rising.size else int(moving[0])
     fill = np.arange(i_start, i_end)
-    fill = fill[u[fill] > 0.5 * u_max]
+    fill = fill[u[fill] > 0.3 * u_max]
     r = filling_resistance_from_flow(A_ac * u[fill], p[fill] + c("ambient_pressure"), c("ambient_pressure"), n, c("nozzle_area"))
-    r = r[np.isfinite(r) & (r > 0)]
-    if not r.size:
+    ok = np.isfinite(r) & (r > 0)
+    if not ok.any():
         raise ProfileError(f"{log.name}: no filling with pressure and speed to read a filling resistance from")
-    return MoldGuess(float(xs[i_start]), float(xs[i_end]), float(np.median(r)), log.metadata.get("polymer"))
+    x0, x1 = float(xs[i_start]), float(xs[i_end])
+    share = (xs[fill][ok] - x1) / (x0 - x1)  # 0 at the fill end, 1 at the fill start
+    r = r[ok]
+    knots = []
+    for k in R_NO_KNOTS:  # the median within 5 % of the stroke about each knot, else the nearest samples
+        near = np.abs(share - k) <= 0.05
+        knots.append(float(np.median(r[near])) if near.sum() >= 3 else float(r[int(np.argmin(np.abs(share - k)))]))
+    return MoldGuess(x0, x1, tuple(knots), log.metadata.get("polymer"))
 
 
-def operating_point(profile: Mapping, have: Sequence[Any] = (), limits: Mapping[str, float] | None = None) -> OperatingPoint:
-    """The profile completed for the plan's simulations, with its parameters (module doc)."""
+def _refresh(params: Sequence[Parameter], prof: Mapping) -> list[Parameter]:
+    """The parameters at the values `prof` now holds (an assumed one's prior keeps its share)."""
+    out = []
+    for p in params:
+        v = float(get_value(prof, p.key))
+        scale = abs(v) if v != 0.0 else 1.0
+        out.append(Parameter(p.key, v, scale, p.prior / p.scale * scale if p.assumed else p.prior, p.unit, p.assumed))
+    return out
+
+
+def operating_point(profile: Mapping, have: Sequence[Any] = (), limits: Mapping[str, float] | None = None, *,
+                    fit_have: bool = True, say=lambda text: None) -> OperatingPoint:
+    """The profile completed for the plan's simulations, with its parameters (module doc);
+    with `fit_have` the values it lacks moved to what fits of the `--have` logs give
+    (`imm_ident.plan.refit`)."""
+    op = _operating_point(profile, have, limits)
+    if not (fit_have and have):
+        return op
+    from imm_ident.plan.refit import refit
+
+    assumed = dict(op.assumed)
+    notes = refit(op.profile, have, assumed, say)
+    return OperatingPoint(op.profile, tuple(_refresh(op.parameters, op.profile)), assumed, op.limits, op.molds,
+                          op.polymers, op.notes + tuple(notes))
+
+
+def _operating_point(profile: Mapping, have: Sequence[Any] = (), limits: Mapping[str, float] | None = None) -> OperatingPoint:
     drive = (profile.get("machine") or {}).get("drive")
     prof = copy.deepcopy(dict(profile))
     assumed: dict[str, str] = {}
     if drive == "valve":
         from imm_ident.plan.valve import valve_parameters
 
-        params, notes = valve_parameters(prof, assumed)
         lim = _limits(drive, prof, limits or {})
+        params, notes = valve_parameters(prof, assumed)
         return OperatingPoint(prof, tuple(params), assumed, lim, (), (), tuple(notes))
     lim = _limits(drive, prof, limits or {})
     params: list[Parameter] = []
@@ -332,7 +370,7 @@ def operating_point(profile: Mapping, have: Sequence[Any] = (), limits: Mapping[
                 params.append(p)
     for mold, gs in guesses.items():
         g = MoldGuess(float(np.median([x.fill_start for x in gs])), float(np.median([x.fill_end for x in gs])),
-                      float(np.median([x.r_no for x in gs])), gs[0].polymer)
+                      tuple(float(v) for v in np.median([x.r_no for x in gs], axis=0)), gs[0].polymer)
         m = prof.setdefault("molds", {}).setdefault(mold, {})
         m.setdefault("polymer", g.polymer or (polymers[0] if polymers else "unknown"))
         for key, v in (("fill_start", g.fill_start), ("fill_end", g.fill_end)):
@@ -350,10 +388,12 @@ def operating_point(profile: Mapping, have: Sequence[Any] = (), limits: Mapping[
         x0, x1 = get_value(prof, f"molds.{mold}.fill_start"), get_value(prof, f"molds.{mold}.fill_end")
         params += [p for p in (_scalar(drive, prof, f"molds.{mold}.{k}", lim, assumed) for k in ("fill_start", "fill_end")) if p]
         xs = [x1 + s * (x0 - x1) for s in R_NO_KNOTS]
-        params += _curve(drive, prof, f"molds.{mold}.r_no_x", None, xs, [r_end or 2.0e7] * len(xs), "m", "Pa s^n m^-n",
-                         assumed, f"the median filling resistance of the --have injections of mold {mold}")
-        if r_end is None:
-            r_end = float(prof["molds"][mold]["r_no_x"]["y"][0])
+        if r_end is None and "r_no_x" not in m:
+            raise ProfileError(f"molds.{mold}.r_no_x is missing: a plan needs the mold's filling resistance (give it, or an "
+                               f"injection into mold {mold} with --have)")
+        params += _curve(drive, prof, f"molds.{mold}.r_no_x", None, xs, list(r_end or ()), "m", "Pa s^n m^-n",
+                         assumed, f"eq. (23) inverted on the --have injections of mold {mold}, the median about each knot")
+        r_end = float(prof["molds"][mold]["r_no_x"]["y"][0])
         for key in ("r_fz", "t_fz1", "t_fz2"):
             p = _scalar(drive, prof, f"molds.{mold}.{key}", lim, assumed, r_end=r_end)
             if p is not None:

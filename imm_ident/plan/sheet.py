@@ -144,8 +144,8 @@ def write_plan(plan, out_dir: Path, profile_path: Path, have_paths: list[Path]) 
         "notes": list(plan.notes),
     }
     yaml = YAML()
-    yaml.default_flow_style = None
-    yaml.width = 120
+    yaml.default_flow_style = False  # block style: a wrapped flow mapping of long settings reads back wrong
+    yaml.width = 4096
     tmp = target.with_name(f".{target.name}.tmp")
     with tmp.open("w", encoding="utf-8") as fh:
         fh.write(f"# imm-ident plan for {plan.machine.get('id', '?')} ({plan.criterion.upper()}-optimal, "
