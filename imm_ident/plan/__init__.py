@@ -5,7 +5,8 @@
     plan.to_json()
 
 The steps: the operating point (`operating`: the profile's values, nominal ones where it
-has none, the molds of the `--have` injections), the candidates (`candidates`), the
+has none, the molds of the `--have` injections; `refit`: moved to what fits of the
+`--have` logs give), the candidates (`candidates`, the valve machine's in `valve`), the
 Fisher information of the prior, of the `--have` logs and of each candidate (`fisher`),
 the greedy choice (`design`), and the sheet (`sheet`).
 """

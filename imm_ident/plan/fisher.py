@@ -15,12 +15,15 @@ point, to make the log it would record. The sensitivities are one-sided finite
 differences of replays with each parameter moved by `STEP` of its scale (the kernels
 locate their events exactly, so a difference is smooth through them).
 
-Two terms come from how the parameters are read rather than from a replay:
+Three terms come from how the parameters are read rather than from a replay:
 
 - the servo pump's dead time: a replay takes the measured speed, which the dead time
   does not move; the pump fit reads it from the measured speed against the set point,
   n_p(t) = n_p^d(t - t_dt) (the paper's ideal speed loop, Sec. 3.2.2), so the pump
   speed channel adds dn_p^d/dt^2 / sigma^2 over the log;
+- the flow valve's dead zone and saturation voltages: kinks of its curve (6.13) that
+  move no plateau's flow until they cross a level, so their finite differences are zero;
+  the fit brackets them between the sweep's levels (`bracket_information`);
 - the packing parameters of (24), r_fz, t_fz1, t_fz2: they act through a flow into the
   mold of a few mm^3/s after the fill end, which in a replay would be read off the
   pressures to a precision no fit reaches. `fit filling` reads them from the screw
