@@ -76,7 +76,7 @@ def run_case(plan_file: Path, seed: int, work: Path) -> list[dict]:
 
 
 def table(rows: list[dict]) -> str:
-    lines = ["| seed | mold | parameter | packing tests | error | tolerance | within | stderr achieved | predicted (before -> after) | achieved / predicted |",
+    lines = ["| seed | mold | parameter | planned injections | error | tolerance | within | stderr achieved | predicted (before -> after) | achieved / predicted |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r["value"] is None:
