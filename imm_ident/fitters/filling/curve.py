@@ -19,7 +19,6 @@ from typing import Any, Sequence
 import numpy as np
 
 from imm_ident.errors import FitFailed
-from imm_ident.fitters.core.checks import Check, better_than_constant
 from imm_ident.fitters.filling.injection import Prepared
 
 
@@ -43,7 +42,6 @@ class ResistanceCurve:
     bins: Bins
     sample_x: np.ndarray  # the pointwise samples the bins hold [m]
     sample_ln_r: np.ndarray
-    sample_sd: np.ndarray  # their 1-sigma noise [1]
 
     @property
     def mapping(self) -> dict[str, Any]:
@@ -147,7 +145,7 @@ def build_curve(preps: Sequence[Prepared], x_fe: float, x_f0: float, *, tol: flo
     kn = select_knots(bx, by, bs, tol=tol)
     # end knots at the fill end and the fill start, extended linearly in ln r
     kx, ky, ks = _extend_ends(bx[kn], by[kn], bs[kn], bx, by, bs, x_fe, x_f0)
-    return ResistanceCurve(kx, ky, ks, bins, xa, ya, sa)
+    return ResistanceCurve(kx, ky, ks, bins, xa, ya)
 
 
 def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
@@ -178,33 +176,3 @@ def _extend_ends(kx, ky, ks, bx, by, bs, x_fe, x_f0, span=1.0e-3):
         ky.append(ky[-1])
         ks.append(ks[-1] * 1.5)
     return np.array(kx), np.array(ky), np.array(ks)
-
-
-
-def stroke_checks(curve: ResistanceCurve, ln_model: np.ndarray, *, tol: float, z_max: float = 5.0, share_max: float = 0.25) -> list[Check]:
-    """The checks of r_no,x against the pointwise ln r_no it was built from (`ln_model`: the
-    curve at the samples): better than a constant, and unbiased.
-
-    The bins are weighted medians, so the curve is judged by the residuals' median, not
-    their mean: the pointwise ln r_no has a tail of low values (zoo-1-004 mold A with the
-    true upstream values: mean -0.011, median -0.003 against the true curve), and a plain
-    mean refused seven of the zoo's molds at 0.27-0.50 of the scatter (issue 19). As
-    `checks.unbiased` for the mean, it fails when the median is both significant (above
-    `z_max` of its standard error, 1.2533 sigma / sqrt(n) with sigma from the MAD) and
-    material: above `share_max` of sigma and above `tol`, the relative accuracy the knots
-    were chosen for (`select_knots`: a bin within tol of the pchip gets no knot, so the
-    curve may sit that far off its samples by construction).
-    """
-    what = "ln r_no over the filling stroke"
-    res = curve.sample_ln_r - ln_model
-    res = res[np.isfinite(res)]
-    checks = [better_than_constant(curve.sample_ln_r, ln_model, what=what)]
-    if res.size < 3:
-        return checks + [Check("unbiased residuals", True, f"{what}: too few residuals to judge")]
-    med = float(np.median(res))
-    sigma = 1.4826 * float(np.median(np.abs(res - med)))
-    if sigma <= 0:
-        return checks + [Check("unbiased residuals", True, f"{what}: residuals without scatter")]
-    z = med / (1.2533 * sigma / math.sqrt(res.size))
-    ok = not (abs(z) > z_max and abs(med) > max(share_max * sigma, tol))
-    return checks + [Check("unbiased residuals", ok, f"{what}: median {med:.4g} = {med / sigma:+.2f} sigma ({z:+.3g} standard errors)")]

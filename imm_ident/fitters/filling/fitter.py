@@ -18,8 +18,8 @@ from imm_ident.errors import BadInput, LogError, ProfileError
 from imm_ident.fitters.base import CurveEstimate, Estimate, FitResult, Segment
 from imm_ident.fitters.core import upstream
 from imm_ident.fitters.core.access import has_value, value
-from imm_ident.fitters.core.checks import judge
-from imm_ident.fitters.filling.curve import ResistanceCurve, build_curve, stroke_checks
+from imm_ident.fitters.core.checks import better_than_constant, judge, unbiased
+from imm_ident.fitters.filling.curve import ResistanceCurve, build_curve
 from imm_ident.fitters.filling.fill_end import FillEnd, locate_fill_end, set_fill_end
 from imm_ident.fitters.filling.injection import FillStart, Prepared, fill_start, packing_pressure, prepare
 from imm_ident.fitters.filling.packing import R_UNIT, PackingFit, fit_packing
@@ -204,7 +204,8 @@ class FillingFitter:
             f"the melt's compressibility corrected by {100 * pack.k_comp:+.2f} % (and {100 * pack.k_comp1:+.2f} % per 50 MPa)"
         )
         plot_data = FillingPlotData(preps=preps, logs=[lg.name for lg in logs], curve=curve, x_fe=end.x, x_f0=start.x, pack=pack, n=c.n)
-        checks = [*stroke_checks(curve, ln_model, tol=self.tol), *pack.checks]
+        checks = [better_than_constant(ya, ln_model, what="ln r_no over the filling stroke"), unbiased(res, what="ln r_no over the filling stroke"),
+                  *pack.checks]
         result = judge(FitResult(
             subsystem="filling",
             section=("molds", mold),
