@@ -205,6 +205,7 @@ def calibrate_recipe(
     recipe = load_recipe(recipe_path)  # a bad recipe fails here, before any heavy import
 
     from imm_ident.fitters.base import get_fitter
+    from imm_ident.identifiability import settle
     from imm_ident.logs import read_log
     from imm_ident.logs.geometry import for_profile
     from imm_ident.profile import fits_record, read_profile, update_profile, write_profile
@@ -243,7 +244,7 @@ def calibrate_recipe(
         try:
             prof = read_profile(work)
             fitter = get_fitter(fitter_of(sub), prof["machine"]["drive"], **recipe.options.get(sub, {}))
-            result = fitter.fit(for_profile(logs_for(paths), prof), prof)
+            result = settle(fitter.fit(for_profile(logs_for(paths), prof), prof), prof)
             fo = FitOutcome(sub, paths, bool(result.ok), time.perf_counter() - t0, result=result)
             if result.ok:
                 record = fits_record(subsystem=fitter_of(sub).replace("-", "_"), logs=paths, method=result.method,

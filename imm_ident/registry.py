@@ -77,6 +77,9 @@ class Fitter:
     options: tuple[str, ...] = ()
     depends: tuple[str, ...] = ()
     summary: str = ""
+    # per parameter, the experiment of logs.md (and its settings) that would inform it when
+    # a fit leaves it weak or undetermined (`imm_ident.advice`; fields filled from the fit)
+    advice: tuple[tuple[str, str], ...] = ()
 
 
 _BULK = ("beta0", "beta1", "beta2")
@@ -153,6 +156,11 @@ FITTERS: tuple[Fitter, ...] = (
         writes=tuple(k for k in _FLOW_VALVE if k != "flow_valve.orifice_coefficient_packing"),
         options=("interpolation", "min_plateau", "rest_level"),
         summary="flow valve of the thesis (6.1-6.3, 6.13, 6.14): dead zone, saturation, K_v curve, delay, C_v, C_1",
+        advice=(("dead_zone_voltage", "a flow_valve_sweep with more voltage levels, 0.1 V apart, around the dead zone"),
+                ("saturation_voltage", "a flow_valve_sweep with more voltage levels, 0.2 V apart, up to 10 V"),
+                ("delay", "a flow_valve_sweep whose voltage steps start from a moving ram (a step up from a level above the dead zone)"),
+                ("orifice_coefficient", "a flow_valve_sweep with strokes held at 4 or more voltage levels above the dead zone"),
+                ("leakage_coefficient", "a flow_valve_sweep with long holds (1 s or more) at 3 or more levels near the dead zone")),
     ),
     Fitter(
         name="relief-valve",
@@ -166,6 +174,9 @@ FITTERS: tuple[Fitter, ...] = (
         writes=_RELIEF_VALVE,
         options=("min_plateau", "horizon", "rest_level"),
         summary="relief valve of the thesis (6.7-6.12): calibration curve and the pressure transient",
+        advice=(("natural_frequency", "relief_valve_steps of 1-2 V each, 1 s per level, from 2 V to 10 V"),
+                ("damping_ratio", "relief_valve_steps of 1-2 V each, 1 s per level, from 2 V to 10 V"),
+                ("delay", "relief_valve_steps logged at 1 kHz or faster, each held 0.5 s or more")),
     ),
     Fitter(
         name="friction",
@@ -179,6 +190,10 @@ FITTERS: tuple[Fitter, ...] = (
         writes=_SERVO_FRICTION,
         options=("v_move", "outlier_sigma"),
         summary="cylinder friction of the paper, eq. (2), from dry runs",
+        advice=(("d_c", "a dry_run with strokes at 2, 5 and 10 mm/s, where the Coulomb term of (2) dominates"),
+                ("v_t0", "a dry_run with strokes at 2, 5 and 10 mm/s, the ramp of the Coulomb term of (2)"),
+                ("d_v", "a dry_run with strokes at 5 or more speeds spread from 20 mm/s to the top speed"),
+                ("d_q", "a dry_run with strokes at 5 or more speeds spread from 20 mm/s to the top speed, two of them above 120 mm/s")),
     ),
     Fitter(
         name="friction",
@@ -192,6 +207,8 @@ FITTERS: tuple[Fitter, ...] = (
         writes=_VALVE_FRICTION,
         options=("min_plateau", "rest_level"),
         summary="Coulomb friction of the ram of the thesis (6.18), from flow-valve sweeps",
+        advice=(("coulomb_force", "a flow_valve_sweep with strokes at 3 or more levels just above the dead zone (slow ram)"),
+                ("breakaway_velocity", "a flow_valve_sweep with strokes at 3 or more levels just above the dead zone (slow ram)")),
     ),
     Fitter(
         name="pump",
@@ -208,6 +225,13 @@ FITTERS: tuple[Fitter, ...] = (
         options=("n_min", "n_still", "eta_hm_max_stderr", "lead_gain"),
         depends=("friction",),
         summary="pump and servo motor of the paper, eqs. (7)-(11): eta_vol, eta_hm, inertia, friction torque, dead time",
+        advice=(("eta_vol0", "a dry_run with end-stop holds at 20 bar and below, the pump's leakage at low pressure"),
+                ("eta_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top_bar} bar hydraulic"),
+                ("p_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top_bar} bar hydraulic"),
+                ("inertia", "a dry_run with speed steps at the acceleration limit (the torque of (10) in the steps)"),
+                ("d_c_mot", "a dry_run with constant-speed strokes at 3 or more speeds, low and high"),
+                ("d_v_mot", "a dry_run with constant-speed strokes at 3 or more speeds, low and high"),
+                ("dead_time", "a dry_run with steps of the speed set point (pump_speed_setpoint logged)")),
     ),
     Fitter(
         name="bulk-modulus",
@@ -231,6 +255,7 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "t_block"),
         depends=("friction", "pump"),  # the oil's modulus uses the pump's eta_vol
         summary="bulk moduli of the paper, eq. (20): the polymer's from melt cushions, the supply line's oil from dry runs",
+        advice=(("screw_stiffness", "two melt_cushion tests of {polymer} with different cushion lengths (about 20 and 90 mm of melt) to {p_top_bar} bar hydraulic"),),
     ),
     Fitter(
         name="flow-index",
@@ -247,6 +272,7 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "mold", "bin_width", "velocity_band", "compression_max", "min_speed_ratio", "window"),
         depends=("friction", "bulk-modulus"),
         summary="power-law flow index of the paper, eqs. (3), (23) and Remark 5, from injections at several speeds",
+        advice=(("flow_index", "injections into mold {mold} at 2 or more speeds at least 4 times apart (say 20 % and 90 % of the top speed)"),),
     ),
     Fitter(
         name="filling",
@@ -265,6 +291,11 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "mold", "mold_volume", "pressure_limit", "window", "tol"),
         depends=("friction", "pump", "bulk-modulus", "flow-index"),
         summary="a mold of the paper, eqs. (23)-(25): fill start and end, r_no(x), freezing r_fz, t_fz1, t_fz2",
+        advice=(("fill_start", "an injection into mold {mold} at a constant slow speed from well behind the fill start, melt_pressure logged"),
+                ("fill_end", "an injection into mold {mold} with switch-over by position past the fill end ({fill_end_mm} mm), melt_pressure logged"),
+                *((k, "a packing test of mold {mold} (logs.md `injection`): filled as before, then packing at {p_pack_bar} bar "
+                      "hydraulic (about {p_pack_melt_bar} bar melt) from the fill end ({fill_end_mm} mm), held 1 s or more")
+                  for k in ("r_fz", "t_fz1", "t_fz2"))),
     ),
 )
 

@@ -81,7 +81,8 @@ def _options(polymer: str | None, mold: str | None) -> dict:
 
 def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None, polymer=None, mold=None, options=None,
             log_objs=None):
-    """Read inputs and run one fitter; returns (FitResult, fitter). No file is written.
+    """Read inputs and run one fitter; returns (FitResult, fitter), the result with its
+    identifiability account (`identifiability.settle`). No file is written.
 
     `log_objs`: the logs already read (`read_logs`), else they are read here."""
     from imm_ident.fitters.base import get_fitter
@@ -91,7 +92,9 @@ def run_fit(subsystem: str, logs: list[Path], profile: Path, *, channel_map=None
     prof = read_profile(profile)
     log_objs = read_logs(logs, channel_map) if log_objs is None else log_objs
     fitter = get_fitter(subsystem, prof["machine"]["drive"], **_options(polymer, mold), **(options or {}))
-    return fitter.fit(for_profile(log_objs, prof), prof), fitter
+    from imm_ident.identifiability import settle
+
+    return settle(fitter.fit(for_profile(log_objs, prof), prof), prof), fitter
 
 
 def read_logs(logs: list[Path], channel_map=None) -> list:

@@ -46,13 +46,14 @@ class Estimate:
     unit: str
     stderr: float | None = None
     note: str | None = None
+    source: str | None = None  # None: this fit's (`fit/<subsystem>`); else the value kept from before
 
     def to_profile(self, subsystem: str) -> dict[str, Any]:
         d: dict[str, Any] = {"value": float(self.value), "unit": self.unit}
         d["stderr"] = None if self.stderr is None or not math.isfinite(self.stderr) else float(self.stderr)
         if d["stderr"] is None or self.note:
             d["note"] = self.note or "no error bar could be had"
-        d["source"] = f"fit/{subsystem}"
+        d["source"] = self.source or f"fit/{subsystem}"
         return d
 
 
@@ -122,6 +123,11 @@ class FitResult:
     # check it ran, and the one-line reason when one failed (then ok is False)
     checks: tuple[Any, ...] = ()
     failure: str | None = None
+    # the identifiability account (issue 15): the fit's least-squares problems as the fitter
+    # recorded them (`fitters.core.sensitivity`; objectives, not serialised), and the
+    # account `imm_ident.identifiability.account` makes of them, by parameter name
+    problems: tuple[Any, ...] = ()
+    identifiability: dict[str, Any] = field(default_factory=dict)
 
     def section_values(self) -> dict[str, Any]:
         """The YAML-shaped entries this fit writes into its section."""
@@ -174,6 +180,7 @@ class FitResult:
             "segments": [s.__dict__ for s in self.segments],
             "uses": list(self.uses),
             "checks": [{"name": c.name, "passed": c.passed, "detail": c.detail} for c in self.checks],
+            "identifiability": {k: a.to_json() for k, a in self.identifiability.items()},
         }
 
     def report(self) -> str:
@@ -204,6 +211,14 @@ class FitResult:
             for (a, b), r in sorted(self.correlations.items(), key=lambda kv: -abs(kv[1])):
                 if abs(r) >= 0.5:
                     lines.append(f"    C({a}, {b}) = {r:+.4f}")
+        if self.identifiability:
+            lines.append("[[Identifiability]] (95 % intervals)")
+            units = {k: e.unit for k, e in self.params.items()}
+            lines.extend(f"    {a.line(k, units.get(k, ''))}" for k, a in self.identifiability.items())
+            todo = [(k, a.next_experiment) for k, a in self.identifiability.items() if a.status != "determined" and a.next_experiment]
+            if todo:
+                lines.append("[[Next]] what would inform the parameters not determined")
+                lines.extend(f"    {k}: {text}" for k, text in todo)
         if self.uses:
             lines.append("[[Uses]] " + ", ".join(self.uses))
         if self.warnings:

@@ -220,6 +220,7 @@ class FillingFitter:
             uses=tuple(dict.fromkeys(uses)),
             ok=bool(pack.ok),
             plot_data=plot_data,
+            problems=(pack.problem,) if pack.problem is not None else (),
         ), checks)
         used = tuple(dict.fromkeys((*c.defaults, *(c_fb.defaults if c_fb is not None else ()))))
         return upstream.marginalise(result, used, lambda prof: self.fit(logs, prof), profile)

@@ -27,6 +27,7 @@ from imm_ident.fitters.filling.injection import Prepared, first_true
 from imm_ident.fitters.melt import ProcessConstants, bulk_modulus
 from imm_ident.models.antechamber import melt_compliance
 from imm_ident.fitters.core.multistart import best_of
+from imm_ident.fitters.core.sensitivity import from_lmfit
 
 R_UNIT = "Pa s^n m^-n"
 # the pressure about which the second compressibility correction is linear, and its scale [Pa]
@@ -77,6 +78,7 @@ class PackingFit:
     x_fe: float | None = None  # the freed fill end (free_fill_end only) [m]
     x_fe_stderr: float | None = None
     x_fe_at_edge: bool = False
+    problem: Any = None  # the final fit for the identifiability account (judge_fit only)
 
 
 def _cumtrapz(y: np.ndarray, dt: np.ndarray) -> np.ndarray:
@@ -368,6 +370,8 @@ def fit_packing(
             judged[nm].set(vary=False)
         out.checks = [ck for ck in lmfit_checks(best, resid, what="packing positions", starts=tried, inflate=infl) if ck.name != "bounds"]
         out.checks += [ck for ck in lmfit_checks(judged, resid, what="packing positions", inflate=infl) if ck.name == "bounds"]
+        out.problem = from_lmfit(best, resid, names={v: k for k, v in _LMFIT_NAMES.items()}, log=("ln_r_fz",), inflate=infl,
+                                 minimize={"method": "least_squares", "loss": "soft_l1", "f_scale": 5.0, "max_nfev": max_nfev})
     res = np.concatenate([one_resid(v, w, rx, j0) for w, rx, j0 in zip(windows, r_fill, first)])
     out.rmse = float(np.sqrt(np.mean(res**2)))
     out.chisqr = float(best.chisqr)
