@@ -2,12 +2,13 @@
 
 Each fitter's registry entry (`imm_ident.registry`, `Fitter.advice`) holds, per parameter,
 one line naming the experiment kind of logs.md and its settings, with fields that
-`next_experiments` fills from the fit and the profile: the mold and polymer, the fill end
-and start the fit found [mm], and the pressures of the machine: its top hydraulic pressure
-(the pump's nominal pressure p_voln of (8), or the valve machine's highest relief setting)
-[bar gauge], the packing pressure of a packing test, 90 % of it, and the melt pressure that
-gives through the intensification 2 A_ci / A_ac of the paper's two cylinders [bar]. A field
-the profile cannot fill is said in words.
+`next_experiments` fills from the fit and the profile: `{mold}`, `{polymer}`, `{fill_end}`
+and `{fill_start}` (as the fit found them, in mm), and the pressures of the machine:
+`{p_top}` its top hydraulic pressure (the pump's nominal pressure p_voln of (8) gauge, or
+the valve machine's highest relief setting), `{p_pack}` the packing pressure of a packing
+test, 90 % of it, and `{p_pack_melt}` the melt pressure that gives through the
+intensification 2 A_ci / A_ac of the paper's two cylinders (in brackets, or nothing). A
+field the fit and the profile cannot fill is said in words.
 """
 
 from __future__ import annotations
@@ -22,12 +23,12 @@ __all__ = ["context", "next_experiments"]
 # pressure loop's overshoot
 PACKING_SHARE = 0.9
 
-_WORDS = {
-    "p_top_bar": "the machine's top hydraulic pressure",
-    "p_pack_bar": "about 90 % of the machine's top hydraulic pressure",
-    "p_pack_melt_bar": "the corresponding",
-    "fill_end_mm": "the fill end",
-    "fill_start_mm": "the fill start",
+_WORDS = {  # a field the fit and the profile cannot fill, in words
+    "p_top": "the machine's top hydraulic pressure",
+    "p_pack": "about 90 % of the machine's top hydraulic pressure",
+    "p_pack_melt": "",
+    "fill_end": "the fill end",
+    "fill_start": "the fill start",
     "mold": "this mold",
     "polymer": "this polymer",
 }
@@ -67,17 +68,17 @@ def context(result: Any, profile: Mapping[str, Any]) -> dict[str, Any]:
     for k in ("fill_end", "fill_start"):
         e = result.params.get(k)
         if e is not None:
-            out[f"{k}_mm"] = f"{1e3 * e.value:.1f}"
+            out[k] = f"the {k.replace('_', ' ')} ({1e3 * e.value:.1f} mm)"
     p0 = _value(profile, "constants", "ambient_pressure") or 101325.0
     top = _value(profile, "pump", "p_voln")
     top = top - p0 if top is not None else _value(profile, "constants", "relief_pressure_max")
     if top is not None and top > 0:
-        out["p_top_bar"] = f"{top / 1e5:.0f}"
-        out["p_pack_bar"] = f"{PACKING_SHARE * top / 1e5:.0f}"
+        out["p_top"] = f"{top / 1e5:.0f} bar hydraulic"
+        out["p_pack"] = f"{PACKING_SHARE * top / 1e5:.0f} bar hydraulic"
         a_ci, d_s = _value(profile, "constants", "cylinder_area"), _value(profile, "constants", "screw_diameter")
         if a_ci and d_s:
             # the force balance (1) at rest: two cylinders of A_ci on the screw's A_ac
-            out["p_pack_melt_bar"] = f"{PACKING_SHARE * top * 2 * a_ci / (math.pi * d_s**2 / 4) / 1e5:.0f}"
+            out["p_pack_melt"] = f" (about {PACKING_SHARE * top * 2 * a_ci / (math.pi * d_s**2 / 4) / 1e5:.0f} bar melt)"
     return out
 
 

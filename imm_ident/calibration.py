@@ -120,8 +120,12 @@ def _value(profile: dict | None, key: str) -> Any:
     return node["value"] if isinstance(node, dict) and "value" in node else node
 
 
-def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance]) -> list[TruthCheck]:
-    """Compare recovered parameters with the truth; curves knot by knot."""
+def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance], undetermined: dict[str, str] | None = None) -> list[TruthCheck]:
+    """Compare recovered parameters with the truth; curves knot by knot.
+
+    `undetermined` maps the dotted keys the fits' identifiability account left undetermined
+    to the reason: their check fails with it, whatever value the profile kept (a value the
+    logs did not determine is not a recovered one)."""
     import numpy as np
 
     from imm_ident.models.curves import evaluate_curve
@@ -133,6 +137,10 @@ def check_truth(profile: dict, truth: dict, tolerances: list[Tolerance]) -> list
             key, rng = key[:-1].split("[", 1)
             a, b = rng.split(":")
             lo, hi = float(a) if a else -math.inf, float(b) if b else math.inf
+        if key in (undetermined or {}):
+            checks.append(TruthCheck(tol.key, None, _value(truth, key), tol.describe(), False,
+                                     f"undetermined by these logs ({undetermined[key]}); not checked"))
+            continue
         fitted, true = _value(profile, key), _value(truth, key)
         if fitted is None or true is None:
             checks.append(TruthCheck(tol.key, None, None, tol.describe(), False, "missing in " + ("fit" if fitted is None else "truth")))
@@ -272,7 +280,15 @@ def calibrate_recipe(
 
     fitted = read_profile(work)
     if recipe.truth is not None and recipe.tolerances:
-        outcome.truth_checks = check_truth(fitted, read_profile(recipe.truth), recipe.tolerances)
+        undetermined: dict[str, str] = {}  # in fit order: a later fit that determines a key clears it
+        for f in outcome.fits:
+            for n, a in (f.result.identifiability.items() if f.result is not None and f.ok else ()):
+                key = ".".join((*f.result.section, n))
+                if a.status == "undetermined":
+                    undetermined[key] = a.reason or "no reason given"
+                else:
+                    undetermined.pop(key, None)
+        outcome.truth_checks = check_truth(fitted, read_profile(recipe.truth), recipe.tolerances, undetermined)
         for t in outcome.truth_checks:
             t.known = recipe.known.get(t.key)
         bad = [t for t in outcome.truth_checks if not t.passed]

@@ -226,8 +226,8 @@ FITTERS: tuple[Fitter, ...] = (
         depends=("friction",),
         summary="pump and servo motor of the paper, eqs. (7)-(11): eta_vol, eta_hm, inertia, friction torque, dead time",
         advice=(("eta_vol0", "a dry_run with end-stop holds at 20 bar and below, the pump's leakage at low pressure"),
-                ("eta_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top_bar} bar hydraulic"),
-                ("p_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top_bar} bar hydraulic"),
+                ("eta_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top}"),
+                ("p_voln", "melt_cushion tests held 1 s or more at 3 pressures up to {p_top}"),
                 ("inertia", "a dry_run with speed steps at the acceleration limit (the torque of (10) in the steps)"),
                 ("d_c_mot", "a dry_run with constant-speed strokes at 3 or more speeds, low and high"),
                 ("d_v_mot", "a dry_run with constant-speed strokes at 3 or more speeds, low and high"),
@@ -255,7 +255,7 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "t_block"),
         depends=("friction", "pump"),  # the oil's modulus uses the pump's eta_vol
         summary="bulk moduli of the paper, eq. (20): the polymer's from melt cushions, the supply line's oil from dry runs",
-        advice=(("screw_stiffness", "two melt_cushion tests of {polymer} with different cushion lengths (about 20 and 90 mm of melt) to {p_top_bar} bar hydraulic"),),
+        advice=(("screw_stiffness", "two melt_cushion tests of {polymer} with different cushion lengths (about 20 and 90 mm of melt) to {p_top}"),),
     ),
     Fitter(
         name="flow-index",
@@ -292,9 +292,9 @@ FITTERS: tuple[Fitter, ...] = (
         depends=("friction", "pump", "bulk-modulus", "flow-index"),
         summary="a mold of the paper, eqs. (23)-(25): fill start and end, r_no(x), freezing r_fz, t_fz1, t_fz2",
         advice=(("fill_start", "an injection into mold {mold} at a constant slow speed from well behind the fill start, melt_pressure logged"),
-                ("fill_end", "an injection into mold {mold} with switch-over by position past the fill end ({fill_end_mm} mm), melt_pressure logged"),
-                *((k, "a packing test of mold {mold} (logs.md `injection`): filled as before, then packing at {p_pack_bar} bar "
-                      "hydraulic (about {p_pack_melt_bar} bar melt) from the fill end ({fill_end_mm} mm), held 1 s or more")
+                ("fill_end", "an injection into mold {mold} with switch-over by position past {fill_end}, melt_pressure logged"),
+                *((k, "a packing test of mold {mold} (logs.md `injection`): filled as before, then packing at {p_pack}{p_pack_melt} "
+                      "from {fill_end}, held 1 s or more")
                   for k in ("r_fz", "t_fz1", "t_fz2"))),
     ),
 )

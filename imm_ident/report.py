@@ -38,6 +38,20 @@ th{background:#f3f3f3} td.l,th.l{text-align:left} img{max-width:100%;border:1px 
 """
 
 
+def _account_cells(a: Any) -> str:
+    """The identifiability cells of a parameter's row: status with its reason, the 95 % interval."""
+    if a is None:
+        return "<td></td><td></td>"
+    cls = {"determined": "pass", "weak": "warn", "undetermined": "fail"}[a.status]
+    status = f"<td class='l {cls}'>{a.status}" + (f": {html.escape(a.reason)}" if a.reason else "") + "</td>"
+    if a.interval is None:
+        return status + "<td>&ndash;</td>"
+    lo, hi = a.interval
+    flag = {"lower": "(bound) ", "upper": " (bound)"}
+    text = f"{'(bound) ' if 'lower' in a.bound_hits else ''}{_num(lo)} .. {_num(hi)}{flag['upper'] if 'upper' in a.bound_hits else ''}"
+    return status + f"<td title='{html.escape(a.interval_method or '')}'>{text}<br><small>{html.escape(a.interval_method or '')}</small></td>"
+
+
 def write_report(path: Path, outcome: Any) -> Path:
     """Write `outcome` (a `calibration.MachineOutcome`) as HTML to `path`."""
     o = outcome
@@ -58,15 +72,20 @@ def write_report(path: Path, outcome: Any) -> Path:
             parts.append(f"<p>section <code>{html.escape('.'.join(r.section))}</code>; method: {html.escape(r.method)}; "
                          f"logs: {', '.join(html.escape(Path(p).name) for p in f.logs)}</p>")
             parts.append("<table><tr><th class='l'>parameter</th><th>value</th><th>stderr</th><th class='l'>unit</th>"
-                         + ("<th>baseline</th><th>drift</th>" if o.baseline else "") + "<th class='l'>note</th></tr>")
+                         + ("<th>baseline</th><th>drift</th>" if o.baseline else "") + "<th class='l'>note</th>"
+                         + "<th class='l'>identifiability</th><th>95 % interval</th></tr>")
             for name, e in r.params.items():
                 row = f"<tr><td class='l'>{html.escape(name)}</td><td>{_num(e.value)}</td><td>{_num(e.stderr)}</td><td class='l'>{html.escape(e.unit)}</td>"
                 if o.baseline:
                     b = o.baseline_value(r.section, name)
                     drift = None if b in (None, 0) else (e.value - b) / abs(b) * 100
                     row += f"<td>{_num(b)}</td><td>{'&ndash;' if drift is None else f'{drift:+.2f} %'}</td>"
-                row += f"<td class='l'>{html.escape(e.note or '')}</td></tr>"
+                row += f"<td class='l'>{html.escape(e.note or '')}</td>" + _account_cells(r.identifiability.get(name)) + "</tr>"
                 parts.append(row)
+            for name, a in r.identifiability.items():  # undetermined and not written: in the account only
+                if name not in r.params:
+                    parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td colspan='3'>not written</td>"
+                                 + ("<td></td><td></td>" if o.baseline else "") + "<td></td>" + _account_cells(a) + "</tr>")
             for name, d in r.nested_params().items():
                 parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td>{_num(d.get('value'))}</td><td>{_num(d.get('stderr'))}</td>"
                              f"<td class='l'>{html.escape(str(d.get('unit', '')))}</td>" + ("<td></td><td></td>" if o.baseline else "")
@@ -76,6 +95,10 @@ def write_report(path: Path, outcome: Any) -> Path:
                              f"{_num(min(c.x))}..{_num(max(c.x))} [{html.escape(c.x_unit)}]</td>"
                              + ("<td></td><td></td>" if o.baseline else "") + f"<td class='l'>{html.escape(c.note or '')}</td></tr>")
             parts.append("</table>")
+            todo = [(k, a.next_experiment) for k, a in r.identifiability.items() if a.status != "determined" and a.next_experiment]
+            if todo:
+                parts.append("<p>what would inform the parameters not determined:</p><ul class='next'>"
+                             + "".join(f"<li><code>{html.escape(k)}</code>: {html.escape(t)}</li>" for k, t in todo) + "</ul>")
             if r.metrics:
                 parts.append("<p>" + ", ".join(f"{html.escape(k)} = {_num(v)}" for k, v in r.metrics.items()) + "</p>")
             for w in r.warnings:

@@ -10,6 +10,7 @@ excited. The sums of two decays with equal time constants are collinear.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -179,3 +180,52 @@ def test_withhold_keeps_the_previous_value_or_writes_nothing():
     assert values["fill_end"]["value"] == 0.023 and values["fill_end"]["stderr"] == 1e-6
     assert out.identifiability["t_fz1"].status == "undetermined"  # the account keeps it
     assert any("t_fz1" in w and "not written" in w for w in out.warnings)
+
+
+# --------------------------------------------------------------------------------------
+# the showing case of issue 15 on the bundled servo machine (datasets/demo-servo-01)
+# --------------------------------------------------------------------------------------
+BUNDLED = Path(__file__).resolve().parents[1] / "datasets" / "demo-servo-01"
+PACKING = ("r_fz", "t_fz1", "t_fz2")
+
+
+def _fit_filling_json(run_cli, tmp_path, names):
+    import json
+    import shutil
+
+    prof = tmp_path / "profile.yaml"
+    shutil.copy(BUNDLED / "truth.yaml", prof)
+    r = run_cli("fit", "filling", *[BUNDLED / n for n in names], "-p", prof, "--json")
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout), prof
+
+
+@pytest.mark.slow
+def test_bundled_filling_without_the_packing_tests_names_the_packing_test(run_cli, tmp_path):
+    out, _ = _fit_filling_json(run_cli, tmp_path, ["injection_A_slow.mcap", "injection_A_fast.mcap"])
+    acc = out["identifiability"]
+    for k in PACKING:
+        assert acc[k]["status"] in ("weak", "undetermined"), (k, acc[k])
+        assert acc[k]["reason"]
+        assert acc[k]["interval_method"] == "profile likelihood"
+        nxt = acc[k]["next_experiment"]
+        assert "packing test of mold A" in nxt and "bar hydraulic" in nxt and "fill end (23.2 mm)" in nxt
+    assert acc["fill_start"]["status"] == acc["fill_end"]["status"] == "determined"
+
+
+@pytest.mark.slow
+def test_bundled_filling_with_the_packing_tests_determines_them(run_cli, tmp_path):
+    from imm_ident.profile import read_profile
+
+    out, prof = _fit_filling_json(run_cli, tmp_path, ["injection_A_slow.mcap", "injection_A_fast.mcap",
+                                                      "injection_A_pack_slow.mcap", "injection_A_pack_fast.mcap"])
+    acc = out["identifiability"]
+    truth = read_profile(BUNDLED / "truth.yaml")["molds"]["A"]
+    for k in PACKING:
+        assert acc[k]["status"] == "determined", (k, acc[k])
+        assert acc[k]["next_experiment"] is None
+        lo, hi = acc[k]["interval"]
+        assert lo < out["params"][k]["value"] < hi
+        assert lo <= truth[k]["value"] * 1.1 and hi >= truth[k]["value"] * 0.9  # near the truth's tolerance
+    written = read_profile(prof)["molds"]["A"]
+    assert all(written[k]["stderr"] is not None and written[k]["source"] == "fit/filling" for k in PACKING)

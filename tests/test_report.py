@@ -118,3 +118,25 @@ def test_the_validation_shows_the_share_inside_the_prediction_band(tmp_path):
     assert "in 95 % band" in text and "100.0 %" in text
     assert "band 95% of 40 draws over 12 parameters (seed 0), 2 simulation(s) failed (diverged)" in text
     assert "v.mcap: band 95% of 40 draws" in fmt_outcome(o)
+
+
+def test_the_identifiability_account_is_in_the_report(tmp_path):
+    from dataclasses import replace
+
+    from imm_ident.identifiability import Identifiability
+
+    o = outcome(tmp_path)
+    fo = o.fits[0]
+    acc = {"d_c": Identifiability("determined", None, (1476.5, 1523.5), "covariance", None),
+           "v_t0": Identifiability("weak", "at a bound of the fit", (0.001, 0.012), "profile likelihood",
+                                   "a dry_run with strokes at 2, 5 and 10 mm/s", bound_hits=("lower",)),
+           "d_q": Identifiability("undetermined", "not excited by these logs", None, None, "a dry_run at 5 speeds")}
+    fo.result = replace(fo.result, identifiability=acc)
+    text = write_report(tmp_path / "report.html", o).read_text()
+    assert "determined</td>" in text and "1476.5 .. 1523.5" in text
+    assert "weak: at a bound of the fit" in text and "(bound) 0.001 .. 0.012" in text and "profile likelihood" in text
+    # an undetermined parameter not written still has its row, and what would inform it
+    assert "<td class='l'>d_q</td><td colspan='3'>not written</td>" in text
+    assert "undetermined: not excited by these logs" in text
+    assert "<code>v_t0</code>: a dry_run with strokes at 2, 5 and 10 mm/s" in text
+    assert "<code>d_q</code>: a dry_run at 5 speeds" in text
