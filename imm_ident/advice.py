@@ -83,8 +83,8 @@ def context(result: Any, profile: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def next_experiments(result: Any, profile: Mapping[str, Any]) -> dict[str, str]:
-    """Parameter name -> the one line on what would inform it, for the parameters of
-    `result` that its fitter's registry entry advises on."""
+    """Parameter name -> the one line on what would inform it, for each parameter its
+    fitter's registry entry advises on (also those the fit left out)."""
     from imm_ident import registry
 
     drive = (profile.get("machine") or {}).get("drive") if isinstance(profile, Mapping) else None
@@ -93,5 +93,4 @@ def next_experiments(result: Any, profile: Mapping[str, Any]) -> dict[str, str]:
     except KeyError:
         return {}
     fields = _Fields(context(result, profile))
-    names = list(result.params) + list(result.curves)
-    return {n: fields.format(text) for n, text in entry.advice if n in names}
+    return {n: fields.format(text) for n, text in entry.advice}

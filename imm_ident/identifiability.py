@@ -467,8 +467,8 @@ def account(result: Any, profile: Mapping[str, Any] | None = None, *, workers: i
                      workers=workers)
         for n, a in got.items():
             if n not in result.params and a.status != "undetermined":
-                # the fitter kept it out (its value is that of the edge of its range)
-                a = replace(a, status="undetermined", reason=f"at the edge of its range; {a.reason}" if a.reason else "at the edge of its range",
+                # the fitter's own test kept it out (its warnings say why)
+                a = replace(a, status="undetermined", reason="left out by the fit" + (f"; {a.reason}" if a.reason else ""),
                             next_experiment=hints.get(n))
             acc[n] = a
     for name, est in result.params.items():

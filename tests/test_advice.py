@@ -29,7 +29,7 @@ def test_packing_advice_takes_the_pressure_from_the_pump_and_the_fill_end_from_t
     # 90 % of 200 bar gauge; melt: 180 bar * 2 * 6e-3 / (pi 0.04^2 / 4) = 1719 bar
     assert "packing test of mold A" in text and "180 bar hydraulic" in text and "about 1719 bar melt" in text
     assert "fill end (23.2 mm)" in text
-    assert "fill_end" in lines and "t_fz1" not in lines  # only the parameters the result has
+    assert "fill_end" in lines and "t_fz1" in lines  # also those the fit left out
 
 
 def test_a_machine_without_a_known_top_pressure_is_said_in_words():

@@ -79,10 +79,14 @@ def from_lmfit(result: Any, resid_fn: Callable[[Any], np.ndarray], *, names: Map
     is_log = np.array([n in log for n in free])
 
     def to_profile(v: np.ndarray) -> np.ndarray:
-        return np.where(is_log, np.exp(v), v)
+        out = np.array(v, float)
+        out[is_log] = np.exp(out[is_log])
+        return out
 
     def to_lmfit(theta: np.ndarray) -> np.ndarray:
-        return np.where(is_log, np.log(np.maximum(theta, 1e-300)), theta)
+        out = np.array(theta, float)
+        out[is_log] = np.log(np.maximum(out[is_log], 1e-300))
+        return out
 
     def with_values(v: np.ndarray) -> Any:
         p = best.copy()

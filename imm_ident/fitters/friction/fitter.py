@@ -40,6 +40,7 @@ from imm_ident.fitters.core.stats import effective_samples_factor, group_weights
 from imm_ident.fitters.friction.plots import FrictionFigure, plot_friction
 from imm_ident.fitters.friction.strokes import UNITS, Plateau, StrokeData, balanced_subsample, linear_fit, on_plateau, overlap_offset, plateau_index, plateau_line, stroke_samples
 from imm_ident.fitters.core.multistart import best_of
+from imm_ident.fitters.core.sensitivity import from_lmfit
 
 __all__ = ["FrictionFitter"]
 
@@ -309,6 +310,8 @@ class FrictionFitter:
             uses=("constants.cylinder_area", "constants.moving_mass", "constants.end_stop_position", "screw_position", "cylinder_pressure", "screw_velocity (optional)", "pump_speed (optional)"),
             ok=bool(final.success or final.nfev > 0) and all(np.isfinite(list(vals.values()))),
             plot_data=FrictionFigure(v, F - final.params["force_offset"].value, keep, vals, plateaus, data),
+            problems=(from_lmfit(final, lambda p: wresidual(p, v[keep], F[keep]), names={n: n for n in names},
+                                 minimize={"method": "leastsq", "scale_covar": False}),),
         ), checks)
 
     @staticmethod

@@ -103,3 +103,32 @@ def test_friction_pools_the_offset_and_carries_its_error(dry_logs):
     assert 0 < e < 0.05e5
     assert abs(res.metrics["cylinder_pressure_offset"] - 0.3e5) < 4 * e
     assert not any("disagree" in w for w in res.warnings)
+
+
+def test_friction_account_of_a_narrow_speed_range(dry_logs):
+    # 60-90 mm/s: d_v and d_q trade off and the Coulomb ramp (v_t0 = 8 mm/s) is not seen
+    from imm_ident.fitters.friction import FrictionFitter
+    from imm_ident.identifiability import settle
+
+    log, _ = dry_run(TRUTH, (-0.06, -0.07, -0.08, -0.09), x_start=0.2)
+    res = settle(FrictionFitter().fit([measured(log, seed=3)], TRUTH), TRUTH)
+    acc = res.identifiability
+    assert acc["v_t0"].status == "undetermined" and "dry_run with strokes at 2, 5 and 10 mm/s" in acc["v_t0"].next_experiment
+    assert all(acc[k].status in ("weak", "undetermined") for k in ("d_v", "d_q", "d_c"))
+    assert any("collinearity index" in (acc[k].reason or "") for k in ("d_q", "d_c"))
+    for k, a in acc.items():  # an undetermined one keeps the profile's value, without an error bar
+        if a.status == "undetermined" and k in res.params:
+            assert res.params[k].value == TRUTH["friction"][k]["value"] and res.params[k].stderr is None
+
+
+def test_friction_account_of_the_full_staircase(dry_logs):
+    from imm_ident.fitters.friction import FrictionFitter
+    from imm_ident.identifiability import settle
+
+    logs = [measured(lg, seed=10 + i, p_offset=0.3e5) for i, lg in enumerate(dry_logs)]
+    res = settle(FrictionFitter().fit(logs, TRUTH), TRUTH)
+    for k in ("d_v", "d_q", "d_c", "v_t0"):
+        a = res.identifiability[k]
+        assert a.status == "determined", (k, a)
+        lo, hi = a.interval
+        assert lo < res.params[k].value < hi and a.next_experiment is None
