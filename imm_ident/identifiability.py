@@ -455,6 +455,7 @@ def account(result: Any, profile: Mapping[str, Any] | None = None, *, workers: i
     from the problem that holds it (`result.problems`, recorded by the fitter through
     `fitters.core.sensitivity`) or else from its standard error and correlations."""
     from imm_ident.advice import next_experiments
+    from imm_ident.fitters.base import Estimate
 
     hints = next_experiments(result, profile or {})
     acc: dict[str, Identifiability] = {}
@@ -473,6 +474,10 @@ def account(result: Any, profile: Mapping[str, Any] | None = None, *, workers: i
             acc[n] = a
     for name, est in result.params.items():
         if name not in acc and est.note != "given (Remark 4)":
+            acc[name] = from_stderr(name, est, result.correlations, hints.get(name))
+    for name, d in result.nested_params().items():  # written through `extra` (bulk_modulus.beta0, ...)
+        if name not in acc and isinstance(d.get("value"), (int, float)):
+            est = Estimate(float(d["value"]), str(d.get("unit", "")), d.get("stderr"), d.get("note"))
             acc[name] = from_stderr(name, est, result.correlations, hints.get(name))
     for name, a in acc.items():
         if a.status != "determined" and a.next_experiment is None and name in hints:

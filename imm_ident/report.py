@@ -89,11 +89,12 @@ def write_report(path: Path, outcome: Any) -> Path:
             for name, d in r.nested_params().items():
                 parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td>{_num(d.get('value'))}</td><td>{_num(d.get('stderr'))}</td>"
                              f"<td class='l'>{html.escape(str(d.get('unit', '')))}</td>" + ("<td></td><td></td>" if o.baseline else "")
-                             + f"<td class='l'>{html.escape(str(d.get('note') or ''))}</td></tr>")
+                             + f"<td class='l'>{html.escape(str(d.get('note') or ''))}</td>"
+                             + _account_cells(r.identifiability.get(name)) + "</tr>")
             for name, c in r.curves.items():
                 parts.append(f"<tr><td class='l'>{html.escape(name)}</td><td colspan='3'>curve, {len(c.x)} knots, "
                              f"{_num(min(c.x))}..{_num(max(c.x))} [{html.escape(c.x_unit)}]</td>"
-                             + ("<td></td><td></td>" if o.baseline else "") + f"<td class='l'>{html.escape(c.note or '')}</td></tr>")
+                             + ("<td></td><td></td>" if o.baseline else "") + f"<td class='l'>{html.escape(c.note or '')}</td><td></td><td></td></tr>")
             parts.append("</table>")
             todo = [(k, a.next_experiment) for k, a in r.identifiability.items() if a.status != "determined" and a.next_experiment]
             if todo:
