@@ -108,7 +108,9 @@ def outcome_summary(o: MachineOutcome, recipe: str) -> dict[str, Any]:
     return {
         "recipe": recipe, "machine": o.machine, "passed": o.passed,
         "profile": str(o.profile_path), "report": str(o.report_path),
-        "fits": [{"subsystem": f.subsystem, "ok": f.ok, "seconds": f.seconds, "error": f.error} for f in o.fits],
+        "fits": [{"subsystem": f.subsystem, "ok": f.ok, "seconds": f.seconds, "error": f.error,
+                  "identifiability": {k: a.to_json() for k, a in f.result.identifiability.items()} if f.result is not None else {}}
+                 for f in o.fits],
         "truth": [t.__dict__ for t in o.truth_checks],
         "validation": [{"log": str(v.log), "error": v.error, "channels": [c.to_json() for c in v.channels],
                         **({"bands": v.bands.to_json()} if v.bands is not None else {})} for v in o.validations],

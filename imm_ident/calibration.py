@@ -368,7 +368,20 @@ def fmt_outcome(o: MachineOutcome) -> str:
     lines.append(f"  report:  {o.report_path}")
     lines.extend(f"  validate {Path(v.log).name}: {v.bands.line()}" for v in o.validations if v.bands is not None)
     lines.extend(_failures(o))
+    lines.extend(_not_determined(o))
     return "\n".join(lines)
+
+
+def _not_determined(o: MachineOutcome) -> list[str]:
+    """One line per fitted parameter the identifiability account did not call determined:
+    status, reason, and what would inform it (the report has the whole account)."""
+    out = []
+    for f in o.fits:
+        for k, a in (f.result.identifiability.items() if f.result is not None else ()):
+            if a.status != "determined":
+                out.append(f"  {f.subsystem} {'.'.join((*f.result.section, k))}: {a.status} ({a.reason})"
+                           + (f"; next: {a.next_experiment}" if a.next_experiment else ""))
+    return out
 
 
 def _failures(o: MachineOutcome, most: int = 8) -> list[str]:

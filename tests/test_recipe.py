@@ -189,3 +189,27 @@ def test_a_failed_calibration_says_why_in_its_summary(tmp_path):
     assert "... and 6 more (see the report)" in fmt_outcome(o)  # 1 fit, 12 checks and 1 channel failed
     ok = MachineOutcome("m2", tmp_path / "r.yaml", tmp_path / "m2.yaml", fits=[FitOutcome("pump", [], True, 1.0)])
     assert fmt_outcome(ok).count("\n") == 2
+
+
+def test_the_summary_names_each_parameter_not_determined_and_what_would_inform_it(tmp_path):
+    from imm_ident.calibration import FitOutcome, MachineOutcome, check_truth, fmt_outcome
+    from imm_ident.fitters.base import Estimate, FitResult
+    from imm_ident.identifiability import Identifiability
+    from imm_ident.recipe import Tolerance
+
+    acc = {"fill_end": Identifiability("determined", None, (0.0231, 0.0233), "covariance", None),
+           "r_fz": Identifiability("weak", "collinearity index 72 with t_fz1, t_fz2", (6e7, 1.2e8), "profile likelihood",
+                                   "a packing test of mold A")}
+    res = FitResult("filling", ("molds", "A"), {"fill_end": Estimate(0.0232, "m", 1e-6), "r_fz": Estimate(8e7, "Pa s^n m^-n", 1e7)},
+                    identifiability=acc)
+    o = MachineOutcome("m1", tmp_path / "r.yaml", tmp_path / "m1.yaml", fits=[FitOutcome("filling", [], True, 1.0, result=res)])
+    text = fmt_outcome(o)
+    assert "filling molds.A.r_fz: weak (collinearity index 72 with t_fz1, t_fz2); next: a packing test of mold A" in text
+    assert "fill_end" not in text
+    # a truth check on a key left undetermined fails, whatever value the profile holds
+    prof = {"molds": {"A": {"r_fz": {"value": 1e8, "unit": "Pa s^n m^-n"}}}}
+    tol = Tolerance("molds.A.r_fz", 0.15, True)
+    (c,) = check_truth(prof, prof, [tol], {"molds.A.r_fz": "not excited by these logs"})
+    assert not c.passed and c.error_text == "undetermined by these logs (not excited by these logs); not checked"
+    (c,) = check_truth(prof, prof, [tol])
+    assert c.passed
