@@ -2,7 +2,7 @@
 
 Each fitter's registry entry (`imm_ident.registry`, `Fitter.advice`) holds, per parameter,
 one line naming the experiment kind of logs.md and its settings, with fields that
-`next_experiments` fills from the fit and the profile: `{mold}`, `{polymer}`, `{fill_end}`
+`next_experiments` fills from the fit and the profile: `{mold}` ("mold A"), `{polymer}`, `{fill_end}`
 and `{fill_start}` (as the fit found them, in mm), and the pressures of the machine:
 `{p_top}` its top hydraulic pressure (the pump's nominal pressure p_voln of (8) gauge, or
 the valve machine's highest relief setting), `{p_pack}` the packing pressure of a packing
@@ -29,7 +29,7 @@ _WORDS = {  # a field the fit and the profile cannot fill, in words
     "p_pack_melt": "",
     "fill_end": "the fill end",
     "fill_start": "the fill start",
-    "mold": "this mold",
+    "mold": "the mold",
     "polymer": "this polymer",
 }
 
@@ -61,7 +61,7 @@ def context(result: Any, profile: Mapping[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     sec = tuple(result.section)
     if len(sec) == 2 and sec[0] == "molds":
-        out["mold"] = sec[1]
+        out["mold"] = f"mold {sec[1]}"
         out["polymer"] = result.extra.get("polymer")
     elif len(sec) == 2 and sec[0] == "polymers":
         out["polymer"] = sec[1]
@@ -94,3 +94,32 @@ def next_experiments(result: Any, profile: Mapping[str, Any]) -> dict[str, str]:
         return {}
     fields = _Fields(context(result, profile))
     return {n: fields.format(text) for n, text in entry.advice}
+
+
+def for_key(key: str, profile: Mapping[str, Any] | None = None) -> str | None:
+    """The line on what would inform the dotted profile key `key` (`molds.A.r_fz`,
+    `friction.d_c`), from the entry of the fitter that writes it; the machine's settings
+    from `profile` where given. None where no fitter advises on it."""
+    from imm_ident import registry
+
+    profile = profile or {}
+    drive = (profile.get("machine") or {}).get("drive")
+    path = key.split(".")
+    for entry in registry.FITTERS:
+        if drive is not None and drive not in entry.drives:
+            continue
+        if not any(registry.key_matches(w, key) and len(w.split(".")) == len(path) for w in entry.writes):
+            continue
+        text = dict(entry.advice).get(path[-1])
+        if text is None:
+            continue
+        section = tuple(path[:-1])
+        stub = type("Section", (), {"section": section, "params": {}, "extra": {}})()
+        values = context(stub, profile)
+        if section and section[0] == "molds":
+            sec = profile.get("molds", {}).get(section[1], {}) if isinstance(profile.get("molds"), Mapping) else {}
+            fe = sec.get("fill_end", {}).get("value") if isinstance(sec.get("fill_end"), Mapping) else None
+            if fe is not None:
+                values["fill_end"] = f"the fill end ({1e3 * float(fe):.1f} mm)"
+        return _Fields(values).format(text)
+    return None

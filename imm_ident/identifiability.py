@@ -284,7 +284,8 @@ def assess(names: Sequence[str], values: Sequence[float], jacobian: Any, stderr:
     else from `profile` at the solution). `residuals(theta)` the weighted residuals at a
     parameter vector: the cheap test of whether the cost is near quadratic along the
     covariance's line (without it `profile` is asked, two fits per parameter). `hints`
-    maps a parameter to the one line on what would inform it. `report`: the names to
+    maps a parameter to the one line on what would inform it (None: for names that are
+    dotted profile keys, `molds.A.r_fz`, the registry's, `advice.for_key`). `report`: the names to
     give an account of (default all; the others, nuisance parameters, still count in the
     correlations and collinearities).
     """
@@ -295,7 +296,11 @@ def assess(names: Sequence[str], values: Sequence[float], jacobian: Any, stderr:
     lo = np.full(k, -np.inf) if lower is None else np.asarray(lower, float)
     hi = np.full(k, np.inf) if upper is None else np.asarray(upper, float)
     se = np.array([np.nan if s is None else float(s) for s in stderr])
-    hints = dict(hints or {})
+    if hints is None:  # dotted profile keys (`molds.A.r_fz`): the registry's advice
+        from imm_ident.advice import for_key
+
+        hints = {n: line for n in names if "." in n and (line := for_key(n)) is not None}
+    hints = dict(hints)
     wanted = names if report is None else [n for n in names if n in report]
 
     cov = _covariance(J)

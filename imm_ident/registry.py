@@ -272,7 +272,7 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "mold", "bin_width", "velocity_band", "compression_max", "min_speed_ratio", "window"),
         depends=("friction", "bulk-modulus"),
         summary="power-law flow index of the paper, eqs. (3), (23) and Remark 5, from injections at several speeds",
-        advice=(("flow_index", "injections into mold {mold} at 2 or more speeds at least 4 times apart (say 20 % and 90 % of the top speed)"),),
+        advice=(("flow_index", "injections into {mold} at 2 or more speeds at least 4 times apart (say 20 % and 90 % of the top speed)"),),
     ),
     Fitter(
         name="filling",
@@ -291,9 +291,9 @@ FITTERS: tuple[Fitter, ...] = (
         options=("polymer", "mold", "mold_volume", "pressure_limit", "window", "tol"),
         depends=("friction", "pump", "bulk-modulus", "flow-index"),
         summary="a mold of the paper, eqs. (23)-(25): fill start and end, r_no(x), freezing r_fz, t_fz1, t_fz2",
-        advice=(("fill_start", "an injection into mold {mold} at a constant slow speed from well behind the fill start, melt_pressure logged"),
-                ("fill_end", "an injection into mold {mold} with switch-over by position past {fill_end}, melt_pressure logged"),
-                *((k, "a packing test of mold {mold} (logs.md `injection`): filled as before, then packing at {p_pack}{p_pack_melt} "
+        advice=(("fill_start", "an injection into {mold} at a constant slow speed from well behind the fill start, melt_pressure logged"),
+                ("fill_end", "an injection into {mold} with switch-over by position past {fill_end}, melt_pressure logged"),
+                *((k, "a packing test of {mold} (logs.md `injection`): filled as before, then packing at {p_pack}{p_pack_melt} "
                       "from {fill_end}, held 1 s or more")
                   for k in ("r_fz", "t_fz1", "t_fz2"))),
     ),

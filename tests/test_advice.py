@@ -49,3 +49,30 @@ def test_every_advice_names_a_parameter_its_fitter_writes_and_an_experiment(entr
         assert name in written, (entry.name, name)
         assert any(kind in text for kind in ("dry_run", "melt_cushion", "injection", "flow_valve_sweep", "relief_valve_steps",
                                               "packing test")), text
+
+
+def test_a_dotted_key_gets_the_line_of_the_fitter_that_writes_it():
+    from imm_ident.advice import for_key
+
+    prof = _servo()
+    prof["molds"] = {"B": {"fill_end": {"value": 0.0261, "unit": "m"}}}
+    text = for_key("molds.B.t_fz2", prof)
+    assert text.startswith("a packing test of mold B") and "180 bar hydraulic" in text and "fill end (26.1 mm)" in text
+    assert for_key("friction.d_c", prof).startswith("a dry_run")
+    assert for_key("flow_valve.delay", prof) is None  # a valve machine's key on a servo machine
+    assert for_key("flow_valve.delay").startswith("a flow_valve_sweep")
+    assert for_key("constants.cylinder_area", prof) is None  # given, not fitted
+
+
+def test_assess_takes_the_registry_advice_for_dotted_keys():
+    import numpy as np
+
+    from imm_ident.identifiability import assess
+
+    # two nearly equal columns, the errors those of their covariance: neither determined,
+    # each with the line of its key
+    J = np.array([[1.0, 1.0], [1.0, 1.001], [0.5, 0.5]]) * np.array([1e-6, 2e3])
+    se = np.sqrt(np.diag(np.linalg.inv(J.T @ J)))
+    acc = assess(["molds.A.r_fz", "molds.A.t_fz1"], [1e8, 0.05], J, se)
+    assert all(a.status != "determined" for a in acc.values())
+    assert acc["molds.A.t_fz1"].next_experiment.startswith("a packing test of mold A")
