@@ -5,6 +5,7 @@
     load_profile(path) -> model       the same as a pydantic model
     write_profile(path, data)         a whole profile, comments of an existing file kept
     update_profile(path, section, values, fits_record)   merge one section, append a record
+    update_profile_sections(path, {section: values}, fits_record)   several sections in one write
     fits_record(subsystem=, logs=, method=, metrics=, warnings=) -> dict
     missing_for_simulation(profile) -> list[str]         what a simulator still lacks
     json_schema() -> dict             the JSON Schema shipped as schema.json
@@ -23,6 +24,7 @@ from imm_ident.profile.io import (
     read_profile,
     read_unfilled,
     update_profile,
+    update_profile_sections,
     write_profile,
 )
 from imm_ident.profile.schema import SCHEMA_ID, json_schema
@@ -41,5 +43,6 @@ __all__ = [
     "read_profile",
     "read_unfilled",
     "update_profile",
+    "update_profile_sections",
     "write_profile",
 ]

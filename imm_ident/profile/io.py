@@ -30,7 +30,7 @@ from imm_ident.profile.reading import (
     unfilled,
 )
 from imm_ident.profile.records import fits_record, now_utc, sha256_file
-from imm_ident.profile.writing import atomic_write, dump_text, update_profile, write_new_profile, write_profile
+from imm_ident.profile.writing import atomic_write, dump_text, update_profile, update_profile_sections, write_new_profile, write_profile
 from imm_ident.profile.yaml_text import float_text
 
 __all__ = [
@@ -43,6 +43,7 @@ __all__ = [
     "load_profile",
     "write_profile",
     "update_profile",
+    "update_profile_sections",
     "write_new_profile",
     "fits_record",
     "dump_text",

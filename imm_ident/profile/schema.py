@@ -172,7 +172,7 @@ def param(unit: str, kind: str = "any") -> type[Parameter]:
                    Field(..., description="the value in SI; null: still to be filled in")),
             unit=(Literal[unit], ...),  # type: ignore[valid-type]
         )
-        cls.UNIT = unit
+        cls.UNIT, cls.KIND = unit, kind
         _CACHE[key] = cls
     return _CACHE[key]
 
@@ -188,7 +188,7 @@ def curve(name: str, x_unit: str, y_unit: str, y_kind: str = "any", knots: int |
             x_unit=(Literal[x_unit], ...),  # type: ignore[valid-type]
             y_unit=(Literal[y_unit], ...),  # type: ignore[valid-type]
         )
-        cls.X_UNIT, cls.Y_UNIT, cls.KNOTS = x_unit, y_unit, knots
+        cls.X_UNIT, cls.Y_UNIT, cls.KNOTS, cls.KIND = x_unit, y_unit, knots, y_kind
         _CACHE[key] = cls
     return _CACHE[key]
 
@@ -530,6 +530,22 @@ def glossary_entry(drive: str, dotted: str) -> tuple[str, str]:
 
     `polymers.*` and `molds.*` stand for any id. KeyError for a path that is no parameter.
     """
+    model, field = _entry(drive, dotted)
+    if not issubclass(model, Parameter):
+        raise KeyError(dotted)
+    return model.UNIT, (field.description or "").rsplit(" [", 1)[0]
+
+
+def value_range(drive: str, dotted: str) -> dict[str, float]:
+    """The physical range of a parameter's (or a curve's y) values at a key path, as
+    pydantic constraints (`gt`, `ge`, `lt`, `le`; empty: any value). KeyError for a path
+    that is neither a parameter nor a curve."""
+    model, _ = _entry(drive, dotted)
+    return dict(RANGES[model.KIND])
+
+
+def _entry(drive: str, dotted: str) -> tuple[type, Any]:
+    """The Parameter or Curve model at a key path, and its field."""
     model: Any = MODELS[drive]
     parts = dotted.split(".")
     i = 0
@@ -541,11 +557,12 @@ def glossary_entry(drive: str, dotted: str) -> tuple[str, str]:
             i += 1  # the id
         i += 1
         model = ann
-        if isinstance(model, type) and issubclass(model, Parameter):
+        if isinstance(model, type) and issubclass(model, (Parameter, Curve)):
             if i != len(parts):
                 raise KeyError(dotted)
-            desc = (field.description or "").rsplit(" [", 1)[0]
-            return model.UNIT, desc
+            return model, field
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            raise KeyError(dotted)
     raise KeyError(dotted)
 
 

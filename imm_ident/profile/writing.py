@@ -286,10 +286,37 @@ def update_profile(
         _merge_into(path, section, new_values, fits_record)
 
 
+def update_profile_sections(
+    path: str | Path,
+    sections: Mapping[tuple[str, ...], Mapping[str, Any]],
+    fits_record: Mapping[str, Any] | None = None,
+) -> None:
+    """`update_profile` for several sections at once (a joint fit writes into each
+    section it refined): every section's `values` merged and one `fits_record` appended
+    in one atomic replacement under the lock, or nothing written."""
+    path = Path(path)
+    if not sections or any(not tuple(s) for s in sections):
+        raise BadInput("update_profile_sections: empty section path")
+    new = {tuple(s): _plain_input(dict(v), str(path)) for s, v in sections.items()}
+    if not os.path.lexists(path):
+        raise ProfileError("no such profile", path=path)
+    with profile_lock(path):
+        tree, _, _ = check_text(_read_text(path), path=path)
+        for section, values in new.items():
+            _merge_section(tree, path, section, values)
+        _append_record_and_finish(tree, path, fits_record)
+
+
 def _merge_into(path: Path, section: tuple[str, ...], new_values: dict[str, Any],
                 fits_record: Mapping[str, Any] | None) -> None:
     """update_profile's read-merge-replace (the caller holds the lock)."""
     tree, _, _ = check_text(_read_text(path), path=path)
+    _merge_section(tree, path, section, new_values)
+    _append_record_and_finish(tree, path, fits_record)
+
+
+def _merge_section(tree: CommentedMap, path: Path, section: tuple[str, ...], new_values: dict[str, Any]) -> None:
+    """Merge `new_values` into the section at `section` of the round-trip tree."""
     node: Any = tree
     for depth, key in enumerate(section):
         if not isinstance(node, CommentedMap):
@@ -309,6 +336,10 @@ def _merge_into(path: Path, section: tuple[str, ...], new_values: dict[str, Any]
             node[k] = _replace(node[k], v)
         else:
             _insert(node, k, _fresh(v), order)
+
+
+def _append_record_and_finish(tree: CommentedMap, path: Path, fits_record: Mapping[str, Any] | None) -> None:
+    """Append the `fits` record, check the whole result and replace the file with it."""
     if fits_record is not None:
         record = _plain_input({"fits": [dict(fits_record)]}, str(path))["fits"][0]
         fits = tree.get("fits")
