@@ -87,7 +87,7 @@ def input_key(recipe: Recipe) -> dict[str, str]:
     for extra in (recipe.constants, recipe.channel_map, recipe.truth):
         if isinstance(extra, Path):
             files.append(extra)
-    for log in [p for paths in recipe.fits.values() for p in paths] + list(recipe.validate_logs):
+    for log in [p for paths in recipe.fits.values() for p in paths] + list(recipe.refine) + list(recipe.validate_logs):
         files.append(log)
         files.extend(s for s in sidecars(log) if s.is_file())
     key = {"tool": f"imm-ident {__version__}"}

@@ -261,6 +261,17 @@ def calibrate_recipe(
             failed.add(sub)
         _progress(name, f"fit {sub}: {'ok' if fo.ok else 'FAILED'} in {fo.seconds:.2f} s" + ("" if fo.ok else f" ({fo.error})"))
 
+    if recipe.refine:
+        if failed:
+            outcome.fits.append(FitOutcome("refine", recipe.refine, False, 0.0, error="skipped: a fit failed"))
+            failed.add("refine")
+            _progress(name, "refine: skipped (a fit failed)")
+        else:
+            fo = _refine(recipe, work, logs_for, name)
+            outcome.fits.append(fo)
+            if not fo.ok:
+                failed.add("refine")
+
     fitted = read_profile(work)
     if recipe.truth is not None and recipe.tolerances:
         outcome.truth_checks = check_truth(fitted, read_profile(recipe.truth), recipe.tolerances)
@@ -300,6 +311,32 @@ def calibrate_recipe(
 
     outcome.report_path = write_report(out_dir / f"{name}-report.html", outcome)
     return outcome
+
+
+def _refine(recipe: Recipe, work: Path, logs_for, name: str) -> FitOutcome:
+    """The recipe's `refine:` step on the working profile (`imm_ident.refine`), written
+    into it as `imm-ident refine` would."""
+    from imm_ident.profile import read_profile
+    from imm_ident.refine import refine_logs, write_refined
+
+    paths = recipe.refine
+    t0 = time.perf_counter()
+    _progress(name, f"refine ({len(paths)} logs) ...")
+    try:
+        prof = read_profile(work)
+        result = refine_logs(prof, logs_for(paths), paths, profile_path=work, progress=lambda m: _progress(name, f"refine: {m}"))
+        fo = FitOutcome("refine", paths, bool(result.ok), time.perf_counter() - t0, result=result)
+        if result.ok:
+            write_refined(work, result, prof, paths)
+        else:
+            fo.error, fo.exit_code = f"refine refused: {result.failure}", 1
+    except ImmIdentError as exc:
+        fo = FitOutcome("refine", paths, False, time.perf_counter() - t0, error=str(exc), exit_code=exc.exit_code)
+    except Exception as exc:  # a bug in the refinement fails this machine only
+        fo = FitOutcome("refine", paths, False, time.perf_counter() - t0, error=f"internal error: {type(exc).__name__}: {exc}",
+                        exit_code=1)
+    _progress(name, f"refine: {'ok' if fo.ok else 'FAILED'} in {fo.seconds:.2f} s" + ("" if fo.ok else f" ({fo.error})"))
+    return fo
 
 
 def junit_cases(outcome: MachineOutcome) -> list:

@@ -15,7 +15,7 @@ from typing import Annotated, Callable, Optional
 import typer
 
 from imm_ident import __version__
-from imm_ident.commands import calibrate, fit, init, inspect, schema, simulate, trend, validate
+from imm_ident.commands import calibrate, fit, init, inspect, refine, schema, simulate, trend, validate
 from imm_ident.errors import ImmIdentError
 
 app = typer.Typer(
@@ -65,6 +65,7 @@ for _name, _func in (
     ("fit", fit.fit),
     ("validate", validate.validate),
     ("calibrate", calibrate.calibrate),
+    ("refine", refine.refine),
     ("simulate", simulate.simulate),
     ("schema", schema.schema),
     ("trend", trend.trend),

@@ -14,6 +14,7 @@ fit:
   filling@B: [../datasets/demo-servo-01/injection_B_*.mcap]   # a second run, another mold
 options:                                               # optional, per fit key
   filling@B: {mold: B}
+refine: all                                            # optional, after the fits: a list of logs, or all the fits' logs
 validate:
   logs: [../datasets/demo-servo-01/injection_A_fast.mcap]
   min_fit_percent: {cylinder_pressure: 90, screw_position: 95}
@@ -42,7 +43,7 @@ FITTERS = registry.fitter_names()
 # and pump before filling, flow index before r_no)
 DEPENDS: dict[str, tuple[str, ...]] = registry.depends()
 
-_TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options"}
+_TOP_KEYS = {"machine", "constants", "map", "fit", "validate", "truth", "output", "options", "refine"}
 _VALIDATE_KEYS = {"logs", "min_fit_percent"}
 _TRUTH_KEYS = {"profile", "tolerances", "known"}
 
@@ -77,6 +78,7 @@ class Recipe:
     tolerances: list[Tolerance] = field(default_factory=list)
     known: dict[str, str] = field(default_factory=dict)  # truth checks known to fail: key -> why
     output: Path | None = None
+    refine: list[Path] = field(default_factory=list)  # the logs `imm-ident refine` runs over after the fits (none: no refine)
 
     @property
     def name(self) -> str:
@@ -206,6 +208,8 @@ def load_recipe(path: str | Path) -> Recipe:
             raise _err(path, f"options for '{sub}', which 'fit' does not run", _line(options_node, sub))
         options[sub] = dict(opts or {})
 
+    refine = _refine_logs(path, doc, fits)
+
     val = doc.get("validate") or {}
     for key in val:
         if key not in _VALIDATE_KEYS:
@@ -248,4 +252,21 @@ def load_recipe(path: str | Path) -> Recipe:
         tolerances=tolerances,
         known=known,
         output=output,
+        refine=refine,
     )
+
+
+def _refine_logs(path: Path, doc: Any, fits: dict[str, list[Path]]) -> list[Path]:
+    """The recipe's `refine:` logs: a list of paths or globs, or `all` (every log the fits
+    read, each once, in the recipe's order); none without the key."""
+    node = doc.get("refine")
+    if node is None or node == []:
+        return []
+    if node == "all":
+        logs = list(dict.fromkeys(p for paths in fits.values() for p in paths))
+        if not logs:
+            raise _err(path, "'refine: all', but 'fit' names no log", _line(doc, "refine"))
+        return logs
+    if isinstance(node, str) and not any(ch in node for ch in "*?[/."):
+        raise _err(path, f"'refine': expected a list of logs or 'all', got {node!r}", _line(doc, "refine"))
+    return list(dict.fromkeys(_paths(path, doc, "refine", node)))

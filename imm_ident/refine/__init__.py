@@ -27,7 +27,7 @@ from imm_ident.errors import BadInput
 from imm_ident.refine.estimate import RefineResult, Refined, refine
 from imm_ident.refine.parameters import candidates, expand
 
-__all__ = ["RefineResult", "Refined", "check_simulable", "refine_logs", "sections", "write_refined"]
+__all__ = ["RefineResult", "Refined", "check_simulable", "refine_logs", "refined_profile", "sections", "write_refined"]
 
 
 def check_simulable(profile: Mapping[str, Any], path: str | Path | None, logs: Sequence[Any]) -> None:
@@ -63,10 +63,14 @@ def refine_logs(profile: dict, logs: Sequence[Any], paths: Sequence[str | Path],
     drive = profile["machine"]["drive"]
     if not logs:
         raise BadInput("refine needs at least one log")
+    from imm_ident.replay import check_log_matches
+
     names = expand(profile, drive, params) if params else candidates(profile, drive)
+    for lg in logs:
+        check_log_matches(profile, lg)  # a log of another machine, or of a mold the profile lacks
+    check_simulable(profile, profile_path, logs)
     logs = for_profile(list(logs), profile)
-    cases = [make_case(profile, lg, str(p)) for lg, p in zip(logs, paths)]  # a log of another machine fails here
-    check_simulable(profile, profile_path, [c.log for c in cases])
+    cases = [make_case(profile, lg, str(p)) for lg, p in zip(logs, paths)]
     if not names:
         raise BadInput("the profile has no fitted value to refine (run the fits first, or name them with --params)",
                        path=profile_path)
@@ -123,3 +127,16 @@ def write_refined(profile_path: str | Path, result: RefineResult, profile: Mappi
                          warnings=list(result.warnings))
     update_profile_sections(profile_path, new, record)
     return [".".join((*s, k)) for s, v in new.items() for k in v]
+
+
+def refined_profile(profile: Mapping[str, Any], result: RefineResult) -> dict:
+    """A copy of the read `profile` with what `write_refined` would write merged in."""
+    import copy
+
+    out = copy.deepcopy(dict(profile))
+    for section, values in sections(result, profile).items():
+        node = out
+        for k in section:
+            node = node.setdefault(k, {})
+        node.update(copy.deepcopy(values))
+    return out

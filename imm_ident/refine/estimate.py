@@ -86,6 +86,7 @@ class RefineResult:
     subsystem: str = "refine"
     section: tuple[str, ...] = ()
     curves: dict = field(default_factory=dict)
+    plot_data: Any = None  # nothing to draw from; the shape of a fitter's result
     method: str = "output error over all logs (scipy least_squares, trf), zero errors projected out, initial positions free"
 
     @property
@@ -263,7 +264,7 @@ def refine(problem: Problem, *, select: bool = True, progress: Callable[[str], N
         return problem.jacobian(x)
 
     problem.failures.clear()
-    sol = least_squares(problem.residuals, x0, jac=jac, bounds=(lo, hi), method="trf", x_scale=1.0,
+    sol = least_squares(problem.residuals, x0, jac=jac, bounds=(lo, hi), method="trf", x_scale="jac",
                         ftol=FTOL, xtol=1e-6, gtol=1e-8, max_nfev=MAX_NFEV)
     if problem.failures:
         warnings.append(f"{len(problem.failures)} log(s) had replays that failed on the way (bad points, stepped back from): "

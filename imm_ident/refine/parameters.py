@@ -26,6 +26,9 @@ SECTIONS = {"servo_pump": ("friction", "pump", "oil", "polymers", "molds"),
 #: parameter's scale inside, so that the simulator never sees the excluded value itself
 OPEN_MARGIN = 1e-6
 
+#: the finite-difference step in standard errors of the value
+STEP_OF_STDERR = 0.1
+
 _KNOT = re.compile(r"^(.*)\[(\d+)\]$")
 
 
@@ -46,6 +49,7 @@ class Parameter:
     upper: float
     unit: str
     logs: tuple[int, ...]
+    step: float = 1e-3  # the finite-difference step, relative to scale
 
 
 def candidates(profile: Mapping[str, Any], drive: str) -> list[str]:
@@ -128,7 +132,8 @@ def build(profile: Mapping[str, Any], drive: str, names: Sequence[str], logs: Se
             lower += OPEN_MARGIN * scale
         if "lt" in rng:
             upper -= OPEN_MARGIN * scale
-        out.append(Parameter(name, tuple(base.split(".")), knot, value, scale, lower, upper, unit, acts_on(base, logs)))
+        out.append(Parameter(name, tuple(base.split(".")), knot, value, scale, lower, upper, unit, acts_on(base, logs),
+                             _step(node, knot, scale)))
     return out
 
 
@@ -138,6 +143,16 @@ def _scale(node: Mapping[str, Any], knot: int | None, value: float) -> float:
         return abs(value)
     se = (node.get("y_stderr") or [None] * (knot + 1))[knot] if knot is not None else node.get("stderr")
     return abs(float(se)) if se else 1.0
+
+
+def _step(node: Mapping[str, Any], knot: int | None, scale: float) -> float:
+    """The finite-difference step relative to the scale: STEP_OF_STDERR of the value's
+    standard error where the profile has one (a fill start known to 6 um is moved by
+    0.6 um, not by 55 um = 1e-3 of its value), within [1e-6, 1e-3]."""
+    se = (node.get("y_stderr") or [None] * (knot + 1))[knot] if knot is not None else node.get("stderr")
+    if not se or not math.isfinite(float(se)):
+        return 1e-3
+    return min(1e-3, max(1e-6, STEP_OF_STDERR * float(se) / scale))
 
 
 def acts_on(base: str, logs: Sequence[Any]) -> tuple[int, ...]:

@@ -39,13 +39,20 @@ NOISE_FLOOR = 1.0e-5
 @dataclass(frozen=True)
 class Compared:
     """One channel of one log as compared: the thinned sample times [s] and readings [SI],
-    its noise level sigma [SI] and whether a zero error is projected out."""
+    its error level sigma [SI] and whether a zero error is projected out.
+
+    sigma is the channel's noise level (`noise_level`) or, where the start profile's
+    replay misses the channel by more than that (a systematic error of the model or the
+    replay, which no parameter may remove), that RMS miss: every channel of every log
+    then starts at a mean squared residual of at most one, and none drowns the others
+    because its sensor is quieter than the model is right."""
 
     name: str
     t: np.ndarray
     y: np.ndarray
     sigma: float
     offset: bool
+    noise: float = 0.0  # the noise level alone (sigma is at least the start's RMS miss)
 
 
 @dataclass
@@ -69,11 +76,14 @@ class Case:
 
 def noise_level(values: np.ndarray) -> float:
     """A channel's noise level [its unit] from the data: the robust spread of its second
-    differences (white noise of sigma gives second differences of sigma sqrt(6)), at
+    differences (white noise of sigma gives second differences of sigma sqrt(6)) over
+    the samples at which it changes (a slower channel is held between updates), at
     least the quantization noise q / sqrt(12) of its resolution q (the smallest step
     between readings) and NOISE_FLOOR of its range."""
     v = np.asarray(values, float)
     v = v[np.isfinite(v)]
+    if v.size > 1:  # a slower channel held between its updates: its own samples only
+        v = v[np.r_[True, np.diff(v) != 0]]
     if v.size < 5:
         return 1.0
     d2 = np.diff(v, 2)
@@ -89,7 +99,8 @@ def make_case(profile: dict, log: Any, path: str) -> Case:
     """The case of one log: which channels are compared (the drive's outputs the log has),
     on which samples, with which noise level; the initial states and zero errors the
     replay takes from the log (`replay`)."""
-    from imm_ident.replay import PRESSURES, initial_states, pieces, zero_errors
+    from imm_ident.fitters.core.access import ambient
+    from imm_ident.replay import PRESSURES, initial_states, pieces, replay_log, simulated_gauge, zero_errors
     from imm_ident.replay.drives import _drive, _prepared
 
     log = _prepared(profile, log)
@@ -97,6 +108,10 @@ def make_case(profile: dict, log: Any, path: str) -> Case:
     offsets = zero_errors(profile, log)
     states, _ = initial_states(profile, log, offsets=offsets)
     spans = pieces(profile, log)
+    try:  # where the replay has no output (between a sweep's strokes), nothing is compared
+        resp = replay_log(profile, log, initial_state=states, offsets=offsets)
+    except SimulationError:
+        resp = None  # the refinement reports it at its start
     channels = []
     for name in drive.compared(log):
         if name not in log.channels or len(log.channels[name]) < 5:
@@ -105,14 +120,25 @@ def make_case(profile: dict, log: Any, path: str) -> Case:
         inside = np.zeros(ch.t.size, bool)
         for t0, t1 in spans:
             inside |= (ch.t >= t0) & (ch.t <= t1)
+        if resp is not None:
+            ys = simulated_gauge(resp, name, ambient(profile))
+            if ys is None:
+                continue
+            inside &= np.isfinite(np.interp(ch.t, resp.t, ys))
         idx = np.flatnonzero(inside & np.isfinite(ch.values))
         if idx.size < 5:
             continue
         dt = float(np.median(np.diff(ch.t)))
         stride = max(1, int(round(GRID_STEP / dt)) if dt > 0 else 1, int(np.ceil(idx.size / GRID_MAX)))
         idx = idx[::stride]
-        channels.append(Compared(name, ch.t[idx], ch.values[idx] - offsets.get(name, 0.0), noise_level(ch.values),
-                                 name in PRESSURES))
+        y = ch.values[idx] - offsets.get(name, 0.0)
+        sigma = noise_level(ch.values)
+        if resp is not None:  # a systematic miss of the start beyond the noise sets the level
+            miss = y - np.interp(ch.t[idx], resp.t, ys)
+            if name in PRESSURES:
+                miss = miss - miss.mean()
+            sigma = max(sigma, float(np.sqrt(np.mean(miss ** 2))))
+        channels.append(Compared(name, ch.t[idx], y, sigma, name in PRESSURES, noise_level(ch.values)))
     return Case(log, path, channels, [dict(s) for s in states], dict(offsets))
 
 
@@ -230,7 +256,7 @@ class Problem:
         jac = np.zeros((self.n_rows, self.n_vars))
         n_par = len(self.params)
         for i in (range(self.n_vars) if columns is None else columns):
-            h = step * max(1.0, abs(x[i])) if i < n_par else step  # positions: 1 um
+            h = self.params[i].step * max(1.0, abs(x[i])) if i < n_par else step  # positions [mm]: 1 um
             if x[i] + h > hi[i]:
                 h = -h  # backward at an upper bound
             xi = x.copy()
