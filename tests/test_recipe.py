@@ -189,3 +189,22 @@ def test_a_failed_calibration_says_why_in_its_summary(tmp_path):
     assert "... and 6 more (see the report)" in fmt_outcome(o)  # 1 fit, 12 checks and 1 channel failed
     ok = MachineOutcome("m2", tmp_path / "r.yaml", tmp_path / "m2.yaml", fits=[FitOutcome("pump", [], True, 1.0)])
     assert fmt_outcome(ok).count("\n") == 2
+
+
+def test_refine_takes_a_list_of_logs_or_all_the_fits_logs(tree):
+    assert load_recipe(write(tree, GOOD)).refine == []
+    listed = load_recipe(write(tree, GOOD.replace("    validate:\n", "    refine: [logs/inj_A_*.mcap, logs/cushion.mcap]\n    validate:\n")))
+    assert [p.name for p in listed.refine] == ["inj_A_fast.mcap", "inj_A_slow.mcap", "cushion.mcap"]
+    every = load_recipe(write(tree, GOOD.replace("    validate:\n", "    refine: all\n    validate:\n")))
+    assert sorted(p.name for p in every.refine) == ["cushion.mcap", "dry_run_1.mcap", "dry_run_2.mcap", "inj_A_fast.mcap",
+                                                     "inj_A_slow.mcap"]  # the fits' logs, each once; not the validation's
+    assert len(every.refine) == len(set(every.refine))
+
+
+@pytest.mark.parametrize("value, message", [("everything", "expected a list of logs or 'all'"),
+                                            ("[logs/none.mcap]", "no such file 'logs/none.mcap'")])
+def test_a_bad_refine_names_its_line(tree, value, message):
+    path = write(tree, GOOD.replace("    validate:\n", f"    refine: {value}\n    validate:\n"))
+    with pytest.raises(RecipeError) as exc:
+        load_recipe(path)
+    assert message in str(exc.value) and f"{path}:" in str(exc.value)
