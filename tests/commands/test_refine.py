@@ -55,12 +55,13 @@ def test_a_profile_the_simulator_cannot_run_is_exit_2_naming_what_it_lacks(cli, 
     assert _sha(start) == before
 
 
-def test_refine_writes_fit_refine_and_a_fits_record(run_cli, valve_profile, valve_data):
+def test_refine_writes_fit_refine_and_a_fits_record(run_cli, valve_profile, valve_data, tmp_path):
     from imm_ident.profile import read_profile
 
     r = run_cli("refine", valve_profile, valve_data / "flow_valve_sweep_1.mcap", "--params", "flow_valve.orifice_coefficient",
-                "--json")
+                "--json", "--plots", tmp_path / "plots")
     assert r.returncode == 0, r.stderr
+    assert list((tmp_path / "plots").glob("*.png"))  # the log replayed by the refined profile
     import json
 
     out = json.loads(r.stdout)
