@@ -3,6 +3,7 @@ against one replay of every log measured in the same run, and what it does to th
 truth checks and to r_no,x over the whole filling stroke.
 
     python benchmarks/refine.py [--profile out/demo-servo-01.yaml] [--recipe recipes/demo-servo-01.yaml]
+                                [--logs LOG...] [--params molds.A.r_no_x,...]
 
 `--profile` is the recipe's calibrated profile *before* any refinement (run
 `imm-ident calibrate` on a copy of the recipe without its `refine:` key, or take the
@@ -43,6 +44,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--profile", default=str(ROOT / "out" / "demo-servo-01.yaml"))
     ap.add_argument("--recipe", default=str(ROOT / "recipes" / "demo-servo-01.yaml"))
+    ap.add_argument("--logs", nargs="*", help="the logs to refine over (default: the recipe's refine:, else its fits' logs)")
+    ap.add_argument("--params", help="as refine --params (default: every fitted value the logs inform)")
     args = ap.parse_args()
 
     from imm_ident.calibration import check_truth
@@ -53,7 +56,8 @@ def main() -> None:
     from imm_ident.replay import replay_log
 
     recipe = load_recipe(args.recipe)
-    paths = recipe.refine or list(dict.fromkeys(p for ps in recipe.fits.values() for p in ps))
+    paths = [Path(p) for p in args.logs] if args.logs else (
+        recipe.refine or list(dict.fromkeys(p for ps in recipe.fits.values() for p in ps)))
     profile = read_profile(args.profile)
     truth = read_profile(recipe.truth)
     logs = [read_log(p, channel_map=recipe.channel_map) for p in paths]
@@ -65,7 +69,9 @@ def main() -> None:
     base_wall, base_cpu = time.perf_counter() - t0, time.process_time() - c0
 
     c0, t0 = time.process_time(), time.perf_counter()
-    result = refine_logs(profile, logs, paths, profile_path=args.profile, progress=lambda m: print(m, file=sys.stderr))
+    params = args.params.split(",") if args.params else None
+    result = refine_logs(profile, logs, paths, params=params, profile_path=args.profile,
+                         progress=lambda m: print(m, file=sys.stderr))
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     load = Path("/proc/loadavg").read_text().split()[0] if Path("/proc/loadavg").exists() else "?"
 
