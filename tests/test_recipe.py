@@ -213,3 +213,22 @@ def test_the_summary_names_each_parameter_not_determined_and_what_would_inform_i
     assert not c.passed and c.error_text == "undetermined by these logs (not excited by these logs); not checked"
     (c,) = check_truth(prof, prof, [tol])
     assert c.passed
+
+
+def test_refine_takes_a_list_of_logs_or_all_the_fits_logs(tree):
+    assert load_recipe(write(tree, GOOD)).refine == []
+    listed = load_recipe(write(tree, GOOD.replace("    validate:\n", "    refine: [logs/inj_A_*.mcap, logs/cushion.mcap]\n    validate:\n")))
+    assert [p.name for p in listed.refine] == ["inj_A_fast.mcap", "inj_A_slow.mcap", "cushion.mcap"]
+    every = load_recipe(write(tree, GOOD.replace("    validate:\n", "    refine: all\n    validate:\n")))
+    assert sorted(p.name for p in every.refine) == ["cushion.mcap", "dry_run_1.mcap", "dry_run_2.mcap", "inj_A_fast.mcap",
+                                                     "inj_A_slow.mcap"]  # the fits' logs, each once; not the validation's
+    assert len(every.refine) == len(set(every.refine))
+
+
+@pytest.mark.parametrize("value, message", [("everything", "expected a list of logs or 'all'"),
+                                            ("[logs/none.mcap]", "no such file 'logs/none.mcap'")])
+def test_a_bad_refine_names_its_line(tree, value, message):
+    path = write(tree, GOOD.replace("    validate:\n", f"    refine: {value}\n    validate:\n"))
+    with pytest.raises(RecipeError) as exc:
+        load_recipe(path)
+    assert message in str(exc.value) and f"{path}:" in str(exc.value)

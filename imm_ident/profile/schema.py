@@ -547,8 +547,12 @@ def _entry_model(drive: str, dotted: str) -> tuple[Any, type]:
             i += 1  # the id
         i += 1
         model = ann
-        if isinstance(model, type) and issubclass(model, (Parameter, Curve)) and i == len(parts):
+        if isinstance(model, type) and issubclass(model, (Parameter, Curve)):
+            if i != len(parts):
+                raise KeyError(dotted)
             return field, model
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            raise KeyError(dotted)
     raise KeyError(dotted)
 
 
