@@ -56,14 +56,30 @@ GOAL = 0.90
 SEED_STEP = 1000
 
 
-def recipe_plans(machine: str) -> tuple[object, list]:
-    """The bundled recipe of `machine` and the plans of the logs its fits read."""
+def kept_fits(recipe, fits: tuple[str, ...]) -> list[str]:
+    """The recipe fits `fits` names (by fit or fitter name) and the ones they need; all
+    of them without `fits`."""
+    if not fits:
+        return list(recipe.fits)
+    keep: list[str] = []
+    todo = [k for k in recipe.fits if k in fits or k.split("@")[0] in fits]
+    while todo:
+        k = todo.pop()
+        if k not in keep:
+            keep.append(k)
+            todo.extend(recipe.needs(k))
+    return keep
+
+
+def recipe_plans(machine: str, fits: tuple[str, ...]) -> list:
+    """The plans of the logs the bundled recipe of `machine` fits on (those of `fits`
+    and the fits they need)."""
     import datagen.bundled as ds
     from imm_ident.recipe import load_recipe
 
     recipe = load_recipe(ROOT / "recipes" / f"{machine}.yaml")
-    names = {p.name for paths in recipe.fits.values() for p in paths}
-    return recipe, [p for p in ds.PLANS if p.machine == machine and p.name in names]
+    names = {p.name for k in kept_fits(recipe, fits) for p in recipe.fits[k]}
+    return [p for p in ds.PLANS if p.machine == machine and p.name in names]
 
 
 def draw_recipe(machine: str, folder: Path, fits: tuple[str, ...]) -> Path:
@@ -86,13 +102,7 @@ def draw_recipe(machine: str, folder: Path, fits: tuple[str, ...]) -> Path:
     doc["truth"]["profile"] = "truth.yaml"
     doc["output"] = f"out/{machine}.yaml"
     if fits:
-        recipe = load_recipe(src)
-        keep, todo = set(), [k for k in recipe.fits if k in fits or k.split("@")[0] in fits]
-        while todo:
-            k = todo.pop()
-            if k not in keep:
-                keep.add(k)
-                todo.extend(recipe.needs(k))
+        keep = kept_fits(load_recipe(src), fits)
         for k in [k for k in doc["fit"] if k not in keep]:
             del doc["fit"][k]
         for k in [k for k in (doc.get("options") or {}) if k not in keep]:
@@ -268,21 +278,23 @@ def replace_between(path: Path, begin: str, end: str, text: str) -> None:
 
 
 def clean_logs(machine: str, plans: list, path: Path, fresh: bool) -> list:
-    """The plans' simulated responses from the true profile, kept in `path` (a pickle of
-    this benchmark's own making) for the next run; simulated again with `fresh`."""
+    """The plans' simulated responses from the true profile; those simulated before are
+    kept in `path` (a pickle of this benchmark's own, by log name) for the next run, and
+    all are simulated again with `fresh`."""
     import pickle
 
     import datagen.bundled as ds
 
-    if path.exists() and not fresh:
-        return pickle.loads(path.read_bytes())
-    t0 = time.perf_counter()
-    prof = ds.load_profile(machine)
-    clean = [ds.simulate(p, prof) for p in plans]
-    print(f"[coverage] {machine}: {len(plans)} experiments simulated in {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(pickle.dumps(clean))
-    return clean
+    kept = {} if fresh or not path.exists() else pickle.loads(path.read_bytes())
+    todo = [p for p in plans if p.name not in kept]
+    if todo:
+        t0 = time.perf_counter()
+        prof = ds.load_profile(machine)
+        kept.update({p.name: ds.simulate(p, prof) for p in todo})
+        print(f"[coverage] {machine}: {len(todo)} experiments simulated in {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(pickle.dumps(kept))
+    return [kept[p.name] for p in plans]
 
 
 def run(machines: list[str], draws: int, cache: Path, jobs: int, fresh: bool, fits: tuple[str, ...] = ()) -> list[dict]:
@@ -298,7 +310,7 @@ def run(machines: list[str], draws: int, cache: Path, jobs: int, fresh: bool, fi
         results += [json.loads((res_dir / f"draw-{k:02d}.json").read_text()) for k in range(1, draws + 1) if k not in missing]
         if not missing:
             continue
-        recipe, plans = recipe_plans(machine)
+        plans = recipe_plans(machine, fits)
         clean = clean_logs(machine, plans, cache / machine / "clean.pickle", fresh)
         for k in missing:
             folder = prepare_draw(machine, plans, clean, k, cache / machine / f"draw-{k:02d}", fits)

@@ -55,7 +55,7 @@ from imm_ident.fitters.pump.dead_time import pooled_dead_time
 from imm_ident.fitters.pump.flow_samples import pooled_flow_samples, supply_metrics
 from imm_ident.fitters.pump.inputs import OIL_PRIORS, oil_poly, priors
 from imm_ident.fitters.pump.plots import DeadTimeFigure, FlowFigure, plot_pump
-from imm_ident.fitters.pump.torque import TorqueSamples, fit_torque, torque_lead, torque_samples
+from imm_ident.fitters.pump.torque import TorqueSamples, fit_torque, lead_uncertainty, torque_lead, torque_samples, with_timing_error
 from imm_ident.fitters.pump.volume_balance import fit_volume_balance, flow_metrics
 
 __all__ = ["KINDS", "PumpFitter"]
@@ -204,6 +204,11 @@ class PumpFitter:
             metrics["torque_lead"] = lead
             uses.append("motor_torque")
             tq = fit_torque(make(lead), V_th, n_still=self.n_still, eta_hm_max_stderr=self.eta_hm_max_stderr)
+            # the lead is known to a period of the speed's clock: its share of the errors
+            u_lead = lead_uncertainty(float(np.median([np.median(np.diff(lg["pump_speed"].t)) for lg in with_tq])))
+            tq = with_timing_error(tq, tuple(fit_torque(make(lead + s * u_lead), V_th, n_still=self.n_still,
+                                                        eta_hm_max_stderr=self.eta_hm_max_stderr) for s in (-1.0, 1.0)))
+            metrics["torque_lead_uncertainty"] = u_lead
             params.update(tq.params)
             curves.update(tq.curves)
             corr.update(tq.correlations)

@@ -13,7 +13,7 @@ is linear in J_p, d_c_mot, d_v_mot and in 1/eta_hm at knots over the pressures r
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable
 
 import numpy as np
@@ -25,7 +25,8 @@ from imm_ident.fitters.core.estimates import fit_metrics, param_report
 from imm_ident.fitters.core.signals import despike, grow, odd_window, smooth
 from imm_ident.fitters.core.stats import effective_samples_factor
 
-__all__ = ["TorqueDesign", "TorqueFit", "TorqueSamples", "fit_torque", "torque_design", "torque_lead", "torque_samples"]
+__all__ = ["TorqueDesign", "TorqueFit", "TorqueSamples", "fit_torque", "lead_uncertainty", "torque_design", "torque_lead", "torque_samples",
+           "with_timing_error"]
 
 
 @dataclass
@@ -336,3 +337,49 @@ def fit_torque(ts: list[TorqueSamples], V_th: float, *, n_still: float, eta_hm_m
         return drive_torque(dn_, n_, dp_, 0.0, V_th, eta, fp["inertia"], fp["d_c_mot"], fp["d_v_mot"])  # eq. (10) rearranged
 
     return TorqueFit(params, curves, corr, metrics, warnings, checks, ts, model)
+
+
+def lead_uncertainty(speed_period: float) -> float:
+    """The standard uncertainty [s] of the torque's timing against the speed: one sample
+    period of the speed's clock [s], over which a uniform distribution has the standard
+    deviation period / sqrt(12).
+
+    `torque_lead` takes the lead that fits (10) best, but (10) with a pure time shift is
+    an approximation of how a drive logs its torque (a command held over its cycle, a
+    current filter, a fieldbus): on the bundled dry runs the lead that gives the true
+    J_p (0.85 ms) and the one that gives the true d_c_mot (0 ms) are a cycle apart, and
+    the best fit (0.56 ms) leaves J_p 0.3-0.6 % low and d_c_mot 1.5-3 % low on every
+    noise draw, several of their statistical errors (docs/coverage.md). The speed's clock
+    is the finest time the log resolves; within one of its periods the lead is not known.
+    """
+    return speed_period / math.sqrt(12.0)
+
+
+def with_timing_error(tq: TorqueFit, shifted: tuple[TorqueFit, TorqueFit]) -> TorqueFit:
+    """`tq` with the torque's timing uncertainty in its errors (GUM type B): `shifted` are
+    the same fit with the lead moved down and up by its standard uncertainty
+    (`lead_uncertainty`), so half their difference is each parameter's sensitivity to the
+    lead times that uncertainty; it is added in quadrature to the statistical error of
+    J_p, d_c_mot, d_v_mot and of eta_hm's knots (matched by their pressure)."""
+    lo, hi = shifted
+
+    def widened(se: float | None, a: float | None, b: float | None) -> float | None:
+        if se is None or a is None or b is None:
+            return se
+        return math.hypot(se, 0.5 * (b - a))
+
+    params = {k: replace(e, stderr=widened(e.stderr, lo.params[k].value if k in lo.params else None,
+                                          hi.params[k].value if k in hi.params else None))
+              for k, e in tq.params.items()}
+    curves = dict(tq.curves)
+    c = curves.get("eta_hm")
+    if c is not None and c.y_stderr is not None:
+        def at(fit: TorqueFit, x: float) -> float | None:
+            other = fit.curves.get("eta_hm")
+            if other is None:
+                return None
+            hits = [y for xo, y in zip(other.x, other.y) if math.isclose(xo, x, rel_tol=1e-9)]
+            return hits[0] if hits else None
+
+        curves["eta_hm"] = replace(c, y_stderr=tuple(widened(se, at(lo, x), at(hi, x)) for x, se in zip(c.x, c.y_stderr)))
+    return replace(tq, params=params, curves=curves)
