@@ -1,6 +1,6 @@
 """2-sigma coverage of the standard errors over re-recordings of the bundled logs (issue 15).
 
-    python benchmarks/coverage.py --draws 20 --jobs 2 --write-docs
+    python benchmarks/coverage.py --draws 20 --jobs 2
     python benchmarks/coverage.py --draws 3 --machines demo-valve-01 --fits relief-valve
 
 For each bundled machine the experiments its recipe fits on are simulated once from the
@@ -47,9 +47,6 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 sys.path.insert(0, str(ROOT))
 
-DOCS = ROOT / "docs" / "coverage.md"
-BEGIN = "<!-- coverage:begin (written by python benchmarks/coverage.py --write-docs) -->"
-END = "<!-- coverage:end -->"
 MACHINES = ("demo-servo-01", "demo-valve-01")
 GOAL = 0.90
 #: seed offset of draw k (k >= 1) from each bundled log's own seed
@@ -259,7 +256,7 @@ def markdown(rows: list[dict], results: list[dict], meta: dict) -> str:
     ]
     for row in rows:
         within = pct(row["within_share"]) if row["checked"] else "-"
-        cov = pct(row["coverage"]) + (f" of {row['points']}" if row["points"] != row["draws"] else "")
+        cov = pct(row["coverage"]) + (f" of {row['points']}" if row["points"] not in (0, row["draws"]) else "")
         goal = "-" if math.isnan(row["coverage"]) else ("met" if row["coverage"] >= GOAL else "not met")
         z = "-" if math.isnan(row["median_z"]) else f"{row['median_z']:.2f}"
         w = "-" if math.isnan(row["worst_z"]) else f"{row['worst_z']:.1f}"
@@ -268,13 +265,6 @@ def markdown(rows: list[dict], results: list[dict], meta: dict) -> str:
         lines += ["", "Fits that failed:", "", "| machine | draw | fit | reason |", "|---|---|---|---|"]
         lines += [f"| {m} | {d} | {f} | {(e or '').replace('|', '/')[:160]} |" for m, d, f, e in fails]
     return "\n".join(lines)
-
-
-def replace_between(path: Path, begin: str, end: str, text: str) -> None:
-    doc = path.read_text(encoding="utf-8")
-    head, rest = doc.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    path.write_text(head + begin + "\n\n" + text + "\n\n" + end + tail, encoding="utf-8")
 
 
 def clean_logs(machine: str, plans: list, path: Path, fresh: bool) -> list:
@@ -348,7 +338,6 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cache", type=Path, default=ROOT / ".coverage-cache", help="draws and results (default .coverage-cache/)")
     ap.add_argument("--fresh", action="store_true", help="calibrate every draw again")
     ap.add_argument("--json", type=Path, help="write the results and the table as JSON")
-    ap.add_argument("--write-docs", action="store_true", help="write the table into docs/coverage.md")
     args = ap.parse_args(argv)
     machines = [m.strip() for m in args.machines.split(",") if m.strip()]
     unknown = [m for m in machines if m not in MACHINES]
@@ -363,14 +352,12 @@ def main(argv: list[str] | None = None) -> int:
         if opt in given:
             i = given.index(opt)
             del given[i:i + 2]
-    meta = {"date": time.strftime("%Y-%m-%d"), "args": " ".join(a for a in given if a not in ("--write-docs", "--fresh")),
+    meta = {"date": time.strftime("%Y-%m-%d"), "args": " ".join(a for a in given if a != "--fresh"),
             "machines": machines}
     text = markdown(rows, results, meta)
     print(text)
     if args.json:
         args.json.write_text(json.dumps({"meta": meta, "rows": rows, "results": results}, indent=1) + "\n")
-    if args.write_docs:
-        replace_between(DOCS, BEGIN, END, text)
     cpu = sum(r["cpu"] for r in results)
     print(f"[coverage] {len(results)} draws, {cpu:.0f} s CPU of calibration, {time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
     return 0
