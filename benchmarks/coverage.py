@@ -309,8 +309,9 @@ def run(machines: list[str], draws: int, cache: Path, jobs: int, fresh: bool, fi
         print(f"[coverage] {len(results)} draw(s) reused from {cache}", file=sys.stderr, flush=True)
 
     def done(i: int, machine: str, k: int, path: Path, r: dict) -> None:
-        path.write_text(json.dumps(r, indent=1) + "\n")
-        results.append(r)
+        text = json.dumps(r, indent=1) + "\n"
+        path.write_text(text)
+        results.append(json.loads(text))  # as a later run reads it from the cache
         nf = sum(f["ok"] for f in r["fits"].values())
         print(f"[coverage] {i}/{len(todo)} {machine} draw {k}: {nf}/{len(r['fits'])} fits ok, "
               f"{'passed' if r['passed'] else 'FAILED'}; {r['cpu']:.0f} s CPU", file=sys.stderr, flush=True)
