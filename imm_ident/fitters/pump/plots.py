@@ -13,7 +13,7 @@ from imm_ident.fitters.base import FitResult
 from imm_ident.fitters.pump.dead_time import DeadTime
 from imm_ident.fitters.pump.flow_samples import FlowSamples
 from imm_ident.fitters.pump.torque import TorqueFit
-from imm_ident.fitters.pump.volume_balance import block_sums
+from imm_ident.fitters.pump.volume_balance import block_sums, pumped_volume
 
 __all__ = ["DeadTimeFigure", "FlowFigure", "plot_pump"]
 
@@ -82,10 +82,10 @@ def _volume_balance(plt: Any, f: FlowFigure, outdir: Path) -> Path:
         # per block: the efficiency the consumed volume asks for, against the block's mean pressure
         pump, cons = model(p, s)
         eta_s = volumetric_efficiency(s.p_p, p0, p["eta_vol0"], p["eta_voln"], p_voln)  # eq. (8)
-        Q0 = block_sums(s, pump / eta_s)
+        Q0 = pumped_volume(s, pump / eta_s)
         p_b = block_sums(s, s.p_p) / block_sums(s, np.ones_like(s.p_p))
         ax.plot((p_b - p0) / 1e5, block_sums(s, cons) / Q0, "o", ms=3, label=f"{s.log} ({s.kind})")
-        Q = block_sums(s, pump)
+        Q = pumped_volume(s, pump)
         axr.plot(s.t[s.starts], (Q - block_sums(s, cons)) / Q, "o", ms=3)
     pg = np.linspace(p0, max(float(np.max(s.p_p)) for s in samples), 200)
     ax.plot((pg - p0) / 1e5, volumetric_efficiency(pg, p0, p["eta_vol0"], p["eta_voln"], p_voln), "k", lw=2, label="eq. (8) fitted")

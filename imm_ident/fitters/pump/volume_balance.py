@@ -28,7 +28,7 @@ from imm_ident.fitters.core.estimates import fit_metrics
 from imm_ident.fitters.pump.flow_samples import FlowSamples
 from imm_ident.fitters.core.multistart import best_of
 
-__all__ = ["VolumeBalanceFit", "block_sums", "density_ratio", "fit_volume_balance", "flow_metrics", "flow_model"]
+__all__ = ["VolumeBalanceFit", "block_sums", "density_ratio", "fit_volume_balance", "flow_metrics", "flow_model", "pumped_volume", "trapezoid_error"]
 
 
 def density_ratio(p_abs: np.ndarray, beta: Sequence[float], p0: float) -> np.ndarray:
@@ -58,13 +58,49 @@ def block_sums(fs: FlowSamples, y: np.ndarray) -> np.ndarray:
     return np.add.reduceat(y, fs.starts) * fs.dt
 
 
+def pumped_volume(fs: FlowSamples, pump: np.ndarray) -> np.ndarray:
+    """The integral of the pumped flow `pump` [m^3/s] (interval values, the means of
+    their end samples) over each block [m^3], by the trapezoid rule with its end
+    correction (Euler-Maclaurin): sum - dt^2/12 (f'(end) - f'(start)), the slopes from
+    the neighbouring intervals. The trapezoid rule alone errs by that term wherever a
+    block ends inside a transient (the pump's speed steps at 100 Hz: a 20 ms ramp is two
+    samples), and that error follows the pressure build against the stop, so it trades
+    with the supply line's compliance (zoo-1-016: eta_voln 1.3 points low)."""
+    st = fs.starts
+    last = np.r_[st[1:], fs.t.size] - 1
+    if fs.t.size < 2:
+        return block_sums(fs, pump)
+    step = np.diff(fs.t) < 1.5 * fs.dt  # interval i and i + 1 adjoin
+    slope = np.diff(pump) / fs.dt  # at the sample between intervals i and i + 1
+    # the slope at a block's start and end sample: across it where both intervals are
+    # there, else one-sided from inside the block
+    i0 = np.clip(st - 1, 0, slope.size - 1)
+    s_start = np.where((st > 0) & step[i0], slope[i0], slope[np.clip(st, 0, slope.size - 1)])
+    i1 = np.clip(last, 0, slope.size - 1)
+    s_end = np.where((last < slope.size) & step[i1], slope[i1], slope[np.clip(last - 1, 0, slope.size - 1)])
+    return block_sums(fs, pump) - fs.dt**2 / 12.0 * (s_end - s_start)
+
+
+def trapezoid_error(fs: FlowSamples, flow: np.ndarray) -> np.ndarray:
+    """The error [m^3] of each block's integral of `flow` [m^3/s] by the trapezoid rule
+    on its intervals, from the flow's curvature: dt^3 f''/12 per interval, f'' from the
+    second difference of the interval values; its sign is not known (the curvature of
+    an unresolved transient), so the intervals' errors add in quadrature."""
+    d2 = np.zeros_like(flow)
+    if flow.size > 2:
+        step = np.diff(fs.t) < 1.5 * fs.dt  # neighbours within one stretch of samples
+        inner = step[:-1] & step[1:]
+        d2[1:-1] = np.where(inner, flow[2:] - 2.0 * flow[1:-1] + flow[:-2], 0.0)
+    return np.sqrt(np.add.reduceat((fs.dt * d2 / 12.0) ** 2, fs.starts))
+
+
 def flow_metrics(samples: list[FlowSamples], values: dict[str, float], model, keep: np.ndarray, nvarys: int) -> dict[str, float]:
     """rmse [m^3], nrmse, r2 of the consumed volume per block against the pumped one."""
     y, yf = [], []
     for s in samples:
         pump, cons = model(values, s)
         y.append(block_sums(s, cons))
-        yf.append(block_sums(s, pump))
+        yf.append(pumped_volume(s, pump))
     y, yf = np.concatenate(y)[keep], np.concatenate(yf)[keep]
     return fit_metrics(y, yf, nvarys)
 
@@ -147,8 +183,11 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         st = s.starts
         last = np.r_[st[1:], s.t.size] - 1
         ends_noise.append((e[st], e[last]))
-        floors.append(2e-4 * Q)
-        sig_blocks.append(np.hypot(np.sqrt(2.0) * e[st] / np.maximum(Q, 1e-12), 2e-4))
+        # a floor of 2e-4 of the pumped volume, and the trapezoid rule's error where the
+        # flow changes within a few samples (a speed step at 100 Hz)
+        floor = np.hypot(2e-4 * Q, trapezoid_error(s, pump))
+        floors.append(floor)
+        sig_blocks.append(np.hypot(np.sqrt(2.0) * e[st], floor) / np.maximum(Q, 1e-12))
     sig_all = np.concatenate(sig_blocks)
 
     def residual(pars, keep=None):
@@ -156,7 +195,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         out = []
         for s in samples:
             pump, cons = model(p, s)
-            Q = block_sums(s, pump)
+            Q = pumped_volume(s, pump)
             out.append((Q - block_sums(s, cons)) / np.maximum(np.abs(Q), 1e-12))
         r = np.concatenate(out) / sig_all
         return np.r_[r if keep is None else r[keep], prior_residual(p)]
@@ -197,7 +236,7 @@ def fit_volume_balance(samples: list[FlowSamples], profile: dict[str, Any], *, v
         out = []
         for s, mats in zip(samples, whiten):
             pump, cons = model(p, s)
-            d = block_sums(s, pump) - block_sums(s, cons)
+            d = pumped_volume(s, pump) - block_sums(s, cons)
             out.extend(solve_triangular(L, d[g], lower=True) for g, L in mats)
         return np.r_[np.concatenate(out) if out else np.zeros(0), prior_residual(p)]
 

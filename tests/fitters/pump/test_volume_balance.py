@@ -150,3 +150,46 @@ def test_block_sums_integrate_each_block():
     fs = FlowSamples("blocks", np.arange(6.0), *[np.zeros(6)] * 7, np.array([0, 0, 0, 1, 1, 2]), 0.5, (1.0, 1.0), "dry_run", {})
     np.testing.assert_allclose(block_sums(fs, np.arange(6.0)), [0.5 * 3.0, 0.5 * 7.0, 0.5 * 5.0])
     np.testing.assert_array_equal(fs.starts, [0, 3, 5])
+
+
+def _cubic_samples(dt: float, nb: int, n_blocks: int):
+    """Interval values (the means of their end samples, as `flow_samples` takes them) of
+    the flow f(t) = t^3 on one stretch of samples, in blocks of `nb` intervals; and f."""
+    t = np.arange(nb * n_blocks + 1) * dt
+    f = t**3
+    mid = 0.5 * (f[:-1] + f[1:])
+    size = mid.size
+    z = np.zeros(size)
+    fs = FlowSamples("cubic", 0.5 * (t[:-1] + t[1:]), *[z] * 7, np.arange(size) // nb, dt, (1.0, 1.0), "dry_run", {})
+    return fs, mid, t
+
+
+def test_pumped_volume_corrects_the_trapezoid_rule_at_the_block_ends():
+    from imm_ident.fitters.pump import block_sums, pumped_volume
+
+    dt, nb = 0.01, 10
+    fs, flow, t = _cubic_samples(dt, nb, 5)
+    edges = t[::nb]
+    exact = (edges[1:] ** 4 - edges[:-1] ** 4) / 4.0
+    plain = block_sums(fs, flow) - exact
+    corrected = pumped_volume(fs, flow) - exact
+    # the trapezoid rule errs by dt^2/12 (f'(b) - f'(a)); with that term taken off,
+    # the blocks with neighbours on both sides are exact for a cubic
+    np.testing.assert_allclose(plain, dt**2 / 12.0 * 3.0 * (edges[1:] ** 2 - edges[:-1] ** 2), rtol=1e-9)
+    np.testing.assert_allclose(corrected[1:-1], 0.0, atol=1e-12 * np.max(np.abs(plain)))
+    # the first and last blocks take the slope one-sided from inside: still much better
+    assert np.all(np.abs(corrected[[0, -1]]) < 0.2 * np.abs(plain[[0, -1]]))
+
+
+def test_trapezoid_error_follows_the_curvature():
+    from imm_ident.fitters.pump import trapezoid_error
+
+    dt, nb = 0.01, 10
+    fs, flow, t = _cubic_samples(dt, nb, 5)
+    # a straight line has none; the cubic's grows with its second derivative 6 t
+    np.testing.assert_allclose(trapezoid_error(fs, 2.0 + 3.0 * fs.t), 0.0, atol=1e-15)
+    err = trapezoid_error(fs, flow)
+    assert np.all(np.diff(err[1:]) > 0)
+    # dt^3 f''/12 per interval, in quadrature over the block's nb intervals
+    tb = fs.t[fs.starts[2]: fs.starts[3]]
+    np.testing.assert_allclose(err[2], np.sqrt(np.sum((dt**3 * 6.0 * tb / 12.0) ** 2)), rtol=0.05)
