@@ -249,7 +249,7 @@ def calibrate_recipe(
                 record = fits_record(subsystem=fitter_of(sub).replace("-", "_"), logs=paths, method=result.method,
                                      metrics=result.metrics, warnings=list(result.warnings),
                                      correlations=result.key_correlations())
-                update_profile(work, result.section, result.section_values(), record)
+                update_profile(work, result.section, result.section_values(), record, more=result.more_sections())
             else:
                 fo.error = "fit refused: " + (result.failure or "; ".join(result.warnings))
                 fo.exit_code = 1

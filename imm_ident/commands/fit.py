@@ -71,7 +71,7 @@ def fit(
         return 1
     if not dry:
         write_result(profile, result, logs)
-        print(f"wrote {'.'.join(result.section)} into {profile}", file=sys.stderr)
+        print(f"wrote {' and '.join('.'.join(s) for s in [result.section] + [r.section for r in result.also])} into {profile}", file=sys.stderr)
     return 0
 
 
@@ -166,4 +166,4 @@ def write_result(profile: Path, result, logs: list[Path]) -> None:
         warnings=list(result.warnings),
         correlations=result.key_correlations(),
     )
-    update_profile(profile, result.section, result.section_values(), record)
+    update_profile(profile, result.section, result.section_values(), record, more=result.more_sections())

@@ -122,6 +122,10 @@ class FitResult:
     # check it ran, and the one-line reason when one failed (then ok is False)
     checks: tuple[Any, ...] = ()
     failure: str | None = None
+    # further sections the same estimation writes, in the same atomic write (the pump's
+    # volume balance writes the oil moduli it fitted jointly with eta_vol): each with its
+    # own `section`, `params` and `extra`; their metrics, warnings and checks are this one's
+    also: tuple["FitResult", ...] = ()
 
     def section_values(self) -> dict[str, Any]:
         """The YAML-shaped entries this fit writes into its section."""
@@ -155,6 +159,10 @@ class FitResult:
                 out[f"{ka}:{kb}"] = float(max(-1.0, min(1.0, r)))
         return out
 
+    def more_sections(self) -> list[tuple[tuple[str, ...], dict[str, Any]]]:
+        """(section, values) of each further section this fit writes (`also`)."""
+        return [(r.section, r.section_values()) for r in self.also]
+
     def nested_params(self) -> dict[str, dict[str, Any]]:
         """Parameter mappings nested in `extra` (`bulk_modulus.beta0`, ...), by dotted name."""
         return nested_parameters(self.extra)
@@ -174,6 +182,7 @@ class FitResult:
             "segments": [s.__dict__ for s in self.segments],
             "uses": list(self.uses),
             "checks": [{"name": c.name, "passed": c.passed, "detail": c.detail} for c in self.checks],
+            **({"also": [{"section": ".".join(r.section), "values": r.section_values()} for r in self.also]} if self.also else {}),
         }
 
     def report(self) -> str:
@@ -197,6 +206,11 @@ class FitResult:
             v, se = d.get("value"), d.get("stderr")
             err = "n/a" if se is None else f"{se:.3g}"
             lines.append(f"    {name:<22} {v: .6g} +/- {err} [{d.get('unit', '')}]" + (f"  ({d['note']})" if d.get("note") else ""))
+        for r in self.also:
+            for name, d in r.nested_params().items():
+                v, se = d.get("value"), d.get("stderr")
+                err = "n/a" if se is None else f"{se:.3g}"
+                lines.append(f"    {'.'.join(r.section) + '.' + name:<22} {v: .6g} +/- {err} [{d.get('unit', '')}]" + (f"  ({d['note']})" if d.get("note") else ""))
         for name, c in self.curves.items():
             lines.append(f"    {name:<22} curve, {len(c.x)} knots over {min(c.x):.4g}..{max(c.x):.4g} [{c.x_unit}] -> [{c.y_unit}]")
         if self.correlations:

@@ -266,8 +266,13 @@ def update_profile(
     section: Sequence[str],
     values: Mapping[str, Any],
     fits_record: Mapping[str, Any] | None = None,
+    *,
+    more: Sequence[tuple[Sequence[str], Mapping[str, Any]]] = (),
 ) -> None:
     """Merge `values` into the section at key path `section` and append `fits_record`.
+
+    `more` holds further (section, values) pairs merged in the same write (one fit that
+    writes two sections: both or neither).
 
     Only the keys given are replaced or added; the other keys of that section, every other
     section and all comments are kept. The existing profile must be valid, and so must the
@@ -279,36 +284,23 @@ def update_profile(
     section = tuple(section)
     if not section:
         raise BadInput("update_profile: empty section path")
-    new_values = _plain_input(dict(values), str(path))
+    parts = [(section, _plain_input(dict(values), str(path)))]
+    for sec, vals in more:
+        if not tuple(sec):
+            raise BadInput("update_profile: empty section path")
+        parts.append((tuple(sec), _plain_input(dict(vals), str(path))))
     if not os.path.lexists(path):  # before the lock: its folder may not exist either
         raise ProfileError("no such profile", path=path)
     with profile_lock(path):  # the whole read-merge-replace: a concurrent writer's result is read, not lost
-        _merge_into(path, section, new_values, fits_record)
+        _merge_into(path, parts, fits_record)
 
 
-def _merge_into(path: Path, section: tuple[str, ...], new_values: dict[str, Any],
+def _merge_into(path: Path, parts: list[tuple[tuple[str, ...], dict[str, Any]]],
                 fits_record: Mapping[str, Any] | None) -> None:
     """update_profile's read-merge-replace (the caller holds the lock)."""
     tree, _, _ = check_text(_read_text(path), path=path)
-    node: Any = tree
-    for depth, key in enumerate(section):
-        if not isinstance(node, CommentedMap):
-            raise ProfileError(f"{_dotted(section[:depth])} is not a mapping", path=path)
-        if key not in node or node[key] is None:
-            child = CommentedMap()
-            if key in node:
-                node[key] = child
-            else:
-                _insert(node, key, child, S.TOP_ORDER if depth == 0 else ())
-        node = node[key]
-    if not isinstance(node, CommentedMap):
-        raise ProfileError(f"{_dotted(section)} is not a mapping", path=path)
-    order = tuple(new_values)
-    for k, v in new_values.items():
-        if k in node:
-            node[k] = _replace(node[k], v)
-        else:
-            _insert(node, k, _fresh(v), order)
+    for section, new_values in parts:
+        _merge_section(tree, path, section, new_values)
     if fits_record is not None:
         record = _plain_input({"fits": [dict(fits_record)]}, str(path))["fits"][0]
         fits = tree.get("fits")
@@ -328,6 +320,29 @@ def _merge_into(path: Path, section: tuple[str, ...], new_values: dict[str, Any]
             path=path,
         ) from None
     _finish(path, tree)
+
+
+def _merge_section(tree: Any, path: Path, section: tuple[str, ...], new_values: dict[str, Any]) -> None:
+    """Merge `new_values` into the section at key path `section` of `tree`, in place."""
+    node: Any = tree
+    for depth, key in enumerate(section):
+        if not isinstance(node, CommentedMap):
+            raise ProfileError(f"{_dotted(section[:depth])} is not a mapping", path=path)
+        if key not in node or node[key] is None:
+            child = CommentedMap()
+            if key in node:
+                node[key] = child
+            else:
+                _insert(node, key, child, S.TOP_ORDER if depth == 0 else ())
+        node = node[key]
+    if not isinstance(node, CommentedMap):
+        raise ProfileError(f"{_dotted(section)} is not a mapping", path=path)
+    order = tuple(new_values)
+    for k, v in new_values.items():
+        if k in node:
+            node[k] = _replace(node[k], v)
+        else:
+            _insert(node, k, _fresh(v), order)
 
 
 def write_new_profile(path: str | Path, text: str, *, overwrite: bool = False) -> None:

@@ -196,7 +196,7 @@ def test_the_lock_is_held_from_the_read_to_the_rename(tmp_path: Path, monkeypatc
     monkeypatch.undo()
     try_the_lock("after")
     assert seen[-1] == "after: free"
-    assert left_in(tmp_path) == ["m.yaml"]
+    assert left_in(tmp_path) == ["a.mcap", "m.yaml"]
 
 
 def _refuse_beside(monkeypatch, err: int, *, what: str):
@@ -227,7 +227,7 @@ def test_a_folder_that_cannot_be_written_is_one_line_naming_the_file(tmp_path: P
     monkeypatch.undo()
     assert str(got.value) == f"{prof}: cannot write beside it: {os.strerror(err)}"
     assert prof.read_bytes() == before
-    assert left_in(tmp_path) == ["m.yaml"]
+    assert left_in(tmp_path) == ["a.mcap", "m.yaml"]
 
 
 def test_the_command_line_says_it_in_one_line_with_exit_2(tmp_path: Path, monkeypatch, cli):
@@ -239,3 +239,24 @@ def test_the_command_line_says_it_in_one_line_with_exit_2(tmp_path: Path, monkey
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and str(out) in lines[0] and "Read-only file system" in lines[0], r.stderr
     assert left_in(tmp_path) == []
+
+
+def test_more_sections_are_written_in_the_same_write(tmp_path: Path):
+    """One fit that writes two sections (the pump and the oil it fitted with eta_vol):
+    both are there after one write, and when the second is invalid neither is."""
+    prof = _profile(tmp_path)
+    log = tmp_path / "a.mcap"
+    log.write_bytes(b"log")
+    pump = {"eta_voln": {"value": 0.93, "unit": "1", "stderr": 0.001, "source": "fit/pump"}}
+    oil = {"supply_line": {"beta0": {"value": 6e8, "unit": "Pa", "stderr": 1e6, "source": "fit/pump"}}}
+    update_profile(prof, ("pump",), pump, fits_record(subsystem="pump", logs=[log], method="m", metrics=METRICS), more=[(("oil",), oil)])
+    got = read_profile(prof)
+    assert got["pump"]["eta_voln"]["value"] == 0.93
+    assert got["oil"]["supply_line"]["beta0"]["value"] == 6e8
+    assert len(got["fits"]) == 1
+    before = prof.read_bytes()
+    bad = {"supply_line": {"beta0": {"value": 6e8, "unit": "m", "stderr": 1e6, "source": "fit/pump"}}}  # a wrong unit
+    with pytest.raises(ProfileError):
+        update_profile(prof, ("pump",), {"eta_voln": {"value": 0.5, "unit": "1", "stderr": 0.1, "source": "fit/pump"}}, more=[(("oil",), bad)])
+    assert prof.read_bytes() == before
+    assert left_in(tmp_path) == ["a.mcap", "m.yaml"]

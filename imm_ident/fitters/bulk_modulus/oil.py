@@ -28,6 +28,7 @@ from imm_ident.fitters.core.lmfit_stats import correlation_warnings
 from imm_ident.fitters.core.offsets import runs
 from imm_ident.fitters.core.stats import effective_samples_factor
 from imm_ident.fitters.pump import ETA_PRIORS, fit_volume_balance, flow_metrics, oil_poly, pooled_flow_samples, priors, supply_metrics
+from imm_ident.fitters.pump.joint_oil import modulus_source
 
 __all__ = ["fit_oil"]
 
@@ -64,6 +65,9 @@ def fit_oil(logs: Sequence[Any], profile: dict[str, Any]) -> FitResult:
     # a fitted eta_vol is no exact value: against the end stop the pump's leakage and
     # the supply line's compliance trade off, and eta_voln's error belongs in beta1's
     # (issue 19: taken as exact, beta1 = 8.15 +/- 0.20 against 5.38 on zoo-1-006)
+    if modulus_source(profile, "supply_line") == "fit/pump":
+        warnings.append("the profile's oil.supply_line was fitted by `fit pump` together with eta_vol (dry runs and melt cushions); "
+                        "this fit on dry runs alone, eta_vol held within its stderr, replaces it")
     prior = priors(profile, ETA_PRIORS)
     if prior:
         warnings.append("the profile's fitted " + " and ".join(f"pump.{k}" for k in prior) + " fitted again alongside the oil, each held to its value within its stderr")

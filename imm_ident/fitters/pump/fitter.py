@@ -53,7 +53,7 @@ from imm_ident.fitters.core.servo_logs import check_logs
 from imm_ident.fitters.core.stats import effective_samples_factor
 from imm_ident.fitters.pump.dead_time import pooled_dead_time
 from imm_ident.fitters.pump.flow_samples import pooled_flow_samples, supply_metrics
-from imm_ident.fitters.pump.inputs import OIL_PRIORS, oil_poly, priors
+from imm_ident.fitters.pump.joint_oil import ETA_VOLN_UNDETERMINED, ETA_VOLN_WEAK, joint_oil, joint_priors, undetermined_warning, unknown_moduli, unwritten_bounds
 from imm_ident.fitters.pump.plots import DeadTimeFigure, FlowFigure, plot_pump
 from imm_ident.fitters.pump.torque import TorqueSamples, fit_torque, torque_lead, torque_samples
 from imm_ident.fitters.pump.volume_balance import fit_volume_balance, flow_metrics
@@ -113,7 +113,8 @@ class PumpFitter:
         samples = [s for s in all_samples if s.t.size > 10]
         if not samples:
             raise FitFailed("pump: no samples with the pump delivering (pump_speed > 1 rev/s) in the logs")
-        oil = {c: oil_poly(profile, c) for c in ("cylinder", "supply_line")}
+        # the moduli the profile lacks (or this fit wrote before) are fitted with eta_vol
+        oil = unknown_moduli(profile)
         vary_oil = any(v is None for v in oil.values())
         if not vary_oil:
             uses += ["oil.cylinder", "oil.supply_line"]
@@ -133,7 +134,7 @@ class PumpFitter:
         # error goes into eta_voln, with which the supply line's compliance trades off at
         # the end stop (issue 19: beta1 = 2.43 +/- 0.43 against 4 moved eta_voln by seven
         # of its standard errors when taken as exact)
-        prior = priors(profile, OIL_PRIORS)
+        prior = joint_priors(profile)
         if prior:
             warnings.append("the profile's fitted oil moduli (" + ", ".join(k.replace("_beta", ".beta") for k in prior) + ") fitted again alongside eta_vol, each held to its value within its stderr")
         vb = fit_volume_balance(
@@ -150,9 +151,11 @@ class PumpFitter:
         # the measured pump-cylinder pressure difference against the valve drop (13a)
         if abs(metrics.get("valve_drop_ratio", 1.0) - 1.0) > 0.2:
             warnings.append(f"the measured pressure drop across the open valve is {metrics['valve_drop_ratio']:.2f} times that of (13a) with constants.valve_contraction and valve_area: check them (the supply line's pressure is taken as the cylinder's plus that drop)")
+        also: tuple[FitResult, ...] = ()
+        determined = errs.get("eta_voln") is not None and errs["eta_voln"] <= ETA_VOLN_UNDETERMINED and "eta_voln" not in atb
         if vary_oil:
-            # the moduli fitted alongside are reported, not written (`imm-ident fit
-            # bulk-modulus` writes the oil section)
+            # one estimation: the moduli fitted alongside are written with eta_vol (the
+            # `oil` section), where eta_voln is determined
             vals = final.params.valuesdict()
             fitted = [c for c in ("cylinder", "supply_line") if oil[c] is None]
             for cav in fitted:
@@ -166,13 +169,27 @@ class PumpFitter:
                 + f", beta1 = {vals[cav + '_beta1']:.3g}" + (f" +/- {errs[cav + '_beta1']:.2g}" if errs.get(cav + "_beta1") else "")
                 for cav in fitted
             )
-            warnings.append(f"profile lacks {' and '.join('oil.' + c for c in fitted)}: fitted jointly with eta_vol (linear in pressure), not written (`imm-ident fit bulk-modulus` writes the oil section): {txt}")
             if "eta_voln" in names and "supply_line_beta1" in names and ("eta_voln", "supply_line_beta1") in c2:
                 metrics["corr_eta_voln_supply_line_beta1"] = float(c2[("eta_voln", "supply_line_beta1")])
+            if determined:
+                res_oil, notes = joint_oil(vals, errs, atb, fitted)
+                also = (res_oil,) if res_oil is not None else ()
+                warnings.append(f"the profile's oil lacks {' and '.join(fitted)}: fitted jointly with eta_vol (linear in pressure)"
+                                + (" and written with it" if also else "") + f": {txt}")
+                warnings.extend(notes)
+                if "cylinder" in fitted and errs["eta_voln"] > ETA_VOLN_WEAK:
+                    warnings.append(f"eta_voln +/- {errs['eta_voln']:.2g} is only weakly separated from the cylinder's compliance fitted alongside: "
+                                    "oil.cylinder from the oil's data sheet in the profile would determine it better")
+            else:
+                warnings.append(undetermined_warning(final.params["eta_voln"].value, errs.get("eta_voln"), fitted, c2))
         uses.append("pump_pressure" if supply == ["pump_pressure"] else "constants.valve_contraction, constants.valve_area (valve drop (13a))")
-        for nme in ("eta_vol0", "eta_voln"):
-            params[nme] = estimate(final.params[nme].value, "1", errs[nme], nme in atb)
-        params["p_voln"] = Estimate(p_voln, "Pa", None, "given" if p_voln_given else "put at the highest pump pressure reached; eq. (8) has only two free parameters")
+        params["eta_vol0"] = estimate(final.params["eta_vol0"].value, "1", errs["eta_vol0"], "eta_vol0" in atb)
+        if determined or not vary_oil:
+            params["eta_voln"] = estimate(final.params["eta_voln"].value, "1", errs["eta_voln"], "eta_voln" in atb)
+            params["p_voln"] = Estimate(p_voln, "Pa", None, "given" if p_voln_given else "put at the highest pump pressure reached; eq. (8) has only two free parameters")
+        metrics["eta_voln_fitted"] = float(final.params["eta_voln"].value)
+        if errs.get("eta_voln") is not None:
+            metrics["eta_voln_fitted_stderr"] = float(errs["eta_voln"])
         if (p_max - p0) < 0.3 * (p_voln - p0):
             warnings.append(f"too little excitation for eta_voln: the pump pressure reaches only {(p_max - p0) / 1e5:.3g} bar of p_voln = {(p_voln - p0) / 1e5:.3g} bar")
         hi = sum(int(np.sum(s.p_p - p0 > 0.5 * (p_max - p0))) for s in samples)
@@ -181,7 +198,7 @@ class PumpFitter:
         for nme in atb:
             warnings.append(f"{nme} is at a bound of the fit ({final.params[nme].value:.4g})")
         fm = flow_metrics(samples, final.params.valuesdict(), vb.model, vb.keep, len(names))
-        checks.extend(vb.checks)
+        checks.extend(vb.checks if determined or not vary_oil else unwritten_bounds(vb.checks))
         metrics.update({f"flow_{k}": fm[k] for k in ("rmse", "nrmse", "r2")})
         metrics["flow_blocks"] = int(resid.size)
         metrics["flow_chi2_reduced"] = float(np.sum(resid**2) / max(1, resid.size - len(names)))
@@ -234,6 +251,7 @@ class PumpFitter:
             uses=tuple(dict.fromkeys(uses)),
             ok=bool(params),
             plot_data=plot,
+            also=also,
         ), checks)
 
     # ----------------------------------------------------------------------------------

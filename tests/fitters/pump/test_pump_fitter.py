@@ -103,9 +103,57 @@ def test_pump_fits_the_supply_line_alongside(dry_logs, cushion_logs):
     got = [res.metrics[f"supply_line.{k}"] for k in ("beta0", "beta1")]
     pg = np.linspace(1.1e6, 1.5e7, 20)
     assert np.max(np.abs((got[0] + got[1] * pg) / (tb[0] + tb[1] * pg) - 1)) < 0.05
-    assert any("oil.supply_line" in w and "beta0 =" in w for w in res.warnings)
-    assert "supply_line_beta0" not in res.params  # reported, not written
+    assert any("supply_line" in w and "beta0 =" in w for w in res.warnings)
     assert abs(res.metrics["corr_eta_voln_supply_line_beta1"]) < 0.95
+    # one estimation, written as one: the oil section beside the pump's, the supply line
+    # within three of its error bars, beta2 not fitted (linear in pressure)
+    assert "supply_line_beta0" not in res.params
+    (oil,) = res.also
+    assert oil.section == ("oil",) and set(oil.extra) == {"supply_line"}
+    sl = oil.extra["supply_line"]
+    for k, t in zip(("beta0", "beta1"), tb):
+        assert sl[k]["source"] == "fit/pump" and abs(sl[k]["value"] - t) < 3 * sl[k]["stderr"], (k, sl[k], t)
+    assert sl["beta2"]["stderr"] is None and "linear in pressure" in sl["beta2"]["note"]
+    assert [sec for sec, _ in res.more_sections()] == [("oil",)]
+
+
+def test_pump_refits_its_own_oil_afresh(dry_logs, cushion_logs):
+    """The oil this joint fit wrote is fitted again with eta_vol, not held as a prior: a
+    second `fit pump` on the same logs counts them once and gives the same result."""
+    from imm_ident.fitters.pump import PumpFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["oil"]["supply_line"]
+    logs = [measured(lg, seed=60 + i) for i, lg in enumerate(dry_logs + cushion_logs)]
+    first = PumpFitter().fit(logs, prof)
+    again = copy.deepcopy(prof)
+    again["oil"].update(first.also[0].section_values())
+    second = PumpFitter().fit(logs, again)
+    assert not any("held to its value" in w for w in second.warnings)
+    a, b = first.params["eta_voln"], second.params["eta_voln"]
+    assert b.value == pytest.approx(a.value, abs=1e-6) and b.stderr == pytest.approx(a.stderr, rel=1e-3)
+    # a modulus another fit wrote (with a stderr) is held within it instead
+    other = copy.deepcopy(again)
+    for k in ("beta0", "beta1"):
+        other["oil"]["supply_line"][k]["source"] = "fit/bulk_modulus"
+    assert any("held to its value" in w for w in PumpFitter().fit(logs, other).warnings)
+
+
+def test_pump_says_when_the_oil_leaves_eta_voln_undetermined(dry_logs):
+    """Dry runs alone, neither modulus given: against the end stop only eta_vol / C is
+    seen. eta_voln is not written (nor the oil), and the warning names oil.cylinder."""
+    from imm_ident.fitters.pump import PumpFitter
+
+    prof = copy.deepcopy(TRUTH)
+    del prof["oil"]["cylinder"], prof["oil"]["supply_line"]
+    logs = [measured(lg, seed=90 + i) for i, lg in enumerate(dry_logs)]
+    res = PumpFitter().fit(logs, prof)
+    assert res.ok
+    assert res.metrics["eta_voln_fitted_stderr"] > 0.02
+    assert "eta_voln" not in res.params and "p_voln" not in res.params and res.also == ()
+    assert "eta_vol0" in res.params and "dead_time" in res.params
+    (w,) = [w for w in res.warnings if w.startswith("eta_voln =") and "not determined" in w]
+    assert "give oil.cylinder" in w and "eta_voln, p_voln and the oil not written" in w
 
 
 def test_pump_without_valve_constants_uses_the_pump_pressure(dry_logs, cushion_logs):
