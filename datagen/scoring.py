@@ -15,11 +15,12 @@ import tempfile
 import time
 from pathlib import Path
 
-#: which recipe fit writes a profile key (the last fit of the recipe that writes it)
+#: which recipe fit writes a profile key (the last fit of the recipe that writes it); the
+#: pump writes the oil it fits with eta_vol, recipes written before that also refit them
 WRITER = (
     (r"^friction\.", "friction"),
-    (r"^pump\.", "pump@refit"),
-    (r"^oil\.", "bulk-modulus@oil"),
+    (r"^pump\.", "pump"),
+    (r"^oil\.", "pump"),
     (r"^polymers\.[^.]+\.bulk_modulus", "bulk-modulus"),
     (r"^polymers\.[^.]+\.flow_index", "flow-index"),
     (r"^flow_valve\.", "flow-valve"),
@@ -27,11 +28,19 @@ WRITER = (
 )
 
 
-def writer_of(key: str, molds: list[str]) -> str:
-    """The recipe fit that writes a profile key (the first mold's filling is `filling`)."""
+#: the later fits of recipes written before the pump wrote its oil: they wrote last
+REFITS = ((r"^pump\.", "pump@refit"), (r"^oil\.", "bulk-modulus@oil"))
+
+
+def writer_of(key: str, molds: list[str], fits: dict | None = None) -> str:
+    """The recipe fit that writes a profile key (the first mold's filling is `filling`);
+    with the recipe's `fits`, an older recipe's refit where it has one."""
     m = re.match(r"^molds\.([^.]+)\.", key)
     if m:
         return "filling" if m.group(1) == molds[0] else f"filling@{m.group(1)}"
+    for pattern, fit in REFITS:
+        if fits is not None and fit in fits and re.match(pattern, key):
+            return fit
     for pattern, fit in WRITER:
         if re.match(pattern, key):
             return fit
@@ -144,7 +153,7 @@ def calibrate_one(folder: str, fitters: tuple[str, ...] = ()) -> dict:
         out["fits"][f.subsystem] = {"ok": f.ok, "error": f.error, "exit_code": f.exit_code, "seconds": round(f.seconds, 2)}
     molds = list((read_profile(folder / "truth.yaml").get("molds") or {}))
     for t in o.truth_checks:
-        writer = writer_of(t.key, molds)
+        writer = writer_of(t.key, molds, out["fits"])
         fit = out["fits"].get(writer) or out["fits"].get(writer.split("@")[0])
         check = {"fitted": t.fitted, "passed": t.passed}
         stderr, note = node_stderr(profile, t.key, t.fitted)

@@ -292,8 +292,7 @@ def recipe_text(m: Member, thresholds: dict[str, float] | None = None) -> str:
         dry = names(lambda p: p.experiment == "dry_run")
         both = names(lambda p: p.experiment in ("dry_run", "melt_cushion"))
         lines += [f"  friction: {dry}", f"  pump: {both}",
-                  f"  bulk-modulus: {names(lambda p: p.experiment == 'melt_cushion')}",
-                  f"  bulk-modulus@oil: {dry}", f"  pump@refit: {both}"]
+                  f"  bulk-modulus: {names(lambda p: p.experiment == 'melt_cushion')}"]
         first = m.design.molds[0]
         lines.append(f"  flow-index: {names(lambda p: p.mold == first and p.name.split('.')[0].endswith(('_slow', '_fast')) and '_pack_' not in p.name)}")
         for mold in m.design.molds:

@@ -5,11 +5,10 @@ constants: demo-servo-01.start.yaml
 fit:
   friction: ['../datasets/demo-servo-01/dry_run_[1-6].mcap']
   pump: ['../datasets/demo-servo-01/dry_run_[1-6].mcap', ../datasets/demo-servo-01/melt_cushion_*.mcap]
+  # the pump's eta_vol and the supply line's modulus (the start profile lacks it) are
+  # one estimation: the dry runs' pressure builds against the stop and the melt
+  # cushions separate them; it writes pump and oil.supply_line
   bulk-modulus: [../datasets/demo-servo-01/melt_cushion_*.mcap]      # -> polymers.PP
-  bulk-modulus@oil: ['../datasets/demo-servo-01/dry_run_[1-6].mcap']       # -> oil.supply_line
-  # the pump once more, now against the fitted oil: its first run had to fit the supply
-  # line's modulus alongside, which leaves eta_voln less well determined
-  pump@refit: ['../datasets/demo-servo-01/dry_run_[1-6].mcap', ../datasets/demo-servo-01/melt_cushion_*.mcap]
   flow-index: [../datasets/demo-servo-01/injection_A_slow.mcap, ../datasets/demo-servo-01/injection_A_fast.mcap]
   # filling: the slow and fast injections and the two packing tests (150 bar hydraulic
   # packing), which separate r_fz, t_fz1 and t_fz2 of (24)

@@ -312,7 +312,11 @@ def test_scoring_names_the_fit_that_writes_a_parameter_and_how_it_came_out():
     from datagen.scoring import classify, generic, writer_of
 
     assert writer_of("molds.A.r_fz", ["A", "B"]) == "filling" and writer_of("molds.B.t_fz1", ["A", "B"]) == "filling@B"
-    assert writer_of("pump.eta_voln", ["A"]) == "pump@refit" and writer_of("oil.supply_line.beta0", ["A"]) == "bulk-modulus@oil"
+    # the pump writes the oil it fits with eta_vol; a recipe made before that refits both
+    assert writer_of("pump.eta_voln", ["A"]) == "pump" and writer_of("oil.supply_line.beta0", ["A"]) == "pump"
+    older = {"pump": {}, "bulk-modulus@oil": {}, "pump@refit": {}}
+    assert writer_of("pump.eta_voln", ["A"], older) == "pump@refit" and writer_of("oil.supply_line.beta0", ["A"], older) == "bulk-modulus@oil"
+    assert writer_of("oil.supply_line.beta0", ["A"], {"pump": {}, "bulk-modulus": {}}) == "pump"
     assert writer_of("polymers.PC.flow_index", ["A"]) == "flow-index" and writer_of("relief_valve.delay", []) == "relief-valve"
     assert generic("molds.B.r_no_x[0.0123:]") == "molds.<mold>.r_no_x[...]"
     assert generic("polymers.PA6.bulk_modulus.beta0") == "polymers.<polymer>.bulk_modulus.beta0"
