@@ -83,10 +83,10 @@ def test_pump_on_bundled_logs(truth, dry, cushions):
 
 
 def test_pump_and_supply_line_from_the_starting_profile(truth, dry, cushions):
-    """The batch calibration's chain (recipes/demo-servo-01.yaml): the profile gives the
-    cylinder's modulus but not the supply line's. `pump` fits the supply line alongside
-    eta_vol (reported, not written); `bulk-modulus` then fits it from the dry runs with
-    the pump's eta_vol."""
+    """The batch calibration (recipes/demo-servo-01.yaml): the profile gives the
+    cylinder's modulus but not the supply line's. `pump` fits the supply line with
+    eta_vol and writes both; `bulk-modulus` on the dry runs alone, with the pump's
+    eta_vol, agrees."""
     import copy
 
     from imm_ident.fitters.bulk_modulus import BulkModulusFitter
@@ -107,6 +107,8 @@ def test_pump_and_supply_line_from_the_starting_profile(truth, dry, cushions):
     pg = np.linspace(1.1e6, 2.15e7, 50)
     got = [res.metrics["supply_line.beta0"], res.metrics["supply_line.beta1"], 0.0]
     assert np.max(np.abs(bulk_modulus(pg, *got) / bulk_modulus(pg, *tb) - 1)) < 0.05
+    (written,) = res.also
+    assert [written.extra["supply_line"][k]["value"] for k in ("beta0", "beta1", "beta2")] == got
     for k in ("eta_vol0", "eta_voln"):
         prof["pump"][k] = {"value": res.params[k].value, "unit": "1"}
     oil = BulkModulusFitter().fit(dry, prof)
