@@ -181,7 +181,7 @@ class PumpFitter:
                     warnings.append(f"eta_voln +/- {errs['eta_voln']:.2g} is only weakly separated from the cylinder's compliance fitted alongside: "
                                     "oil.cylinder from the oil's data sheet in the profile would determine it better")
             else:
-                warnings.append(undetermined_warning(final.params["eta_voln"].value, errs.get("eta_voln"), fitted, c2))
+                warnings.append(undetermined_warning(final.params["eta_voln"].value, errs.get("eta_voln"), fitted, c2, any(s.kind == "melt_cushion" for s in samples)))
         uses.append("pump_pressure" if supply == ["pump_pressure"] else "constants.valve_contraction, constants.valve_area (valve drop (13a))")
         params["eta_vol0"] = estimate(final.params["eta_vol0"].value, "1", errs["eta_vol0"], "eta_vol0" in atb)
         if determined or not vary_oil:

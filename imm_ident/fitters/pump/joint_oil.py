@@ -89,14 +89,14 @@ def unwritten_bounds(checks: list[Any]) -> list[Any]:
             for c in checks]
 
 
-def undetermined_warning(value: float, stderr: float | None, fitted: list[str], corr: dict[tuple[str, str], float]) -> str:
+def undetermined_warning(value: float, stderr: float | None, fitted: list[str], corr: dict[tuple[str, str], float], cushions: bool = True) -> str:
     """The one line that says eta_voln is not determined and what would determine it."""
     se = "no standard error" if stderr is None else f"+/- {stderr:.2g}"
     worst = max(((abs(r), a if b == "eta_voln" else b) for (a, b), r in corr.items() if "eta_voln" in (a, b) and "beta" in a + b), default=None)
     why = f" (correlation {worst[0]:.2f} with {worst[1].replace('_beta', '.beta')})" if worst else ""
     if "cylinder" in fitted:
         todo = ("give oil.cylinder in the profile (a steel chamber: the oil's data-sheet modulus, about 1.2e9 Pa rising "
-                "about 6 Pa/Pa), then the cushions separate eta_vol from the supply line's")
+                "about 6 Pa/Pa), then " + ("the cushions separate" if cushions else "melt_cushion logs would separate") + " eta_vol from the supply line's")
     else:
         todo = "add melt_cushion logs (the screw moving at high pressure separates eta_vol from the supply line's compliance) or give oil.supply_line"
     return (f"eta_voln = {value:.4g} {se} is not determined by these logs: it trades with the oil compliance fitted alongside "

@@ -153,7 +153,7 @@ def test_pump_says_when_the_oil_leaves_eta_voln_undetermined(dry_logs):
     assert "eta_voln" not in res.params and "p_voln" not in res.params and res.also == ()
     assert "eta_vol0" in res.params and "dead_time" in res.params
     (w,) = [w for w in res.warnings if w.startswith("eta_voln =") and "not determined" in w]
-    assert "give oil.cylinder" in w and "eta_voln, p_voln and the oil not written" in w
+    assert "give oil.cylinder" in w and "melt_cushion logs would separate" in w and "eta_voln, p_voln and the oil not written" in w
 
 
 def test_pump_without_valve_constants_uses_the_pump_pressure(dry_logs, cushion_logs):
