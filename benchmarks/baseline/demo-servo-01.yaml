@@ -30,13 +30,13 @@ oil:
   vapour_pressure_upper: {value: 2.0e+4, unit: Pa, source: given}
   vapour_pressure_lower: {value: 2000.0, unit: Pa, source: given}
   supply_line:
-    beta0: {value: 600722248.2302189, unit: Pa, stderr: 539012.2072659405, source: fit/bulk_modulus}
-    beta1: {value: 3.9279802272097597, unit: '1', stderr: 0.05767630200541199, source: fit/bulk_modulus}
-    beta2: {value: 0.0, unit: 1/Pa, stderr: null, note: 'not fitted: held at the profile''s value or 0', source: fit/bulk_modulus}
+    beta0: {value: 600030889.7289879, unit: Pa, stderr: 358084.7171054761, source: fit/pump}
+    beta1: {value: 3.978702840761936, unit: '1', stderr: 0.0658826117234889, source: fit/pump}
+    beta2: {value: 0.0, unit: 1/Pa, stderr: null, note: 'not fitted: the joint fit is linear in pressure', source: fit/pump}
 pump:
   dead_time: {value: 0.004000011824515769, unit: s, stderr: 1.1627146725729112e-6, source: fit/pump}
-  eta_vol0: {value: 0.9800041711839775, unit: '1', stderr: 8.28000806182906e-6, source: fit/pump}
-  eta_voln: {value: 0.9302201855565682, unit: '1', stderr: 4.324914294978341e-4, source: fit/pump}
+  eta_vol0: {value: 0.9800050187403688, unit: '1', stderr: 9.083816086067056e-6, source: fit/pump}
+  eta_voln: {value: 0.9301089287739353, unit: '1', stderr: 7.003961242210248e-4, source: fit/pump}
   p_voln: {value: 20132500.0, unit: Pa, stderr: null, note: given, source: fit/pump}
   inertia: {value: 0.019882670900940962, unit: kg m^2, stderr: 5.4384466337205606e-5, source: fit/pump}
   d_c_mot: {value: 1.4837146050917571, unit: N m, stderr: 0.012389272884258586, source: fit/pump}
@@ -104,12 +104,12 @@ molds:
 fits:
   - subsystem: friction
     logs:
-      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
     method: 'eq. (2) fitted to F_fr = -2 A_ci p_ci - m_s dv/dt (eqs. (1), (5)) on injection strokes; lmfit least_squares (soft_l1) from a v_t0 grid, then leastsq without outliers'
     metrics:
       rmse: 12.948161439459763
@@ -129,17 +129,17 @@ fits:
       - 38 outlier samples (beyond 5 sigma) left out
       - screw_velocity derived from screw_position (smoothing derivative)
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:34:07Z"
+    created: "2026-12-17T15:10:30Z"
   - subsystem: pump
     logs:
-      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
     method: 'dead time: least squares of n_p(t) - n_p^d(t - t_dt); eta_vol (8): volume balance (7), (12), (14); J_p, d_c_mot, d_v_mot, eta_hm: drive torque (9)-(11); lmfit'
     metrics:
       dead_time_rms_speed_error: 0.005326168755954304
@@ -149,16 +149,18 @@ fits:
       pump_pressure_offset_stderr: 1212.0931051369655
       flow_supply_pressure_from_cylinder: 1.0
       valve_drop_ratio: 1.000632807112632
-      supply_line.beta0: 599992262.0267243
-      supply_line.beta0.stderr: 358213.9384093098
-      supply_line.beta1: 3.9940326421162102
-      supply_line.beta1.stderr: 0.06592328120550163
-      corr_eta_voln_supply_line_beta1: -0.8381814060563036
-      flow_rmse: 4.653667201074745e-8
-      flow_nrmse: 1.6299804099186455e-4
-      flow_r2: 0.9999991889677022
+      supply_line.beta0: 600030889.7289879
+      supply_line.beta0.stderr: 358084.7171054761
+      supply_line.beta1: 3.978702840761936
+      supply_line.beta1.stderr: 0.0658826117234889
+      corr_eta_voln_supply_line_beta1: -0.838154163842767
+      eta_voln_fitted: 0.9301089287739353
+      eta_voln_fitted_stderr: 7.003961242210248e-4
+      flow_rmse: 4.657017993755986e-8
+      flow_nrmse: 1.6311461054079035e-4
+      flow_r2: 0.999999187801803
       flow_blocks: 389
-      flow_chi2_reduced: 0.4023124149593031
+      flow_chi2_reduced: 0.401971942837298
       torque_lead: 5.599819883718878e-4
       torque_unresolved_intervals: 981
       torque_rmse: 0.45323140729244965
@@ -169,14 +171,14 @@ fits:
       nrmse: 0.003188733640044846
       n_samples: 37862
     warnings:
-      - 'profile lacks oil.supply_line: fitted jointly with eta_vol (linear in pressure), not written (`imm-ident fit bulk-modulus` writes the oil section): oil.supply_line: beta0 = 6e+08 Pa +/- 3.6e+05, beta1 = 3.99 +/- 0.066'
+      - 'the profile''s oil lacks supply_line: fitted jointly with eta_vol (linear in pressure) and written with it: oil.supply_line: beta0 = 6e+08 Pa +/- 3.6e+05, beta1 = 3.98 +/- 0.066'
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:34:46Z"
+    created: "2026-12-17T15:12:29Z"
   - subsystem: bulk_modulus
     logs:
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
     method: 'eq. (21) with q_no = 0, summed over blocks (screw travel = integral g(p, x) dp), beta of eq. (20); lmfit least_squares (soft_l1, 3 starts) then leastsq without outliers'
     metrics:
       rmse: 7.708494563510101e-6
@@ -201,81 +203,11 @@ fits:
       x_s0_fitted_stderr: 4.743461434910954e-4
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:35:02Z"
-  - subsystem: bulk_modulus
-    logs:
-      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
-    method: 'volume balance (7), (8), (12), (14) summed over blocks, eta_vol from the profile; lmfit'
-    metrics:
-      rmse: 5.054844986223706e-8
-      nrmse: 1.7705833458756497e-4
-      r2: 0.9999991213451653
-      n_samples: 29335
-      n_blocks: 315
-      p_max: 21677663.415836573
-      cylinder_pressure_offset: -172.0744078050883
-      pump_pressure_offset: 58435.842567855485
-      cylinder_pressure_offset_stderr: 122.83515716991137
-      pump_pressure_offset_stderr: 1212.0931051369655
-      flow_supply_pressure_from_cylinder: 1.0
-      valve_drop_ratio: 1.000632807112632
-      supply_line.beta0: 600722248.2302189
-      supply_line.beta0.stderr: 539012.2072659405
-      supply_line.beta1: 3.9279802272097597
-      supply_line.beta1.stderr: 0.05767630200541199
-      supply_line.beta2: 0.0
-    warnings:
-      - 'the profile''s fitted pump.eta_vol0 and pump.eta_voln fitted again alongside the oil, each held to its value within its stderr'
-      - 'oil.cylinder held at the profile''s value (only the sum of both compliances is seen against the end stop)'
-    tool: imm-ident 0.1.0
-    created: "2026-12-17T14:35:16Z"
-  - subsystem: pump
-    logs:
-      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
-      - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
-    method: 'dead time: least squares of n_p(t) - n_p^d(t - t_dt); eta_vol (8): volume balance (7), (12), (14); J_p, d_c_mot, d_v_mot, eta_hm: drive torque (9)-(11); lmfit'
-    metrics:
-      dead_time_rms_speed_error: 0.005326168755954304
-      cylinder_pressure_offset: -172.0744078050883
-      cylinder_pressure_offset_stderr: 122.83515716991137
-      pump_pressure_offset: 58435.842567855485
-      pump_pressure_offset_stderr: 1212.0931051369655
-      flow_supply_pressure_from_cylinder: 1.0
-      valve_drop_ratio: 1.000632807112632
-      flow_rmse: 4.6174797243270476e-8
-      flow_nrmse: 1.617334552498887e-4
-      flow_r2: 0.9999991904693619
-      flow_blocks: 395
-      flow_chi2_reduced: 0.3284379995434951
-      torque_lead: 5.599819883718878e-4
-      torque_unresolved_intervals: 981
-      torque_rmse: 0.45323140729244965
-      torque_nrmse: 0.003188733640044846
-      torque_r2: 0.9998264624056985
-      r2: 0.9998264624056985
-      rmse: 0.45323140729244965
-      nrmse: 0.003188733640044846
-      n_samples: 37862
-    warnings:
-      - 'the profile''s fitted oil moduli (supply_line.beta0, supply_line.beta1) fitted again alongside eta_vol, each held to its value within its stderr'
-      - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
-    tool: imm-ident 0.1.0
-    created: "2026-12-17T14:35:27Z"
+    created: "2026-12-17T15:13:16Z"
   - subsystem: flow_index
     logs:
-      - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
-      - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
     method: 'Remark 5: ln(p_ac - p0) = n ln(q_no/A_no) + ln r_no,x(x_k) on 28 matched 0.5 mm stroke bins of constant velocity (30.2 mm/s, 136.1 mm/s), q_no from (21), bin nuisances eliminated, lmfit'
     metrics:
       rmse: 0.005876704886361555
@@ -286,13 +218,13 @@ fits:
       n_points: 56
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:35:41Z"
+    created: "2026-12-17T15:13:37Z"
   - subsystem: filling
     logs:
-      - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
-      - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
-      - {path: /work/main/datasets/demo-servo-01/injection_A_pack_slow.mcap, sha256: "311a832076de12363d90d64a21f7482640d4aff93c9f1857fd6c1781910946be"}
-      - {path: /work/main/datasets/demo-servo-01/injection_A_pack_fast.mcap, sha256: "f08b6e46c04dcb128b0afc3e9be05220b42e62801b52d90a1e4ada53078e4fb6"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_pack_slow.mcap, sha256: "311a832076de12363d90d64a21f7482640d4aff93c9f1857fd6c1781910946be"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_pack_fast.mcap, sha256: "f08b6e46c04dcb128b0afc3e9be05220b42e62801b52d90a1e4ada53078e4fb6"}
     method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 26 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, the melt''s compressibility corrected by +0.19 % (and -0.06 % per 50 MPa)'
     metrics:
       rmse: 0.04537934672942548
@@ -306,13 +238,13 @@ fits:
       - 'parameters r_fz and t_fz2 are correlated (+0.994); the logs do not separate them well'
       - 'parameters t_fz1 and t_fz2 are correlated (+0.966); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:36:42Z"
+    created: "2026-12-17T15:16:18Z"
   - subsystem: filling
     logs:
-      - {path: /work/main/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
-      - {path: /work/main/datasets/demo-servo-01/injection_B_fast.csv, sha256: "4100489690b402f542dc22d351668f5f231ffb30f739bca27153101e4b8c4768"}
-      - {path: /work/main/datasets/demo-servo-01/injection_B_pack_slow.mcap, sha256: "eda0840b3df0dd08be5e01f1daa01f16106419efd6e4ad40eb196cfa510f12cd"}
-      - {path: /work/main/datasets/demo-servo-01/injection_B_pack_fast.mcap, sha256: "3bebc2735284f61b7ddf580ac691a0beabb8ed51af649c9839470a4ad732ded1"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_fast.csv, sha256: "4100489690b402f542dc22d351668f5f231ffb30f739bca27153101e4b8c4768"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_pack_slow.mcap, sha256: "eda0840b3df0dd08be5e01f1daa01f16106419efd6e4ad40eb196cfa510f12cd"}
+      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_pack_fast.mcap, sha256: "3bebc2735284f61b7ddf580ac691a0beabb8ed51af649c9839470a4ad732ded1"}
     method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 17 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, force balance (1) and melt sensor, weights 0.97 : 0.03, the melt''s compressibility corrected by +0.14 % (and -0.04 % per 50 MPa)'
     metrics:
       rmse: 0.0426650332767472
@@ -326,4 +258,4 @@ fits:
       - 'parameters r_fz and t_fz2 are correlated (+0.996); the logs do not separate them well'
       - 'parameters t_fz1 and t_fz2 are correlated (+0.979); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T14:38:11Z"
+    created: "2026-12-17T15:19:19Z"
