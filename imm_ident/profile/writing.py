@@ -266,8 +266,13 @@ def update_profile(
     section: Sequence[str],
     values: Mapping[str, Any],
     fits_record: Mapping[str, Any] | None = None,
+    *,
+    more: Sequence[tuple[Sequence[str], Mapping[str, Any]]] = (),
 ) -> None:
     """Merge `values` into the section at key path `section` and append `fits_record`.
+
+    `more` holds further (section, values) pairs merged in the same write (one fit that
+    writes two sections: both or neither), as `update_profile_sections` does.
 
     Only the keys given are replaced or added; the other keys of that section, every other
     section and all comments are kept. The existing profile must be valid, and so must the
@@ -277,8 +282,14 @@ def update_profile(
     """
     path = Path(path)
     section = tuple(section)
-    if not section:
+    if not section or any(not tuple(sec) for sec, _ in more):
         raise BadInput("update_profile: empty section path")
+    if more:
+        sections: dict[tuple[str, ...], dict[str, Any]] = {section: dict(values)}
+        for sec, vals in more:
+            sections.setdefault(tuple(sec), {}).update(vals)
+        update_profile_sections(path, sections, fits_record)
+        return
     new_values = _plain_input(dict(values), str(path))
     if not os.path.lexists(path):  # before the lock: its folder may not exist either
         raise ProfileError("no such profile", path=path)
