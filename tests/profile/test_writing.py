@@ -196,7 +196,7 @@ def test_the_lock_is_held_from_the_read_to_the_rename(tmp_path: Path, monkeypatc
     monkeypatch.undo()
     try_the_lock("after")
     assert seen[-1] == "after: free"
-    assert left_in(tmp_path) == ["a.mcap", "m.yaml"]
+    assert left_in(tmp_path) == ["m.yaml"]
 
 
 def _refuse_beside(monkeypatch, err: int, *, what: str):
@@ -227,7 +227,7 @@ def test_a_folder_that_cannot_be_written_is_one_line_naming_the_file(tmp_path: P
     monkeypatch.undo()
     assert str(got.value) == f"{prof}: cannot write beside it: {os.strerror(err)}"
     assert prof.read_bytes() == before
-    assert left_in(tmp_path) == ["a.mcap", "m.yaml"]
+    assert left_in(tmp_path) == ["m.yaml"]
 
 
 def test_the_command_line_says_it_in_one_line_with_exit_2(tmp_path: Path, monkeypatch, cli):
