@@ -46,13 +46,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from imm_ident import registry
 from imm_ident.errors import BadInput, ProfileError, SimulationError
-from imm_ident.plan.operating import OperatingPoint, get_value, with_values
+from imm_ident.plan.operating import OperatingPoint, with_values
 
 #: relative step of the finite differences (of each parameter's scale)
 STEP = 1.0e-3

@@ -162,11 +162,10 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
                 best = (cost, float(xc))
         return best[1]
 
-    fine = 5e-5
     x_best = scan(np.arange(x_hi, x_lo, -2.5e-4))
     if not math.isfinite(x_best):
         return ChangePoint(math.nan, math.nan, np.array(profile_x), np.array(profile_c))
-    x_fe = scan(np.arange(x_best + 2.5e-4, x_best - 2.5e-4 - 1e-12, -fine))
+    x_fe = scan(np.arange(x_best + 2.5e-4, x_best - 2.5e-4 - 1e-12, -5e-5))
     # error bar: where the reduced cost rises by 1/N_eff over its minimum
     win = _end_window(preps, x_fe, pre_len, post_len, max_sd)
     npts = win.y.size if win is not None else 1
@@ -174,9 +173,7 @@ def find_fill_end(preps: Sequence[Prepared], x_lo: float, x_hi: float, *, pre_le
     allk = np.array(profile_c)
     okc = np.isfinite(allk)
     near = allc[okc][allk[okc] <= allk[okc].min() * (1.0 + 1.0 / max(npts, 1))]
-    # the scan's grid brackets the change point: no error below the step's / sqrt(12)
-    # (issue 19's honest brackets), where a fixed 10 um floor claimed more than a 50 um grid holds
-    sd = float(max(np.ptp(near) / 2.0, fine / math.sqrt(12.0))) if near.size else math.nan
+    sd = float(max(np.ptp(near) / 2.0, 1e-5)) if near.size else math.nan
     return ChangePoint(x_fe, sd, allc, allk)
 
 

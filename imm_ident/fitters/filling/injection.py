@@ -260,25 +260,10 @@ class FillStart:
 
 
 def fill_start(preps: Sequence[Prepared]) -> FillStart:
-    """Median of the logs' fill starts, with its standard error (one log: its own spread
-    over the early-rise samples).
-
-    With a few logs the spread between them is itself uncertain: the standard error of
-    their median, 1.2533 s / sqrt(k) (s their standard deviation), is scaled by Student's
-    t at 97.5 % for k - 1 degrees of freedom over its normal 1.96, so that its 2-sigma
-    band holds the truth as often as with many logs (two logs: 6.5 times, four: 1.6
-    times); and it is never below what the logs' own spreads give, sqrt(mean sd_i^2 / k).
-    Before, the plain standard error of a mean of two to four logs left the bundled
-    machine's fill start 15 um off outside its band (issue 15).
-    """
-    from scipy.stats import t as student_t
-
+    """Median of the logs' fill starts, with the standard error of their mean (one log:
+    its own spread over the early-rise samples)."""
     x_f0s = np.array([pr.x_f0 for pr in preps])
     x_f0 = float(np.median(x_f0s))
-    k = len(preps)
-    if k > 1:
-        between = 1.2533 * float(np.std(x_f0s, ddof=1)) / math.sqrt(k) * float(student_t.ppf(0.975, k - 1)) / 1.96
-        own = np.array([pr.x_f0_sd for pr in preps], dtype=float)
-        within = math.sqrt(float(np.mean(own[np.isfinite(own)] ** 2)) / k) if np.isfinite(own).any() else 0.0
-        return FillStart(x_f0, max(between, within), float(np.ptp(x_f0s)))
+    if len(preps) > 1:
+        return FillStart(x_f0, float(np.std(x_f0s, ddof=1) / math.sqrt(len(preps))), float(np.ptp(x_f0s)))
     return FillStart(x_f0, preps[0].x_f0_sd, 0.0)

@@ -32,8 +32,6 @@ from imm_ident.fitters.core.sensitivity import from_lmfit
 R_UNIT = "Pa s^n m^-n"
 # the pressure about which the second compressibility correction is linear, and its scale [Pa]
 _P_MID, _P_SCALE = 8e7, 5e7
-# the position noise of a window without measured noise (noise-free pressure, no encoder count) [m]
-_SIGMA_FLOOR = 1e-8
 
 
 @dataclass(frozen=True)
@@ -44,8 +42,7 @@ class PackingWindow:
     x: np.ndarray  # the encoder's screw position, unsmoothed [m]
     p_gauge: np.ndarray  # melt pressure, gauge, unsmoothed [Pa]
     x_comp: np.ndarray  # screw travel into the melt's compression, int dp / K of (21), from 0 [m]
-    x_comp0: np.ndarray  # the same from a pressure without each sample's own noise, for the correction [m]
-    x_comp1: np.ndarray  # that weighted by (p - 80 MPa) / 50 MPa, for the linear correction [m]
+    x_comp1: np.ndarray  # the same weighted by (p - 80 MPa) / 50 MPa, for the linear correction [m]
     sigma: float  # the position's noise [m]
     x_smooth: np.ndarray  # smoothed position, for the crossing of the fill end [m]
     dt: np.ndarray  # np.diff(t) [s]
@@ -143,63 +140,11 @@ def packing_windows(preps: Sequence[Prepared], c: ProcessConstants, x_top: float
         sigma_p = pr.sigma_pack if math.isfinite(pr.sigma_pack) else s.sigma_p
         # position noise: the pressure noise through the compliance, and the encoder count
         sig_k = math.hypot(float(np.median(compliance)) * sigma_p, pr.x_quantum / math.sqrt(12.0))
-        # the corrections of 1/beta are fitted against int dp / K: computed from the measured
-        # pressure, that regressor carries each sample's pressure noise, which the residual
-        # carries too (through x_comp), and least squares shrinks the compression to lose that
-        # noise (errors in variables: at 8 bar of melt-sensor noise, 16 um of travel per
-        # sample, zoo-1-000 mold B's corrections came out -2 % per 50 MPa with the true
-        # beta, and r_fz -59 %). From a mean of the neighbours without the sample itself,
-        # the regressor's noise is independent of the residual's (a noise-free pressure, as
-        # in a simulation, is its own best regressor)
-        pn = _neighbour_mean(pg, max(2, int(round(0.005 / float(np.median(np.diff(t))))))) if sigma_p > 0 else pg
-        comp_n = melt_compliance(x, pn + c.p0, bulk_modulus(pn, c), c.x_s0, c.r_s)
-        step_n = 0.5 * (comp_n[1:] + comp_n[:-1]) * np.diff(pn)
-        uu = (0.5 * (pn[1:] + pn[:-1]) - _P_MID) / _P_SCALE
-        x_comp0 = np.concatenate([[0.0], np.cumsum(step_n)])
-        x_comp1 = np.concatenate([[0.0], np.cumsum(step_n * uu)])
+        uu = (0.5 * (pg[1:] + pg[:-1]) - _P_MID) / _P_SCALE
+        x_comp1 = np.concatenate([[0.0], np.cumsum(step * uu)])
         # the crossing of the fill end on the smoothed position: t_fe continuous in x_fe
-        windows.append(PackingWindow(t, x, pg, x_comp, x_comp0, x_comp1, max(sig_k, _SIGMA_FLOOR), s.x_s[idx], np.diff(t)))
+        windows.append(PackingWindow(t, x, pg, x_comp, x_comp1, max(sig_k, 1e-8), s.x_s[idx], np.diff(t)))
     return windows
-
-
-def _neighbour_mean(y: np.ndarray, h: int) -> np.ndarray:
-    """Mean of the up to `h` samples on either side of each sample, the sample itself left out."""
-    cs = np.concatenate([[0.0], np.cumsum(y)])
-    i = np.arange(y.size)
-    lo, hi = np.maximum(i - h, 0), np.minimum(i + h + 1, y.size)
-    return (cs[hi] - cs[lo] - y) / np.maximum(hi - lo - 1, 1)
-
-
-def resolved_from(w: PackingWindow, r_start: np.ndarray, c: ProcessConstants, settle: float = 0.01) -> int:
-    """First sample of the window `w` from which its sampling resolves the flow into the mold.
-
-    The modelled position integrates q_no of (23) over the samples by the trapezoidal
-    rule, with the pressure known only at the samples. Where the flow bends much between
-    samples (the screw braking at the fill end of a fast stroke, logged at 100-250 Hz) the
-    integral over a step is not known to the position's noise: the trapezoid's error is
-    dt^3 q'' / 12, estimated by dt |q[i+1] - 2 q[i] + q[i-1]| / 12. With q_no at the start
-    resistance `r_start` (r_no,x before the fill end, r_no,x(x_s,fe) after it), the
-    residuals begin at the first sample after which that error stays within the position
-    noise for `settle` [s] on end (0 when it does from the start, or never: then nothing
-    is left out; 0 also for a window without measured noise, `_SIGMA_FLOOR`, which gives
-    nothing to judge the error against). The steps before it only shift the log's
-    position, which its offset takes up.
-    """
-    from imm_ident.models.mold import mold_flow
-
-    if w.sigma <= _SIGMA_FLOOR:
-        return 0
-    q = mold_flow(w.p_gauge + c.p0, c.p0, r_start, c.n, c.A_no)
-    bend = np.abs(np.diff(q, 2))
-    err = w.dt * np.concatenate([bend[:1], np.maximum(bend[:-1], bend[1:]), bend[-1:]]) / (12.0 * c.A_ac)
-    ok = err <= w.sigma
-    k = max(1, int(math.ceil(settle / float(np.median(w.dt)))))
-    if ok.size < k:
-        return 0
-    run = np.convolve(ok.astype(float), np.ones(k), "valid") >= k - 0.5
-    j = first_true(run, 0)
-    # keep at least 8 samples of the log
-    return j if 0 < j <= w.t.size - 8 else 0
 
 
 def fit_packing(
@@ -263,21 +208,14 @@ def fit_packing(
     lo_fe = x_fe0 - (span if free_fill_end else 0.0)
     hi_fe = x_fe0 + (span if free_fill_end else 0.0)
     windows = packing_windows(preps, c, hi_fe if x_top is None else x_top, max_len)
-    if sum(w.t.size for w in windows) < 10:
-        out = PackingFit(ok=False, n=int(sum(w.t.size for w in windows)), n_logs=len(windows), windows=windows)
-        out.warnings.append(f"packing phase: only {out.n} usable samples after the fill end; r_fz, t_fz1, t_fz2 not determined")
-        return out
-
-    r_fill = [evaluate_knots(knots, w.x) for w in windows]  # r_no,x at the measured positions
-    r_fe0 = r_at(x_fe0)
-    # where each log's sampling resolves the flow: the residuals from there on
-    first = [resolved_from(w, np.where(w.x_smooth > x_fe0, rx, r_fe0), c) for w, rx in zip(windows, r_fill)]
-    n_pts = sum(w.t.size - j0 for w, j0 in zip(windows, first))
+    n_pts = sum(w.t.size for w in windows)
     out = PackingFit(ok=True, n=int(n_pts), n_logs=len(windows), windows=windows)
     if n_pts < 10:
         out.ok = False
         out.warnings.append(f"packing phase: only {n_pts} usable samples after the fill end; r_fz, t_fz1, t_fz2 not determined")
         return out
+
+    r_fill = [evaluate_knots(knots, w.x) for w in windows]  # r_no,x at the measured positions
 
     def model(v, w: PackingWindow, r_x):
         """Modelled position on the samples of `w`: (21) integrated with (23), r_no,x(x_s)
@@ -296,19 +234,17 @@ def fit_packing(
             r_fe = r_at(x_fe) * math.exp(v["d_ln_r_fe"])
             r[k:] = r_no_packing(t[k:], t_fe, r_fe, math.exp(v["ln_r_fz"]), v["t_fz1"], v["t_fz2"])
         q = mold_flow(w.p_gauge + c.p0, c.p0, r, c.n, c.A_no)
-        return x[0] - w.x_comp - v["k_comp"] * w.x_comp0 - v["k_comp1"] * w.x_comp1 - _cumtrapz(q, w.dt) / c.A_ac, t_fe
+        return x[0] - (1.0 + v["k_comp"]) * w.x_comp - v["k_comp1"] * w.x_comp1 - _cumtrapz(q, w.dt) / c.A_ac, t_fe
 
-    def full_resid(v, w: PackingWindow, rx, j0):
+    def one_resid(v, w: PackingWindow, rx):
         r = w.x - model(v, w, rx)[0]
-        return r - np.mean(r[j0:])  # one position offset per log, from the samples fitted
-
-    def one_resid(v, w: PackingWindow, rx, j0):
-        return full_resid(v, w, rx, j0)[j0:]
+        return r - np.mean(r)  # one position offset per log
 
     def resid(p):
         v = p.valuesdict()
-        return np.concatenate([one_resid(v, w, rx, j0) / w.sigma for w, rx, j0 in zip(windows, r_fill, first)])
+        return np.concatenate([one_resid(v, w, rx) / w.sigma for w, rx in zip(windows, r_fill)])
 
+    r_fe0 = r_at(x_fe0)
     ln_fe = math.log(r_fe0)
 
     def params(x_fe, ln_r_fz, t1, t2, vary_fe, d_fe=0.0):
@@ -359,8 +295,8 @@ def fit_packing(
     # the position residuals are correlated over many samples (the model is an integral,
     # its misses drift): lmfit's standard errors, for white residuals, scaled by the
     # square root of the samples per independent one, per log
-    infl = float(np.average([effective_samples_factor(one_resid(v, w, rx, j0)) for w, rx, j0 in zip(windows, r_fill, first)],
-                            weights=[w.t.size - j0 for w, j0 in zip(windows, first)]))
+    infl = float(np.average([effective_samples_factor(one_resid(v, w, rx)) for w, rx in zip(windows, r_fill)],
+                            weights=[w.t.size for w in windows]))
     out.inflate = infl
     _estimates(out, p, infl)
     if judge_fit:
@@ -372,7 +308,7 @@ def fit_packing(
         out.checks += [ck for ck in lmfit_checks(judged, resid, what="packing positions", inflate=infl) if ck.name == "bounds"]
         out.problem = from_lmfit(best, resid, names={v: k for k, v in _LMFIT_NAMES.items()}, log=("ln_r_fz",), inflate=infl,
                                  minimize={"method": "least_squares", "loss": "soft_l1", "f_scale": 5.0, "max_nfev": max_nfev})
-    res = np.concatenate([one_resid(v, w, rx, j0) for w, rx, j0 in zip(windows, r_fill, first)])
+    res = np.concatenate([one_resid(v, w, rx) for w, rx in zip(windows, r_fill)])
     out.rmse = float(np.sqrt(np.mean(res**2)))
     out.chisqr = float(best.chisqr)
     out.start = (p["ln_r_fz"].value, p["t_fz1"].value, p["t_fz2"].value)
@@ -380,7 +316,7 @@ def fit_packing(
     out.k_comp, out.k_comp1 = float(v["k_comp"]), float(v["k_comp1"])
     out.d_ln_r_fe_stderr = stderr(p["d_ln_r_fe"], infl)
     out.values = {"r_fe": r_at(v["x_fe"]) * math.exp(v["d_ln_r_fe"]), "r_fz": math.exp(v["ln_r_fz"]), "t_fz1": v["t_fz1"], "t_fz2": v["t_fz2"]}
-    out.model = [w.x - full_resid(v, w, rx, j0) for w, rx, j0 in zip(windows, r_fill, first)]
+    out.model = [w.x - one_resid(v, w, rx) for w, rx in zip(windows, r_fill)]
     ends = [w.t[-1] - model(v, w, rx)[1] for w, rx in zip(windows, r_fill)]
     out.post_len = float(max([e for e in ends if math.isfinite(e)] or [0.0]))
     if free_fill_end:

@@ -47,8 +47,6 @@ def test_change_point_brackets_the_fill_end_for_the_profile():
     assert x_reach + 5e-5 < X_FE <= max(cp.x, x_reach) + 1.2e-3, cp.x
     assert abs(cp.x - X_FE) < 1e-3
     assert cp.candidates.size == cp.costs.size > 10
-    # its grid of 0.05 mm brackets it: no standard error below the step / sqrt(12)
-    assert cp.stderr >= 5e-5 / math.sqrt(12.0) - 1e-12
     assert float(np.min(cp.costs)) == min(c for x, c in zip(cp.candidates, cp.costs) if abs(x - cp.x) < 1e-9)
 
 

@@ -5,14 +5,10 @@ from __future__ import annotations
 import functools
 import math
 
-import numpy as np
 import pytest
-from scipy.integrate import quad
 
 from tests.helpers.filling_traces import CONSTANTS, CURVE, PACKING, X_FE, make_trace
-from imm_ident.fitters.filling import PackingWindow, at_edge, fit_packing, set_fill_end
-from imm_ident.fitters.filling.packing import resolved_from
-from imm_ident.models.mold import mold_flow
+from imm_ident.fitters.filling import at_edge, fit_packing, set_fill_end
 
 # two packing tests at high pressure (they separate r_fz from the time constants) and an
 # ordinary stepped packing, as the bundled recipe fits them
@@ -76,38 +72,3 @@ def test_at_edge_on_a_log_scale_for_the_time_constants():
     assert at_edge(5e-3, 1e-3, 1.0, log=False) and not at_edge(5e-3, 1e-3, 1.0, log=True)
     assert at_edge(0.999, 1e-3, 1.0, log=True) and not at_edge(0.5, 1e-3, 1.0, log=True)
     assert at_edge(math.log(1e8) + 19.9, math.log(1e8) - 10, math.log(1e8) + 20, log=False)
-
-
-def _window(rate: float, sigma: float = 1e-6) -> tuple[PackingWindow, np.ndarray]:
-    """A packing window whose pressure decays from 1000 to 500 bar with a 10 ms time
-    constant right after the fill end (a fast stroke's braking); r_no constant."""
-    t = np.arange(0.0, 0.3, 1.0 / rate)
-    p = 5e7 + 5e7 * np.exp(-t / 0.01)
-    z = np.zeros_like(t)
-    w = PackingWindow(t, z, p, z, z, z, sigma, z, np.diff(t))
-    return w, np.full(t.size, 1e8)
-
-
-def _travel(t0: float, t1: float) -> float:
-    c = CONSTANTS
-    return quad(lambda s: float(mold_flow(5e7 + 5e7 * math.exp(-s / 0.01) + c.p0, c.p0, 1e8, c.n, c.A_no)), t0, t1, limit=200)[0] / c.A_ac
-
-
-def test_residuals_begin_where_the_sampling_resolves_the_flow():
-    c = CONSTANTS
-    w, r = _window(100.0)
-    j0 = resolved_from(w, r, c)
-    assert 0 < j0 < w.t.size - 8
-    q = mold_flow(w.p_gauge + c.p0, c.p0, r, c.n, c.A_no) / c.A_ac
-    trap = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * w.dt)])
-    exact = np.array([_travel(0.0, tk) for tk in w.t])
-    # from j0 on, the trapezoid's travel (relative to j0) is within a few position noises
-    # of the exact one; from the first sample on it is not
-    late = (trap - trap[j0]) - (exact - exact[j0])
-    assert np.max(np.abs(late[j0:])) < w.sigma
-    assert np.max(np.abs(trap - exact)) > 5 * w.sigma
-
-
-def test_a_log_fast_enough_is_fitted_from_its_first_sample():
-    w, r = _window(2000.0)
-    assert resolved_from(w, r, CONSTANTS) == 0
