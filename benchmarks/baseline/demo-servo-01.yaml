@@ -38,15 +38,15 @@ pump:
   eta_vol0: {value: 0.9800050187403688, unit: '1', stderr: 9.083816086067056e-6, source: fit/pump}
   eta_voln: {value: 0.9301089287739353, unit: '1', stderr: 7.003961242210248e-4, source: fit/pump}
   p_voln: {value: 20132500.0, unit: Pa, stderr: null, note: given, source: fit/pump}
-  inertia: {value: 0.019882670900940962, unit: kg m^2, stderr: 5.4384466337205606e-5, source: fit/pump}
-  d_c_mot: {value: 1.4837146050917571, unit: N m, stderr: 0.012389272884258586, source: fit/pump}
-  d_v_mot: {value: 0.02807325879834177, unit: N m s, stderr: 0.0011215102180974982, source: fit/pump}
+  inertia: {value: 0.019882670900940962, unit: kg m^2, stderr: 1.1918272507677569e-4, source: fit/pump}
+  d_c_mot: {value: 1.4837146050917571, unit: N m, stderr: 0.015426402483722002, source: fit/pump}
+  d_v_mot: {value: 0.02807325879834177, unit: N m s, stderr: 0.0011960621187475549, source: fit/pump}
   eta_hm:
     x: [1119394.0283260297, 2589921.4878530186, 5320901.055545999, 10572784.83957096, 15824668.623595921, 21076552.407620884]
     y: [0.7581915310823368, 0.8152025057287042, 0.8641613024859616, 0.9023054775289274, 0.9109172432088664, 0.9186624698317787]
     x_unit: Pa
     y_unit: '1'
-    y_stderr: [0.0043221855566364644, 0.001610493780774005, 6.97741697780157e-4, 3.5255170905392933e-4, 2.471127424235177e-4, 0.0018748324799872653]
+    y_stderr: [0.004536801725870419, 0.0016190683206831317, 6.989586767757837e-4, 3.525520851383456e-4, 2.476835586542704e-4, 0.0020137219438862365]
     interpolation: pchip
     source: fit/pump
 polymers:
@@ -104,12 +104,12 @@ molds:
 fits:
   - subsystem: friction
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
     method: 'eq. (2) fitted to F_fr = -2 A_ci p_ci - m_s dv/dt (eqs. (1), (5)) on injection strokes; lmfit least_squares (soft_l1) from a v_t0 grid, then leastsq without outliers'
     metrics:
       rmse: 12.948161439459763
@@ -129,17 +129,24 @@ fits:
       - 38 outlier samples (beyond 5 sigma) left out
       - screw_velocity derived from screw_position (smoothing derivative)
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:10:30Z"
+    created: "2026-12-17T16:03:33Z"
+    correlations:
+      'friction.d_v:friction.d_q': -0.9751589611891335
+      'friction.d_v:friction.d_c': -0.9384479794195048
+      'friction.d_v:friction.v_t0': -0.5698694904320386
+      'friction.d_q:friction.d_c': 0.8679417105938156
+      'friction.d_q:friction.v_t0': 0.5126845721646508
+      'friction.d_c:friction.v_t0': 0.6452827555503654
   - subsystem: pump
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_1.mcap, sha256: "9b2c4861707c8c09f5aa2bd642df921c549a480c11577ab4e7622871257f82ea"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_2.mcap, sha256: "74252b00986c2a2269e8b25b4b7319cf5945dee75811872aff804344a048b25f"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_3.mcap, sha256: "119e225b69133dcce631c2745212d444b878c873b77d58fb72c68d8c00b9a5cc"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_4.mcap, sha256: "c21194279bd3bcc560d2036f2804107c589101cf2221ec7d77c0b0bf42b973de"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_5.mcap, sha256: "3e988fc15cfe9c71694eac874b5067d127dccdd63769b7165f67b752c4fae048"}
+      - {path: /work/main/datasets/demo-servo-01/dry_run_6.mcap, sha256: "630a95648a27e717fec098c81d373f5ae32b4a3babfb2dace7a24177d7b29d9d"}
+      - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
+      - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
     method: 'dead time: least squares of n_p(t) - n_p^d(t - t_dt); eta_vol (8): volume balance (7), (12), (14); J_p, d_c_mot, d_v_mot, eta_hm: drive torque (9)-(11); lmfit'
     metrics:
       dead_time_rms_speed_error: 0.005326168755954304
@@ -162,6 +169,7 @@ fits:
       flow_blocks: 389
       flow_chi2_reduced: 0.401971942837298
       torque_lead: 5.599819883718878e-4
+      torque_lead_uncertainty: 2.8867513459480916e-4
       torque_unresolved_intervals: 981
       torque_rmse: 0.45323140729244965
       torque_nrmse: 0.003188733640044846
@@ -174,11 +182,16 @@ fits:
       - 'the profile''s oil lacks supply_line: fitted jointly with eta_vol (linear in pressure) and written with it: oil.supply_line: beta0 = 6e+08 Pa +/- 3.6e+05, beta1 = 3.98 +/- 0.066'
       - 'eta_hm: 1 of 7 knots not determined by these logs (stderr above 0.005, too few samples near them, or at a bound); left out'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:12:29Z"
+    created: "2026-12-17T16:03:38Z"
+    correlations:
+      'pump.eta_vol0:pump.eta_voln': -0.059582991377968034
+      'pump.inertia:pump.d_c_mot': -0.002419956082928808
+      'pump.inertia:pump.d_v_mot': 0.055568512296202494
+      'pump.d_c_mot:pump.d_v_mot': -0.09242327590114686
   - subsystem: bulk_modulus
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
+      - {path: /work/main/datasets/demo-servo-01/melt_cushion_large.mcap, sha256: "49bd7279a989d9f12b855de2cd070fa43ff0c4c8abf5f44d87e7b0425d47b69b"}
+      - {path: /work/main/datasets/demo-servo-01/melt_cushion_small.mcap, sha256: "495c11dc2317c74701392ef1dd2496241be2106ea48bc46079f835f6d4323a08"}
     method: 'eq. (21) with q_no = 0, summed over blocks (screw travel = integral g(p, x) dp), beta of eq. (20); lmfit least_squares (soft_l1, 3 starts) then leastsq without outliers'
     metrics:
       rmse: 7.708494563510101e-6
@@ -203,11 +216,15 @@ fits:
       x_s0_fitted_stderr: 4.743461434910954e-4
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:13:16Z"
+    created: "2026-12-17T16:03:40Z"
+    correlations:
+      'polymers.PP.bulk_modulus.beta0:polymers.PP.bulk_modulus.beta1': -0.7630518317300246
+      'polymers.PP.bulk_modulus.beta0:polymers.PP.bulk_modulus.beta2': 0.6903825313462709
+      'polymers.PP.bulk_modulus.beta1:polymers.PP.bulk_modulus.beta2': -0.9288167950326057
   - subsystem: flow_index
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
     method: 'Remark 5: ln(p_ac - p0) = n ln(q_no/A_no) + ln r_no,x(x_k) on 28 matched 0.5 mm stroke bins of constant velocity (30.2 mm/s, 136.1 mm/s), q_no from (21), bin nuisances eliminated, lmfit'
     metrics:
       rmse: 0.005876704886361555
@@ -218,13 +235,13 @@ fits:
       n_points: 56
     warnings: []
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:13:37Z"
+    created: "2026-12-17T16:03:41Z"
   - subsystem: filling
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_pack_slow.mcap, sha256: "311a832076de12363d90d64a21f7482640d4aff93c9f1857fd6c1781910946be"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_A_pack_fast.mcap, sha256: "f08b6e46c04dcb128b0afc3e9be05220b42e62801b52d90a1e4ada53078e4fb6"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_slow.mcap, sha256: "52ef9c9d9abcb4cd67c58240801e17f91f81877d2a0d2d834a07e00b85652c97"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_fast.mcap, sha256: "2e5ddad55daf7e55c5f1d29e642b035af0df3c8b083e3fbc891279fbe969a9df"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_pack_slow.mcap, sha256: "311a832076de12363d90d64a21f7482640d4aff93c9f1857fd6c1781910946be"}
+      - {path: /work/main/datasets/demo-servo-01/injection_A_pack_fast.mcap, sha256: "f08b6e46c04dcb128b0afc3e9be05220b42e62801b52d90a1e4ada53078e4fb6"}
     method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 26 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, the melt''s compressibility corrected by +0.19 % (and -0.06 % per 50 MPa)'
     metrics:
       rmse: 0.04537934672942548
@@ -238,13 +255,17 @@ fits:
       - 'parameters r_fz and t_fz2 are correlated (+0.994); the logs do not separate them well'
       - 'parameters t_fz1 and t_fz2 are correlated (+0.966); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:16:18Z"
+    created: "2026-12-17T16:03:49Z"
+    correlations:
+      'molds.A.r_fz:molds.A.t_fz1': 0.9851528801550561
+      'molds.A.r_fz:molds.A.t_fz2': 0.9939584023485155
+      'molds.A.t_fz1:molds.A.t_fz2': 0.9659754415812952
   - subsystem: filling
     logs:
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_fast.csv, sha256: "4100489690b402f542dc22d351668f5f231ffb30f739bca27153101e4b8c4768"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_pack_slow.mcap, sha256: "eda0840b3df0dd08be5e01f1daa01f16106419efd6e4ad40eb196cfa510f12cd"}
-      - {path: /work/wt/coupled/datasets/demo-servo-01/injection_B_pack_fast.mcap, sha256: "3bebc2735284f61b7ddf580ac691a0beabb8ed51af649c9839470a4ad732ded1"}
+      - {path: /work/main/datasets/demo-servo-01/injection_B_slow.mcap, sha256: "8bf214e97fdfdabcce8815ee1fa43671d0ef206208255642487045881e8ee791"}
+      - {path: /work/main/datasets/demo-servo-01/injection_B_fast.csv, sha256: "4100489690b402f542dc22d351668f5f231ffb30f739bca27153101e4b8c4768"}
+      - {path: /work/main/datasets/demo-servo-01/injection_B_pack_slow.mcap, sha256: "eda0840b3df0dd08be5e01f1daa01f16106419efd6e4ad40eb196cfa510f12cd"}
+      - {path: /work/main/datasets/demo-servo-01/injection_B_pack_fast.mcap, sha256: "3bebc2735284f61b7ddf580ac691a0beabb8ed51af649c9839470a4ad732ded1"}
     method: 'p_ac from melt_pressure; q_no from (21); r_no from (23); fill end by the packing fit''s chi-square profile over the fill end (around the change point r_no,x(x) -> r_no,t(t) and the coarse scan); r_no,x pchip on 17 adaptive knots; (24) by lmfit on the packing positions (21) with p_ac from force balance (1) and melt sensor, weights 0.96 : 0.04, force balance (1) and melt sensor, weights 0.97 : 0.03, the melt''s compressibility corrected by +0.14 % (and -0.04 % per 50 MPa)'
     metrics:
       rmse: 0.0426650332767472
@@ -258,4 +279,8 @@ fits:
       - 'parameters r_fz and t_fz2 are correlated (+0.996); the logs do not separate them well'
       - 'parameters t_fz1 and t_fz2 are correlated (+0.979); the logs do not separate them well'
     tool: imm-ident 0.1.0
-    created: "2026-12-17T15:19:19Z"
+    created: "2026-12-17T16:03:58Z"
+    correlations:
+      'molds.B.r_fz:molds.B.t_fz1': 0.9895182996768682
+      'molds.B.r_fz:molds.B.t_fz2': 0.9959842045074184
+      'molds.B.t_fz1:molds.B.t_fz2': 0.9787364876262551
