@@ -1,4 +1,4 @@
-"""benchmarks/coverage.py: draws recorded with other noise, calibrated, cached, tabulated."""
+"""benchmarks/stderr_coverage.py: draws recorded with other noise, calibrated, cached, tabulated."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def load_benchmark():
     # loaded under another name: `coverage` is also an installed package's
-    spec = importlib.util.spec_from_file_location("coverage_benchmark", ROOT / "benchmarks" / "coverage.py")
+    spec = importlib.util.spec_from_file_location("coverage_benchmark", ROOT / "benchmarks" / "stderr_coverage.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod

@@ -1,7 +1,7 @@
 """2-sigma coverage of the standard errors over re-recordings of the bundled logs (issue 15).
 
-    python benchmarks/coverage.py --draws 20 --jobs 2
-    python benchmarks/coverage.py --draws 3 --machines demo-valve-01 --fits relief-valve
+    python benchmarks/stderr_coverage.py --draws 20 --jobs 2
+    python benchmarks/stderr_coverage.py --draws 3 --machines demo-valve-01 --fits relief-valve
 
 For each bundled machine the experiments its recipe fits on are simulated once from the
 true profile (`datagen.bundled.simulate`) and recorded again through the dataset's
@@ -42,9 +42,6 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-# this file's folder leaves the path: its name would hide the `coverage` package, which
-# numba imports when it is installed
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 sys.path.insert(0, str(ROOT))
 
 MACHINES = ("demo-servo-01", "demo-valve-01")
@@ -247,7 +244,7 @@ def pct(x: float) -> str:
 def markdown(rows: list[dict], results: list[dict], meta: dict) -> str:
     fails = [(r["machine"], r["draw"], f, v["error"]) for r in results for f, v in r["fits"].items() if not v["ok"]]
     lines = [
-        f"Run of {meta['date']}: `python benchmarks/coverage.py {meta['args']}`; "
+        f"Run of {meta['date']}: `python benchmarks/stderr_coverage.py {meta['args']}`; "
         + ", ".join(f"{m} {sum(r['machine'] == m for r in results)} draws ({sum(r['machine'] == m and r['passed'] for r in results)} "
                     f"passed every check)" for m in meta["machines"]) + f"; {len(fails)} fits failed.",
         "",
